@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Installs every Debian package orangesim uses (apt-get, idempotent), then configures and builds
+# into build/. Run on Debian 12 as root or with sudo. Usage: scripts/setup.sh [--no-install] [--debug]
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_type=Release
+install=1
+for arg in "$@"; do
+  case "$arg" in
+    --no-install) install=0 ;;
+    --debug) build_type=Debug ;;
+    -h|--help) sed -n '2,3p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown option '$arg'" >&2; exit 2 ;;
+  esac
+done
+
+# One list, grouped by the library that needs them; later issues add theirs here.
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config
+  # core/ and cli/
+  libeigen3-dev libfmt-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
+  # grasp/
+  libopencv-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+if [ "$install" = 1 ]; then
+  sudo=""
+  if [ "$(id -u)" != 0 ]; then
+    command -v sudo >/dev/null || { echo "setup.sh: run as root or install sudo" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ "${#missing[@]}" -gt 0 ]; then
+    echo "setup.sh: installing ${#missing[@]} Debian packages: ${missing[*]}"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  else
+    echo "setup.sh: all ${#packages[@]} Debian packages already installed"
+  fi
+fi
+
+jobs="$(nproc 2>/dev/null || echo 2)"
+cmake -S "$here" -B "$here/build" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+cmake --build "$here/build" --parallel "$jobs"
+echo "setup.sh: built into $here/build ($build_type)"

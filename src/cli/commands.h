@@ -1,0 +1,13 @@
+// cli: the subcommands of the orangesim program; each adds itself to the app and runs from the
+// CLI11 callback. Errors are thrown as orangesim::Error and reported by main.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace orangesim::cli {
+
+void addMapsCommand(CLI::App& app);
+void addEvalCommand(CLI::App& app);
+void addDatasetCommand(CLI::App& app);
+
+}  // namespace orangesim::cli

@@ -1,0 +1,31 @@
+#include "cli/options.h"
+
+namespace orangesim::cli {
+
+void MetricFlags::add(CLI::App& sub) {
+  sub.add_option("--iou-method", iou_method, "IoU of rotated rectangles: exact (polygon clipping) or "
+                                             "raster (pixel counting, as the reference code)")
+      ->check(CLI::IsMember({"exact", "raster"}))
+      ->capture_default_str();
+  sub.add_option("--hit", hit, "IoU above threshold: strict (>), inclusive (>=) or orange-floor "
+                               "(floor(100 IoU) >= 100 t, ORANGE's code)")
+      ->check(CLI::IsMember({"strict", "inclusive", "orange-floor"}))
+      ->capture_default_str();
+  sub.add_flag("--compat-truncate-corners", compat_truncate_corners,
+               "score against corners truncated to integers (GG-CNN's code)");
+}
+
+grasp::MatchOptions MetricFlags::matchOptions() const {
+  grasp::MatchOptions m;
+  m.iou = iou_method == "raster" ? grasp::IouMethod::kRaster : grasp::IouMethod::kExact;
+  m.compat_truncate_corners = compat_truncate_corners;
+  return m;
+}
+
+grasp::HitRule MetricFlags::hitRule() const {
+  if (hit == "inclusive") return grasp::HitRule::kInclusive;
+  if (hit == "orange-floor") return grasp::HitRule::kOrangeFloor;
+  return grasp::HitRule::kStrict;
+}
+
+}  // namespace orangesim::cli

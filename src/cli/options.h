@@ -1,0 +1,23 @@
+// cli: option groups shared by several subcommands (metric settings), so each is declared once.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "grasp/metric.h"
+
+namespace orangesim::cli {
+
+// --iou-method and --hit, parsed into grasp::MatchOptions and grasp::HitRule.
+struct MetricFlags {
+  std::string iou_method = "exact";
+  std::string hit = "strict";
+  bool compat_truncate_corners = false;
+
+  void add(CLI::App& sub);
+  grasp::MatchOptions matchOptions() const;
+  grasp::HitRule hitRule() const;
+};
+
+}  // namespace orangesim::cli

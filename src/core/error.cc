@@ -1,0 +1,10 @@
+#include "core/error.h"
+
+namespace orangesim {
+
+Error fileError(const std::string& path, int line, const std::string& message) {
+  if (line > 0) return Error(path + ":" + std::to_string(line) + ": " + message);
+  return Error(path + ": " + message);
+}
+
+}  // namespace orangesim

@@ -1,0 +1,62 @@
+// grasp: a grasp dataset on disk in Jacquard's layout (<object>/<i>_<object>_grasps.txt and
+// siblings) or Cornell's (pcdXXXXcpos.txt and siblings): finding its images and loading them.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "grasp/rectangle.h"
+
+namespace orangesim::grasp {
+
+enum class DatasetFormat { kJacquard, kCornell };
+
+// "jacquard" / "cornell"; parseDatasetFormat throws Error on anything else.
+std::string toString(DatasetFormat format);
+DatasetFormat parseDatasetFormat(const std::string& name);
+
+// The files of one image. Paths that the dataset does not have are empty.
+struct Sample {
+  std::string name;        // file stem: "3_1a2b3c" (Jacquard), "pcd0101" (Cornell)
+  std::string object;      // the object folder (Jacquard) or "" (Cornell)
+  std::string grasps;      // annotation file
+  std::string depth;       // _perfect_depth.tiff / pcdXXXX.txt
+  std::string stereo_depth;
+  std::string rgb;
+  std::string mask;
+};
+
+class Dataset {
+ public:
+  // Walks `root` recursively; the format is detected from the file names unless given.
+  // Throws Error when the folder is missing or holds no annotation file of the format.
+  static Dataset open(const std::string& root);
+  static Dataset open(const std::string& root, DatasetFormat format);
+
+  const std::string& root() const { return root_; }
+  DatasetFormat format() const { return format_; }
+  const std::vector<Sample>& samples() const { return samples_; }
+  std::size_t size() const { return samples_.size(); }
+
+  // Index of the sample named `name`, or -1.
+  int find(const std::string& name) const;
+
+  // The annotated rectangles of sample i in image pixels (all jaw sizes). Cornell rectangles
+  // with NaN corners are skipped and counted in `skipped` when given.
+  std::vector<GraspRect> grasps(std::size_t i, int* skipped = nullptr) const;
+  // Depth in metres; Cornell point clouds are inpainted as the reference pipelines do.
+  cv::Mat depth(std::size_t i) const;
+  // The image size (width x height) without decoding the depth where the header allows.
+  cv::Size imageSize(std::size_t i) const;
+
+ private:
+  std::string root_;
+  DatasetFormat format_ = DatasetFormat::kJacquard;
+  std::vector<Sample> samples_;
+  std::map<std::string, int> by_name_;
+};
+
+}  // namespace orangesim::grasp

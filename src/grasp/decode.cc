@@ -1,0 +1,155 @@
+#include "grasp/decode.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace orangesim::grasp {
+namespace {
+
+// skimage.filters.gaussian's default truncation: radius = int(4 sigma + 0.5).
+int kernelRadius(double sigma) { return static_cast<int>(4.0 * sigma + 0.5); }
+
+cv::Mat gaussianKernel(double sigma) {
+  return cv::getGaussianKernel(2 * kernelRadius(sigma) + 1, sigma, CV_64F);
+}
+
+DecodedGrasp orangeGraspAt(const OrangeMaps& maps, int bin, int row, int col, double score,
+                           double width_scale) {
+  DecodedGrasp d;
+  d.bin = bin;
+  d.score = score;
+  d.rect.center = {double(row), double(col)};
+  d.rect.angle = wrapAngle(0.5 * std::atan2(maps.sin2[bin].at<float>(row, col),
+                                            maps.cos2[bin].at<float>(row, col)));
+  d.rect.opening = width_scale * maps.width[bin].at<float>(row, col);
+  d.rect.jaw = d.rect.opening / 2;
+  return d;
+}
+
+}  // namespace
+
+cv::Mat finalQuality(const OrangeMaps& maps, int bin) {
+  cv::Mat q;
+  cv::multiply(maps.quality[bin], maps.graspability, q);
+  cv::multiply(q, maps.occupancy[bin], q);
+  return q;
+}
+
+OrangeDecoding decodeOrange(const OrangeMaps& maps, double width_scale) {
+  OrangeDecoding out;
+  const int rows = maps.graspability.rows, cols = maps.graspability.cols;
+  for (int b = 0; b < maps.bins(); ++b) {
+    float best = -1.0f;
+    int best_r = 0, best_c = 0;
+    for (int r = 0; r < rows; ++r) {
+      const float* q = maps.quality[b].ptr<float>(r);
+      const float* g = maps.graspability.ptr<float>(r);
+      const float* o = maps.occupancy[b].ptr<float>(r);
+      for (int c = 0; c < cols; ++c) {
+        const float v = q[c] * g[c] * o[c];
+        if (v > best) {
+          best = v;
+          best_r = r;
+          best_c = c;
+        }
+      }
+    }
+    out.per_bin.push_back(orangeGraspAt(maps, b, best_r, best_c, best, width_scale));
+    if (b == 0 || best > out.best.score) out.best = out.per_bin.back();
+  }
+  return out;
+}
+
+double gaussianAt(const cv::Mat& image, int row, int col, double sigma) {
+  if (sigma <= 0) return image.at<float>(row, col);
+  static thread_local double cached_sigma = -1;
+  static thread_local cv::Mat kernel;
+  if (sigma != cached_sigma) {
+    kernel = gaussianKernel(sigma);
+    cached_sigma = sigma;
+  }
+  const int radius = kernelRadius(sigma);
+  const double* k = kernel.ptr<double>();
+  double sum = 0;
+  for (int i = -radius; i <= radius; ++i) {
+    const float* p = image.ptr<float>(std::clamp(row + i, 0, image.rows - 1));
+    double line = 0;
+    for (int j = -radius; j <= radius; ++j) line += k[j + radius] * p[std::clamp(col + j, 0, image.cols - 1)];
+    sum += k[i + radius] * line;
+  }
+  return sum;
+}
+
+cv::Mat gaussianBlur(const cv::Mat& image, double sigma) {
+  if (sigma <= 0) return image.clone();
+  cv::Mat k = gaussianKernel(sigma), out;
+  cv::sepFilter2D(image, out, CV_32F, k, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  return out;
+}
+
+std::vector<cv::Point> findPeaks(const cv::Mat& image, int min_distance, double threshold,
+                                 int count, int border) {
+  std::vector<cv::Point> peaks;
+  if (count <= 0 || image.empty()) return peaks;
+  const cv::Rect inner(border, border, image.cols - 2 * border, image.rows - 2 * border);
+  if (inner.width <= 0 || inner.height <= 0) return peaks;
+  if (count == 1) {
+    // The global maximum is always a local maximum: the peak search reduces to an argmax.
+    double best;
+    cv::Point at;
+    cv::minMaxLoc(image(inner), nullptr, &best, nullptr, &at);
+    if (best > threshold) peaks.push_back(at + inner.tl());
+    return peaks;
+  }
+  cv::Mat dilated;
+  const int k = 2 * std::max(min_distance, 0) + 1;
+  cv::dilate(image, dilated, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)), cv::Point(-1, -1),
+             1, cv::BORDER_REPLICATE);
+  std::vector<std::pair<float, cv::Point>> candidates;
+  for (int r = inner.y; r < inner.y + inner.height; ++r) {
+    for (int c = inner.x; c < inner.x + inner.width; ++c) {
+      const float v = image.at<float>(r, c);
+      if (v > threshold && v >= dilated.at<float>(r, c)) candidates.push_back({v, {c, r}});
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [value, p] : candidates) {
+    bool far = std::all_of(peaks.begin(), peaks.end(), [&](const cv::Point& q) {
+      return std::max(std::abs(q.x - p.x), std::abs(q.y - p.y)) > min_distance;
+    });
+    if (far) peaks.push_back(p);
+    if (static_cast<int>(peaks.size()) == count) break;
+  }
+  return peaks;
+}
+
+std::optional<DecodedGrasp> decodeGgcnn(const GgcnnMaps& maps, const GgcnnDecodeOptions& o) {
+  const cv::Mat quality = gaussianBlur(maps.quality, o.quality_sigma);
+  const int border = o.compat_exclude_border ? o.min_distance : 0;
+  const auto peaks = findPeaks(quality, o.min_distance, o.threshold, 1, border);
+  if (peaks.empty()) return std::nullopt;
+  const int r = peaks[0].y, c = peaks[0].x;
+  DecodedGrasp d;
+  d.score = quality.at<float>(r, c);
+  d.rect.center = {double(r), double(c)};
+  if (o.compat_blur_raw_angle) {
+    cv::Mat raw(maps.cos2.size(), CV_32F);
+    for (int i = 0; i < raw.rows; ++i) {
+      for (int j = 0; j < raw.cols; ++j) {
+        raw.at<float>(i, j) = 0.5f * std::atan2(maps.sin2.at<float>(i, j), maps.cos2.at<float>(i, j));
+      }
+    }
+    d.rect.angle = wrapAngle(gaussianAt(raw, r, c, o.angle_sigma));
+  } else {
+    d.rect.angle = wrapAngle(0.5 * std::atan2(gaussianAt(maps.sin2, r, c, o.angle_sigma),
+                                              gaussianAt(maps.cos2, r, c, o.angle_sigma)));
+  }
+  d.rect.opening = o.width_scale * gaussianAt(maps.width, r, c, o.width_sigma);
+  d.rect.jaw = d.rect.opening / 2;
+  return d;
+}
+
+}  // namespace orangesim::grasp

@@ -1,0 +1,60 @@
+// grasp: from maps back to grasps — ORANGE's argmax of Q * Graspability * O (overall and per
+// bin) and GG-CNN's Gaussian filter and peak search (ORANGE.md "Inference"). Works on ground-
+// truth maps and on network outputs alike; results are in map pixels.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "grasp/maps.h"
+
+namespace orangesim::grasp {
+
+struct DecodedGrasp {
+  GraspRect rect;     // map pixels; jaw = opening / 2, the evaluation convention
+  double score = 0;   // final quality at the chosen pixel
+  int bin = -1;       // orientation bin (ORANGE), -1 for GG-CNN
+};
+
+struct OrangeDecoding {
+  DecodedGrasp best;                 // argmax over (bin, row, col)
+  std::vector<DecodedGrasp> per_bin; // argmax over (row, col) of each bin
+};
+
+// Final quality q_b = Q_b * Graspability * O_b; the first maximum in (bin, row, col) order wins
+// ties. Angle = atan2(sin, cos) / 2 and opening = width_scale * W at the chosen pixel.
+OrangeDecoding decodeOrange(const OrangeMaps& maps, double width_scale = 150.0);
+
+// q_b for one bin (for pictures).
+cv::Mat finalQuality(const OrangeMaps& maps, int bin);
+
+struct GgcnnDecodeOptions {
+  double quality_sigma = 2.0;  // pixels; 0 turns a filter off
+  double angle_sigma = 2.0;
+  double width_sigma = 1.0;
+  int min_distance = 20;       // pixels between peaks
+  double threshold = 0.2;      // a peak must exceed this filtered quality
+  double width_scale = 150.0;
+  // Reference quirks, off by default: blur the raw angle instead of cos and sin (wrong across
+  // +-90 degrees), and ignore peaks within min_distance of the border.
+  bool compat_blur_raw_angle = false;
+  bool compat_exclude_border = false;
+};
+
+// The GG-CNN post-processing: filtered quality, its highest peak above the threshold, angle and
+// width filtered at that pixel. Empty when no pixel passes the threshold.
+std::optional<DecodedGrasp> decodeGgcnn(const GgcnnMaps& maps, const GgcnnDecodeOptions& options);
+
+// Up to `count` local maxima of `image` above `threshold`, highest first, at least
+// `min_distance` apart (Chebyshev); `border` pixels at each edge are skipped.
+std::vector<cv::Point> findPeaks(const cv::Mat& image, int min_distance, double threshold,
+                                 int count, int border = 0);
+
+// The value at (row, col) of `image` blurred by a Gaussian of `sigma` (radius 4 sigma, edges
+// replicated) — the same number a full blur would put there, for one pixel's cost.
+double gaussianAt(const cv::Mat& image, int row, int col, double sigma);
+
+// The full blur with the same kernel and edge rule as gaussianAt.
+cv::Mat gaussianBlur(const cv::Mat& image, double sigma);
+
+}  // namespace orangesim::grasp

@@ -1,0 +1,67 @@
+#include "grasp/jacquard.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "grasp/parse_number.h"
+
+namespace orangesim::grasp {
+
+GraspRect fromJacquard(double x, double y, double theta_deg, double opening, double jaw) {
+  return {{y, x}, wrapAngle(-theta_deg * kPi / 180.0), opening, jaw};
+}
+
+std::string toJacquardLine(const GraspRect& g) {
+  return fmt::format("{:.10g};{:.10g};{:.10g};{:.10g};{:.10g}", g.center.col, g.center.row,
+                     -g.angle * 180.0 / kPi, g.opening, g.jaw);
+}
+
+GraspRect parseJacquardLine(const std::string& line, const std::string& path, int line_number) {
+  double v[5];
+  int count = 0;
+  std::stringstream fields(line);
+  std::string field;
+  while (std::getline(fields, field, ';')) {
+    if (count == 5) {
+      throw fileError(path, line_number, "expected 5 fields 'x;y;theta;opening;jaw', got more");
+    }
+    if (!internal::parseDouble(field, v[count]) || !std::isfinite(v[count])) {
+      throw fileError(path, line_number, "field " + std::to_string(count + 1) + " '" +
+                                             internal::trimmed(field) + "' is not a finite number");
+    }
+    ++count;
+  }
+  if (count != 5) {
+    throw fileError(path, line_number,
+                    "expected 5 fields 'x;y;theta;opening;jaw', got " + std::to_string(count));
+  }
+  if (v[3] <= 0 || v[4] <= 0) {
+    throw fileError(path, line_number, "opening and jaw must be positive");
+  }
+  return fromJacquard(v[0], v[1], v[2], v[3], v[4]);
+}
+
+std::vector<GraspRect> readJacquardGrasps(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw fileError(path, 0, "cannot open grasp file");
+  std::vector<GraspRect> grasps;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (internal::trimmed(line).empty()) continue;
+    grasps.push_back(parseJacquardLine(line, path, n));
+  }
+  return grasps;
+}
+
+void writeJacquardGrasps(const std::string& path, const std::vector<GraspRect>& grasps) {
+  std::ofstream out(path, std::ios::trunc);
+  if (!out) throw fileError(path, 0, "cannot write grasp file");
+  for (const auto& g : grasps) out << toJacquardLine(g) << '\n';
+  if (!out.flush()) throw fileError(path, 0, "failed writing grasp file");
+}
+
+}  // namespace orangesim::grasp

@@ -1,0 +1,193 @@
+#include "grasp/maps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+
+#include "core/error.h"
+
+namespace orangesim::grasp {
+namespace {
+
+// exp(-(u^2 + v^2) / 2) is above the 0.9 floor only inside this radius squared.
+const double kSoftQualityRadius2 = 2.0 * std::log(1.0 / 0.9);
+
+void ensure(cv::Mat& m, int size, float fill) {
+  if (m.rows != size || m.cols != size || m.type() != CV_32F) m.create(size, size, CV_32F);
+  m.setTo(fill);
+}
+
+void ensureBins(std::vector<cv::Mat>& v, int bins, int size, float fill) {
+  v.resize(static_cast<std::size_t>(bins));
+  for (auto& m : v) ensure(m, size, fill);
+}
+
+GraspRect truncatedCorners(const GraspRect& g) {
+  Corners c = g.corners();
+  for (auto& p : c) p = {std::trunc(p.row), std::trunc(p.col)};
+  return GraspRect::fromCorners(c);
+}
+
+// cos 2phi and sin 2phi where `mask` is set; the background keeps cos = 1, sin = 0.
+void anglesToCosSin(const cv::Mat& angle, const cv::Mat& mask, cv::Mat& cos2, cv::Mat& sin2) {
+  for (int r = 0; r < angle.rows; ++r) {
+    const float* a = angle.ptr<float>(r);
+    const float* m = mask.ptr<float>(r);
+    float* c = cos2.ptr<float>(r);
+    float* s = sin2.ptr<float>(r);
+    for (int col = 0; col < angle.cols; ++col) {
+      if (m[col] == 0.0f) continue;
+      c[col] = std::cos(2.0f * a[col]);
+      s[col] = std::sin(2.0f * a[col]);
+    }
+  }
+}
+
+}  // namespace
+
+int angleBin(double angle, int bins) {
+  constexpr double kEdgeToleranceDeg = 1e-9;
+  const double deg = wrapAngle(angle) * 180.0 / kPi;
+  const double x = bins * (deg + 90.0 + kEdgeToleranceDeg) / 180.0;
+  return std::clamp(static_cast<int>(std::floor(x)), 0, bins - 1);
+}
+
+MapBuilder::MapBuilder(MapOptions options) : options_(options) {
+  if (options_.size <= 0) throw Error("map size must be positive");
+  if (options_.bins <= 0) throw Error("number of bins must be positive");
+  if (options_.width_scale <= 0) throw Error("width scale must be positive");
+  if (options_.shrink <= 0 || options_.shrink > 1) throw Error("shrink must be in (0, 1]");
+}
+
+std::vector<GraspRect> MapBuilder::uniqueGrasps(const std::vector<GraspRect>& rects) const {
+  auto key = [&](std::size_t i) {
+    const GraspRect& g = rects[i];
+    return std::make_tuple(g.center.row, g.center.col, g.angle, g.opening);
+  };
+  std::vector<std::size_t> order(rects.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return key(a) < key(b); });
+
+  // first index of each group -> chosen jaw
+  std::vector<std::pair<std::size_t, double>> groups;
+  for (std::size_t k = 0; k < order.size();) {
+    std::size_t end = k;
+    double jaw = rects[order[k]].jaw;
+    std::size_t first = order[k];
+    while (end < order.size() && key(order[end]) == key(order[k])) {
+      const double j = rects[order[end]].jaw;
+      jaw = options_.jaw == JawChoice::kSmallest ? std::min(jaw, j) : std::max(jaw, j);
+      first = std::min(first, order[end]);
+      ++end;
+    }
+    groups.emplace_back(first, jaw);
+    k = end;
+  }
+  std::sort(groups.begin(), groups.end());
+  std::vector<GraspRect> out;
+  out.reserve(groups.size());
+  for (const auto& [index, jaw] : groups) {
+    GraspRect g = rects[index];
+    g.jaw = jaw;
+    out.push_back(g);
+  }
+  return out;
+}
+
+void MapBuilder::shrunkenBox(const GraspRect& g, int& row0, int& row1, int& col0, int& col1) {
+  GraspRect box = g;
+  box.opening *= options_.shrink;
+  rasterizeConvex(box.corners(), spans_);
+  row0 = col0 = 0;
+  row1 = col1 = -1;
+  if (!spans_.empty()) {
+    row0 = spans_.front().row;
+    row1 = spans_.back().row;
+    col0 = spans_.front().col_first;
+    col1 = spans_.front().col_last;
+    for (const Span& s : spans_) {
+      col0 = std::min(col0, s.col_first);
+      col1 = std::max(col1, s.col_last);
+    }
+  }
+  clipSpans(spans_, options_.size, options_.size);
+}
+
+void MapBuilder::buildOrange(const std::vector<GraspRect>& rects, OrangeMaps& maps) {
+  const int n = options_.bins, size = options_.size;
+  ensureBins(maps.quality, n, size, 0.0f);
+  ensureBins(maps.cos2, n, size, 1.0f);
+  ensureBins(maps.sin2, n, size, 0.0f);
+  ensureBins(maps.width, n, size, 0.0f);
+  ensureBins(maps.occupancy, n, size, 0.0f);
+  ensureBins(angle_, n, size, 0.0f);
+  ensure(maps.graspability, size, 0.0f);
+
+  for (GraspRect g : uniqueGrasps(rects)) {
+    if (options_.compat_truncate_corners) g = truncatedCorners(g);
+    const int b = angleBin(g.angle, n);
+    const float angle = static_cast<float>(wrapAngle(g.angle));
+    const float width = static_cast<float>(std::clamp(g.opening, 0.0, options_.width_scale) /
+                                           options_.width_scale);
+    int row0, row1, col0, col1;
+    shrunkenBox(g, row0, row1, col0, col1);
+    const double du = col1 > col0 ? 2.0 / (col1 - col0) : 0.0;
+    const double dv = row1 > row0 ? 2.0 / (row1 - row0) : 0.0;
+    for (const Span& s : spans_) {
+      float* q = maps.quality[b].ptr<float>(s.row);
+      float* a = angle_[b].ptr<float>(s.row);
+      float* w = maps.width[b].ptr<float>(s.row);
+      float* o = maps.occupancy[b].ptr<float>(s.row);
+      float* gamma = maps.graspability.ptr<float>(s.row);
+      const double v = row1 > row0 ? -1.0 + (s.row - row0) * dv : 0.0;
+      for (int c = s.col_first; c <= s.col_last; ++c) {
+        float quality = 1.0f;
+        if (options_.soft_quality) {
+          const double u = col1 > col0 ? -1.0 + (c - col0) * du : 0.0;
+          const double r2 = u * u + v * v;
+          quality = r2 < kSoftQualityRadius2 ? static_cast<float>(std::exp(-r2 / 2)) : 0.9f;
+        }
+        q[c] = std::max(q[c], quality);
+        const bool empty = options_.compat_zero_angle_is_empty ? a[c] == 0.0f : o[c] == 0.0f;
+        if (empty || angle < a[c]) a[c] = angle;
+        w[c] = std::max(w[c], width);
+        o[c] = 1.0f;
+        gamma[c] = 1.0f;
+      }
+    }
+  }
+  for (int b = 0; b < n; ++b) anglesToCosSin(angle_[b], maps.occupancy[b], maps.cos2[b], maps.sin2[b]);
+}
+
+void MapBuilder::buildGgcnn(const std::vector<GraspRect>& rects, GgcnnMaps& maps) {
+  const int size = options_.size;
+  ensure(maps.quality, size, 0.0f);
+  ensure(maps.cos2, size, 1.0f);
+  ensure(maps.sin2, size, 0.0f);
+  ensure(maps.width, size, 0.0f);
+  angle_.resize(1);
+  ensure(angle_[0], size, 0.0f);
+
+  for (GraspRect g : rects) {
+    if (options_.compat_truncate_corners) g = truncatedCorners(g);
+    const float angle = static_cast<float>(wrapAngle(g.angle));
+    const float width = static_cast<float>(std::clamp(g.opening, 0.0, options_.width_scale) /
+                                           options_.width_scale);
+    int row0, row1, col0, col1;
+    shrunkenBox(g, row0, row1, col0, col1);
+    for (const Span& s : spans_) {
+      float* q = maps.quality.ptr<float>(s.row);
+      float* a = angle_[0].ptr<float>(s.row);
+      float* w = maps.width.ptr<float>(s.row);
+      for (int c = s.col_first; c <= s.col_last; ++c) {
+        q[c] = 1.0f;
+        a[c] = angle;
+        w[c] = width;
+      }
+    }
+  }
+  anglesToCosSin(angle_[0], maps.quality, maps.cos2, maps.sin2);
+}
+
+}  // namespace orangesim::grasp

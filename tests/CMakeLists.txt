@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per library, mirroring src/ (tests/<lib>/<file>_test.cc).
+function(orangesim_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    ORANGESIM_BINARY="$<TARGET_FILE:orangesim>"
+    ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+orangesim_test(core_test
+  SOURCES core/progress_test.cc core/table_test.cc core/rng_test.cc
+  LIBS orangesim::core)
+
+orangesim_test(grasp_test
+  SOURCES grasp/rectangle_test.cc grasp/maps_test.cc grasp/decode_test.cc grasp/metric_test.cc
+          grasp/formats_test.cc grasp/reconstruction_test.cc grasp/evaluation_test.cc
+  LIBS orangesim::grasp)
+
+orangesim_test(cli_test
+  SOURCES cli/cli_test.cc
+  LIBS orangesim::core)
+add_dependencies(cli_test orangesim)
+
+if(ORANGESIM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(maps_benchmark benchmark/maps_benchmark.cc)
+  target_link_libraries(maps_benchmark PRIVATE orangesim::grasp benchmark::benchmark)
+endif()

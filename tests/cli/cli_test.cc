@@ -1,0 +1,125 @@
+// The orangesim program end to end: exit codes, one-line errors, and the commands' outputs.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "testutil/temp_dir.h"
+
+namespace {
+
+using ::testing::HasSubstr;
+using orangesim::testing::TempDir;
+
+struct CommandResult {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+CommandResult run(const std::string& args) {
+  const std::string cmd = std::string(ORANGESIM_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(Cli, HelpListsSubcommands) {
+  const CommandResult r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_THAT(r.out, HasSubstr("maps"));
+  EXPECT_THAT(r.out, HasSubstr("eval"));
+  EXPECT_THAT(r.out, HasSubstr("dataset"));
+  EXPECT_EQ(run("maps --help").status, 0);
+  EXPECT_THAT(run("maps --help").out, HasSubstr("--bins"));
+}
+
+TEST(Cli, UnknownOptionIsOneLineError) {
+  const CommandResult r = run("maps --dataset . --frobnicate");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--frobnicate"));
+}
+
+TEST(Cli, MissingDatasetIsOneLineError) {
+  const CommandResult r = run("maps --dataset /nonexistent/data");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("/nonexistent/data"));
+  const CommandResult e = run("eval --dataset . --predictions /nonexistent/p.txt");
+  EXPECT_NE(e.status, 0);
+  EXPECT_EQ(lines(e.out), 1) << e.out;
+  EXPECT_THAT(e.out, HasSubstr("/nonexistent/p.txt"));
+}
+
+TEST(Cli, NoSubcommandIsAnError) {
+  const CommandResult r = run("");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+}
+
+TEST(Cli, SynthMapsAndEvalEndToEnd) {
+  TempDir dir;
+  const std::string data = dir / "data";
+  CommandResult r = run("dataset synth --out " + data + " --images 6 --seed 3 --size 256 --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("wrote 6 images"));
+
+  r = run("maps --dataset " + data + " --out " + (dir / "maps") + " --pictures 1 --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("ORANGE maps"));
+  EXPECT_THAT(r.out, HasSubstr("images/s"));
+  std::ifstream csv(dir / "maps/reconstruction.csv");
+  std::string header, ggcnn, orange;
+  std::getline(csv, header);
+  std::getline(csv, ggcnn);
+  std::getline(csv, orange);
+  EXPECT_EQ(header, "representation,iou_0.25,iou_0.30,iou_0.50");
+  EXPECT_THAT(ggcnn, ::testing::StartsWith("ggcnn,"));
+  EXPECT_THAT(orange, ::testing::StartsWith("orange,"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "maps/reconstruction.md"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "maps/pictures"),
+                          std::filesystem::directory_iterator{}), 1);
+
+  // The annotations scored against themselves: every image is a hit.
+  r = run("eval --dataset " + data + " --predictions " + data + " --per-image " + (dir / "per.csv"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("100.00"));
+  std::ifstream per(dir / "per.csv");
+  std::string line;
+  std::getline(per, line);
+  EXPECT_EQ(line, "image,best_iou,angle_diff_deg");
+  int rows = 0;
+  while (std::getline(per, line)) {
+    ++rows;
+    EXPECT_THAT(line, HasSubstr(",1.000000,0.0000"));
+  }
+  EXPECT_EQ(rows, 6);
+}
+
+TEST(Cli, MalformedAnnotationIsOneLineErrorNamingFileAndLine) {
+  TempDir dir;
+  const std::string data = dir / "data";
+  ASSERT_EQ(run("dataset synth --out " + data + " --images 2 --size 128 --no-progress").status, 0);
+  std::string grasps;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(data)) {
+    if (e.path().string().find("_grasps.txt") != std::string::npos) grasps = e.path().string();
+  }
+  std::ofstream(grasps, std::ios::app) << "12;oops;3;4;5\n";
+  const CommandResult r = run("maps --dataset " + data + " --no-progress");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr(grasps + ":"));
+  EXPECT_THAT(r.out, HasSubstr("'oops'"));
+}
+
+}  // namespace

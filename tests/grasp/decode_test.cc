@@ -1,0 +1,116 @@
+#include "grasp/decode.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace orangesim::grasp {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+MapOptions smallMaps() {
+  MapOptions o;
+  o.size = 96;
+  return o;
+}
+
+TEST(DecodeOrange, PerfectMapsGiveBackEachBinsGrasp) {
+  MapBuilder builder(smallMaps());
+  OrangeMaps m;
+  const GraspRect a{{30, 30}, -60 * kDeg, 45, 12};
+  const GraspRect b{{60, 64}, 10 * kDeg, 60, 20};
+  const GraspRect c{{70, 20}, 50 * kDeg, 30, 10};
+  builder.buildOrange({a, b, c}, m);
+  const OrangeDecoding d = decodeOrange(m);
+  ASSERT_EQ(d.per_bin.size(), 3u);
+  const GraspRect* truth[3] = {&a, &b, &c};
+  for (int k = 0; k < 3; ++k) {
+    const DecodedGrasp& g = d.per_bin[static_cast<std::size_t>(k)];
+    EXPECT_EQ(g.bin, k);
+    EXPECT_NEAR(g.score, 1.0, 1e-6);
+    EXPECT_NEAR(g.rect.center.row, truth[k]->center.row, 1.0);
+    EXPECT_NEAR(g.rect.center.col, truth[k]->center.col, 1.0);
+    EXPECT_NEAR(angleDifference(g.rect.angle, truth[k]->angle), 0, 1e-5);
+    EXPECT_NEAR(g.rect.opening, truth[k]->opening, 1e-4);
+    EXPECT_NEAR(g.rect.jaw, truth[k]->opening / 2, 1e-4);
+  }
+  EXPECT_EQ(d.best.bin, 0);  // ties keep the first bin
+}
+
+TEST(DecodeOrange, OccupancyAndGraspabilityGateTheQuality) {
+  MapBuilder builder(smallMaps());
+  OrangeMaps m;
+  builder.buildOrange({GraspRect{{30, 30}, 0.0, 45, 12}, GraspRect{{60, 60}, 60 * kDeg, 45, 12}}, m);
+  m.occupancy[1] *= 0.5;  // a network unsure about bin 1
+  const OrangeDecoding d = decodeOrange(m);
+  EXPECT_EQ(d.best.bin, 2);
+  EXPECT_NEAR(d.per_bin[1].score, 0.5, 1e-6);
+}
+
+TEST(GaussianAt, MatchesTheFullBlur) {
+  cv::Mat img(40, 50, CV_32F);
+  cv::randu(img, 0.0, 1.0);
+  const cv::Mat blurred = gaussianBlur(img, 2.0);
+  for (auto [r, c] : {std::pair{0, 0}, std::pair{5, 7}, std::pair{39, 49}, std::pair{20, 48}}) {
+    EXPECT_NEAR(gaussianAt(img, r, c, 2.0), blurred.at<float>(r, c), 1e-5);
+  }
+}
+
+TEST(FindPeaks, RespectsThresholdDistanceAndBorder) {
+  cv::Mat img = cv::Mat::zeros(100, 100, CV_32F);
+  img.at<float>(50, 50) = 1.0f;
+  img.at<float>(55, 55) = 0.9f;  // too close to the first
+  img.at<float>(70, 25) = 0.8f;
+  img.at<float>(5, 5) = 0.95f;   // in the border
+  img.at<float>(30, 70) = 0.1f;  // below threshold
+  const auto peaks = findPeaks(img, 20, 0.2, 5, 20);
+  ASSERT_EQ(peaks.size(), 2u);
+  EXPECT_EQ(peaks[0], cv::Point(50, 50));
+  EXPECT_EQ(peaks[1], cv::Point(25, 70));
+  const auto all = findPeaks(img, 20, 0.2, 5, 0);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(findPeaks(img, 20, 0.2, 1, 0)[0], cv::Point(50, 50));
+  EXPECT_TRUE(findPeaks(img, 20, 2.0, 1, 0).empty());
+}
+
+TEST(DecodeGgcnn, RecoversAnIsolatedGrasp) {
+  MapBuilder builder(smallMaps());
+  GgcnnMaps m;
+  const GraspRect g{{48, 40}, 25 * kDeg, 60, 24};
+  builder.buildGgcnn({g}, m);
+  const auto d = decodeGgcnn(m, GgcnnDecodeOptions{});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(d->rect.center.row, 48, 1.5);
+  EXPECT_NEAR(d->rect.center.col, 40, 1.5);
+  EXPECT_NEAR(angleDifference(d->rect.angle, g.angle), 0, 1e-4);
+  EXPECT_NEAR(d->rect.opening, 60, 1.0);
+}
+
+TEST(DecodeGgcnn, BorderQuirkDropsAGraspNearTheCorner) {
+  MapBuilder builder(smallMaps());
+  GgcnnMaps m;
+  builder.buildGgcnn({GraspRect{{6, 6}, 0.0, 15, 8}}, m);
+  GgcnnDecodeOptions o;
+  EXPECT_TRUE(decodeGgcnn(m, o).has_value());
+  o.compat_exclude_border = true;
+  const auto d = decodeGgcnn(m, o);
+  EXPECT_FALSE(d.has_value() && d->rect.center.row < 20);
+}
+
+TEST(DecodeGgcnn, RawAngleBlurQuirkBreaksNearNinetyDegrees) {
+  MapBuilder builder(smallMaps());
+  GgcnnMaps m;
+  // Two overlapping grasps at +88 and -88 degrees: the same orientation within 4 degrees.
+  builder.buildGgcnn({GraspRect{{48, 44}, 88 * kDeg, 60, 30}, GraspRect{{48, 52}, -88 * kDeg, 60, 30}}, m);
+  GgcnnDecodeOptions o;
+  const auto good = decodeGgcnn(m, o);
+  o.compat_blur_raw_angle = true;
+  const auto quirk = decodeGgcnn(m, o);
+  ASSERT_TRUE(good && quirk);
+  EXPECT_LT(angleDifference(good->rect.angle, kPi / 2), 3 * kDeg);
+  EXPECT_GT(angleDifference(quirk->rect.angle, kPi / 2), 30 * kDeg);
+}
+
+}  // namespace
+}  // namespace orangesim::grasp

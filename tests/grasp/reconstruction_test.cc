@@ -1,0 +1,96 @@
+#include "grasp/reconstruction.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "grasp/synthetic_dataset.h"
+#include "testutil/temp_dir.h"
+
+namespace orangesim::grasp {
+namespace {
+
+using orangesim::testing::TempDir;
+
+SynthOptions sampleOptions(int images) {
+  SynthOptions o;
+  o.images = images;
+  o.seed = 42;
+  o.image_size = 512;
+  return o;
+}
+
+TEST(SyntheticDataset, SameSeedSameScene) {
+  const SynthOptions o = sampleOptions(4);
+  const SynthScene a = synthesizeScene(o, 3), b = synthesizeScene(o, 3);
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  EXPECT_EQ(cv::norm(a.depth, b.depth, cv::NORM_INF), 0.0);
+  const SynthScene c = synthesizeScene(sampleOptions(4), 2);
+  EXPECT_GT(cv::norm(a.depth, c.depth, cv::NORM_INF), 0.0);
+}
+
+TEST(SyntheticDataset, AnnotationsAreDenseAndLieOnObjects) {
+  const SynthOptions o = sampleOptions(20);
+  for (int i = 0; i < 20; ++i) {
+    const SynthScene s = synthesizeScene(o, i);
+    ASSERT_GT(s.grasps.size(), 20u) << "scene " << i;
+    for (const GraspRect& g : s.grasps) {
+      const int r = int(std::lround(g.center.row)), c = int(std::lround(g.center.col));
+      ASSERT_GE(r, 0);
+      ASSERT_LT(r, o.image_size);
+      EXPECT_EQ(s.mask.at<uchar>(r, c), 255) << "grasp centre off the object in scene " << i;
+      EXPECT_LE(g.opening, o.max_opening * o.image_size / o.scene_width + 1e-9);
+    }
+  }
+}
+
+// The experiment the paper's Table I reports: ORANGE's maps reconstruct the annotations at least
+// as well as GG-CNN's, clearly so at the strict IoU of 0.50.
+TEST(Reconstruction, OrangeMapsAtLeastAsGoodAsGgcnnAtIou050) {
+  TempDir dir;
+  writeSyntheticDataset(dir.path().string(), sampleOptions(60), false);
+  const Dataset d = Dataset::open(dir.path().string());
+  ReconstructionOptions o;
+  o.progress = false;
+  o.threads = 2;
+  const ReconstructionResult r = reconstructDataset(d, o);
+  EXPECT_EQ(r.images, 60u);
+  EXPECT_GT(r.orange.fraction(0), 0.9);
+  EXPECT_GE(r.orange.fraction(2), r.ggcnn.fraction(2));
+  // Results do not depend on the number of threads.
+  o.threads = 1;
+  const ReconstructionResult serial = reconstructDataset(d, o);
+  EXPECT_EQ(serial.orange.hits, r.orange.hits);
+  EXPECT_EQ(serial.ggcnn.hits, r.ggcnn.hits);
+}
+
+TEST(Reconstruction, WritesPictures) {
+  TempDir dir;
+  writeSyntheticDataset((dir.path() / "data").string(), sampleOptions(3), false);
+  const Dataset d = Dataset::open((dir.path() / "data").string());
+  ReconstructionOptions o;
+  o.progress = false;
+  o.pictures = 2;
+  o.picture_dir = (dir.path() / "pictures").string();
+  reconstructDataset(d, o);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "pictures" / (d.samples()[0].name + "_maps.png")));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "pictures" / (d.samples()[1].name + "_maps.png")));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "pictures" / (d.samples()[2].name + "_maps.png")));
+}
+
+TEST(Reconstruction, BadAnnotationStopsWithItsFileName) {
+  TempDir dir;
+  writeSyntheticDataset(dir.path().string(), sampleOptions(2), false);
+  const Dataset d = Dataset::open(dir.path().string());
+  testing::writeFile(d.samples()[1].grasps, "1;2;3;4;5\nbroken line\n");
+  ReconstructionOptions o;
+  o.progress = false;
+  try {
+    reconstructDataset(d, o);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(d.samples()[1].grasps + ":2:"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace orangesim::grasp
