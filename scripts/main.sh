@@ -5,7 +5,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
-bin="$here/build/src/cli/orangesim"
+bin="$here/build/orangesim"
 data="$here/results/sample_dataset"
 if [ ! -f "$data/.complete" ]; then
   rm -rf "$data"

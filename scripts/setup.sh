@@ -22,7 +22,7 @@ packages=(
   # core/ and cli/
   libeigen3-dev libfmt-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   # grasp/
-  libopencv-dev
+  libopencv-dev libtiff-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

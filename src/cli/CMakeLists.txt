@@ -6,3 +6,4 @@ add_executable(orangesim
   options.cc
 )
 target_link_libraries(orangesim PRIVATE orangesim::grasp CLI11::CLI11)
+set_target_properties(orangesim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

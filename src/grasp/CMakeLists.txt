@@ -15,5 +15,5 @@ add_library(orangesim_grasp
   view.cc
 )
 add_library(orangesim::grasp ALIAS orangesim_grasp)
-target_link_libraries(orangesim_grasp PUBLIC orangesim::core ${OpenCV_LIBS})
+target_link_libraries(orangesim_grasp PUBLIC orangesim::core ${OpenCV_LIBS} PRIVATE TIFF::TIFF)
 target_include_directories(orangesim_grasp SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -28,6 +28,28 @@ DecodedGrasp orangeGraspAt(const OrangeMaps& maps, int bin, int row, int col, do
   return d;
 }
 
+// Bounding box of the non-zero pixels of a CV_32F image (empty when all are zero).
+cv::Rect nonZeroBounds(const cv::Mat& image) {
+  int row0 = image.rows, row1 = -1, col0 = image.cols, col1 = -1;
+  for (int r = 0; r < image.rows; ++r) {
+    const float* p = image.ptr<float>(r);
+    int first = -1, last = -1;
+    for (int c = 0; c < image.cols; ++c) {
+      if (p[c] != 0.0f) {
+        if (first < 0) first = c;
+        last = c;
+      }
+    }
+    if (first < 0) continue;
+    row0 = std::min(row0, r);
+    row1 = r;
+    col0 = std::min(col0, first);
+    col1 = std::max(col1, last);
+  }
+  if (row1 < 0) return {};
+  return {col0, row0, col1 - col0 + 1, row1 - row0 + 1};
+}
+
 }  // namespace
 
 cv::Mat finalQuality(const OrangeMaps& maps, int bin) {
@@ -39,24 +61,14 @@ cv::Mat finalQuality(const OrangeMaps& maps, int bin) {
 
 OrangeDecoding decodeOrange(const OrangeMaps& maps, double width_scale) {
   OrangeDecoding out;
-  const int rows = maps.graspability.rows, cols = maps.graspability.cols;
+  cv::Mat q;
   for (int b = 0; b < maps.bins(); ++b) {
-    float best = -1.0f;
-    int best_r = 0, best_c = 0;
-    for (int r = 0; r < rows; ++r) {
-      const float* q = maps.quality[b].ptr<float>(r);
-      const float* g = maps.graspability.ptr<float>(r);
-      const float* o = maps.occupancy[b].ptr<float>(r);
-      for (int c = 0; c < cols; ++c) {
-        const float v = q[c] * g[c] * o[c];
-        if (v > best) {
-          best = v;
-          best_r = r;
-          best_c = c;
-        }
-      }
-    }
-    out.per_bin.push_back(orangeGraspAt(maps, b, best_r, best_c, best, width_scale));
+    cv::multiply(maps.quality[b], maps.graspability, q);
+    cv::multiply(q, maps.occupancy[b], q);
+    double best;
+    cv::Point at;
+    cv::minMaxLoc(q, nullptr, &best, nullptr, &at);
+    out.per_bin.push_back(orangeGraspAt(maps, b, at.y, at.x, best, width_scale));
     if (b == 0 || best > out.best.score) out.best = out.per_bin.back();
   }
   return out;
@@ -84,8 +96,17 @@ double gaussianAt(const cv::Mat& image, int row, int col, double sigma) {
 
 cv::Mat gaussianBlur(const cv::Mat& image, double sigma) {
   if (sigma <= 0) return image.clone();
-  cv::Mat k = gaussianKernel(sigma), out;
-  cv::sepFilter2D(image, out, CV_32F, k, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  // Outside the non-zero pixels grown by the kernel radius the blur is exactly 0, so only that
+  // window is filtered (ground-truth maps are mostly empty). OpenCV reads the real neighbours
+  // of a sub-matrix, so the window's values equal the full blur's.
+  const int radius = kernelRadius(sigma);
+  const cv::Rect nonzero = nonZeroBounds(image);
+  cv::Mat out = cv::Mat::zeros(image.size(), CV_32F);
+  if (nonzero.empty()) return out;
+  const cv::Rect window = (nonzero + cv::Size(2 * radius, 2 * radius)) - cv::Point(radius, radius);
+  const cv::Rect roi = window & cv::Rect(0, 0, image.cols, image.rows);
+  cv::Mat k = gaussianKernel(sigma), dst = out(roi);
+  cv::sepFilter2D(image(roi), dst, CV_32F, k, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
+#include <tiffio.h>
 
 #include "core/error.h"
 
@@ -71,14 +72,29 @@ cv::Mat readDepth(const std::string& path) {
 
 void writeDepthTiff(const std::string& path, const cv::Mat& depth) {
   if (depth.type() != CV_32F) throw Error("depth for " + path + " must be CV_32F metres");
-  const std::vector<int> params{cv::IMWRITE_TIFF_COMPRESSION, 5 /* LZW */};
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, depth, params);
-  } catch (const cv::Exception& e) {
-    throw fileError(path, 0, std::string("cannot write depth image: ") + e.what());
+  // libtiff directly: OpenCV 4.6 writes float TIFFs uncompressed (4 MB at 1024 x 1024); deflate
+  // with the floating-point predictor shrinks piecewise-smooth depth many times, and every TIFF
+  // reader (OpenCV, PIL, tifffile) decodes it.
+  TIFF* tif = TIFFOpen(path.c_str(), "w");
+  if (!tif) throw fileError(path, 0, "cannot write depth image");
+  const cv::Mat d = depth.isContinuous() ? depth : depth.clone();
+  TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, std::uint32_t(d.cols));
+  TIFFSetField(tif, TIFFTAG_IMAGELENGTH, std::uint32_t(d.rows));
+  TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, std::uint16_t(1));
+  TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, std::uint16_t(32));
+  TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT, std::uint16_t(SAMPLEFORMAT_IEEEFP));
+  TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, std::uint16_t(PHOTOMETRIC_MINISBLACK));
+  TIFFSetField(tif, TIFFTAG_PLANARCONFIG, std::uint16_t(PLANARCONFIG_CONTIG));
+  TIFFSetField(tif, TIFFTAG_COMPRESSION, std::uint16_t(COMPRESSION_ADOBE_DEFLATE));
+  TIFFSetField(tif, TIFFTAG_PREDICTOR, std::uint16_t(PREDICTOR_FLOATINGPOINT));
+  TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, TIFFDefaultStripSize(tif, 0));
+  bool ok = true;
+  for (int r = 0; r < d.rows && ok; ++r) {
+    // TIFFWriteScanline takes a non-const buffer (the predictor works on a copy).
+    ok = TIFFWriteScanline(tif, const_cast<float*>(d.ptr<float>(r)), std::uint32_t(r), 0) == 1;
   }
-  if (!ok) throw fileError(path, 0, "cannot write depth image");
+  TIFFClose(tif);
+  if (!ok) throw fileError(path, 0, "failed writing depth image");
 }
 
 cv::Size readImageSize(const std::string& path) {

@@ -13,7 +13,8 @@ namespace orangesim::grasp {
 // cannot be read, has several channels, or holds an unsupported type.
 cv::Mat readDepth(const std::string& path);
 
-// Writes float metres as a 32-bit TIFF (LZW-compressed); throws Error naming the file.
+// Writes float metres as a 32-bit float TIFF (deflate with the floating-point predictor);
+// throws Error naming the file.
 void writeDepthTiff(const std::string& path, const cv::Mat& depth);
 
 // Width and height from a PNG or TIFF header (falls back to decoding other formats). Throws

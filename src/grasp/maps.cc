@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <tuple>
 
@@ -29,17 +30,30 @@ GraspRect truncatedCorners(const GraspRect& g) {
   return GraspRect::fromCorners(c);
 }
 
-// cos 2phi and sin 2phi where `mask` is set; the background keeps cos = 1, sin = 0.
-void anglesToCosSin(const cv::Mat& angle, const cv::Mat& mask, cv::Mat& cos2, cv::Mat& sin2) {
-  for (int r = 0; r < angle.rows; ++r) {
-    const float* a = angle.ptr<float>(r);
+// The rows and columns a set of spans touched, so finishing passes skip the empty rest.
+struct TouchedBox {
+  int row0 = std::numeric_limits<int>::max(), row1 = -1;
+  int col0 = std::numeric_limits<int>::max(), col1 = -1;
+  void add(const Span& s) {
+    row0 = std::min(row0, s.row);
+    row1 = std::max(row1, s.row);
+    col0 = std::min(col0, s.col_first);
+    col1 = std::max(col1, s.col_last);
+  }
+};
+
+// The angle maps are drawn into cos2 (angles in radians where `mask` is set); this turns them
+// into cos 2phi and sin 2phi there. Elsewhere cos2 keeps its background of 1 and sin2 of 0.
+void anglesToCosSin(const cv::Mat& mask, const TouchedBox& box, cv::Mat& cos2, cv::Mat& sin2) {
+  for (int r = box.row0; r <= box.row1; ++r) {
     const float* m = mask.ptr<float>(r);
     float* c = cos2.ptr<float>(r);
     float* s = sin2.ptr<float>(r);
-    for (int col = 0; col < angle.cols; ++col) {
+    for (int col = box.col0; col <= box.col1; ++col) {
       if (m[col] == 0.0f) continue;
-      c[col] = std::cos(2.0f * a[col]);
-      s[col] = std::sin(2.0f * a[col]);
+      const float a = c[col];
+      c[col] = std::cos(2.0f * a);
+      s[col] = std::sin(2.0f * a);
     }
   }
 }
@@ -121,8 +135,8 @@ void MapBuilder::buildOrange(const std::vector<GraspRect>& rects, OrangeMaps& ma
   ensureBins(maps.sin2, n, size, 0.0f);
   ensureBins(maps.width, n, size, 0.0f);
   ensureBins(maps.occupancy, n, size, 0.0f);
-  ensureBins(angle_, n, size, 0.0f);
   ensure(maps.graspability, size, 0.0f);
+  std::vector<TouchedBox> touched(static_cast<std::size_t>(n));
 
   for (GraspRect g : uniqueGrasps(rects)) {
     if (options_.compat_truncate_corners) g = truncatedCorners(g);
@@ -135,8 +149,9 @@ void MapBuilder::buildOrange(const std::vector<GraspRect>& rects, OrangeMaps& ma
     const double du = col1 > col0 ? 2.0 / (col1 - col0) : 0.0;
     const double dv = row1 > row0 ? 2.0 / (row1 - row0) : 0.0;
     for (const Span& s : spans_) {
+      touched[static_cast<std::size_t>(b)].add(s);
       float* q = maps.quality[b].ptr<float>(s.row);
-      float* a = angle_[b].ptr<float>(s.row);
+      float* a = maps.cos2[b].ptr<float>(s.row);  // angles until anglesToCosSin
       float* w = maps.width[b].ptr<float>(s.row);
       float* o = maps.occupancy[b].ptr<float>(s.row);
       float* gamma = maps.graspability.ptr<float>(s.row);
@@ -149,7 +164,7 @@ void MapBuilder::buildOrange(const std::vector<GraspRect>& rects, OrangeMaps& ma
           quality = r2 < kSoftQualityRadius2 ? static_cast<float>(std::exp(-r2 / 2)) : 0.9f;
         }
         q[c] = std::max(q[c], quality);
-        const bool empty = options_.compat_zero_angle_is_empty ? a[c] == 0.0f : o[c] == 0.0f;
+        const bool empty = o[c] == 0.0f || (options_.compat_zero_angle_is_empty && a[c] == 0.0f);
         if (empty || angle < a[c]) a[c] = angle;
         w[c] = std::max(w[c], width);
         o[c] = 1.0f;
@@ -157,7 +172,9 @@ void MapBuilder::buildOrange(const std::vector<GraspRect>& rects, OrangeMaps& ma
       }
     }
   }
-  for (int b = 0; b < n; ++b) anglesToCosSin(angle_[b], maps.occupancy[b], maps.cos2[b], maps.sin2[b]);
+  for (int b = 0; b < n; ++b) {
+    anglesToCosSin(maps.occupancy[b], touched[static_cast<std::size_t>(b)], maps.cos2[b], maps.sin2[b]);
+  }
 }
 
 void MapBuilder::buildGgcnn(const std::vector<GraspRect>& rects, GgcnnMaps& maps) {
@@ -166,8 +183,7 @@ void MapBuilder::buildGgcnn(const std::vector<GraspRect>& rects, GgcnnMaps& maps
   ensure(maps.cos2, size, 1.0f);
   ensure(maps.sin2, size, 0.0f);
   ensure(maps.width, size, 0.0f);
-  angle_.resize(1);
-  ensure(angle_[0], size, 0.0f);
+  TouchedBox touched;
 
   for (GraspRect g : rects) {
     if (options_.compat_truncate_corners) g = truncatedCorners(g);
@@ -177,8 +193,9 @@ void MapBuilder::buildGgcnn(const std::vector<GraspRect>& rects, GgcnnMaps& maps
     int row0, row1, col0, col1;
     shrunkenBox(g, row0, row1, col0, col1);
     for (const Span& s : spans_) {
+      touched.add(s);
       float* q = maps.quality.ptr<float>(s.row);
-      float* a = angle_[0].ptr<float>(s.row);
+      float* a = maps.cos2.ptr<float>(s.row);  // angles until anglesToCosSin
       float* w = maps.width.ptr<float>(s.row);
       for (int c = s.col_first; c <= s.col_last; ++c) {
         q[c] = 1.0f;
@@ -187,7 +204,7 @@ void MapBuilder::buildGgcnn(const std::vector<GraspRect>& rects, GgcnnMaps& maps
       }
     }
   }
-  anglesToCosSin(angle_[0], maps.quality, maps.cos2, maps.sin2);
+  anglesToCosSin(maps.quality, touched, maps.cos2, maps.sin2);
 }
 
 }  // namespace orangesim::grasp

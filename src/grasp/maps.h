@@ -69,7 +69,6 @@ class MapBuilder {
 
   MapOptions options_;
   std::vector<Span> spans_;
-  std::vector<cv::Mat> angle_;  // scratch: per-bin angle (radians) before cos/sin
 };
 
 }  // namespace orangesim::grasp

@@ -81,14 +81,12 @@ void facePairGrasps(const SynthObject& s, double axis, double contact, double fa
   for (double tilt : grid(max_tilt, o.angle_step_deg * kPi / 180)) {
     const double opening = contact / std::cos(tilt) + 2 * o.clearance * px_per_m;
     if (opening > o.max_opening * px_per_m) continue;
-    for (double t : grid(face / 2, step)) {
-      for (double jaw_m : o.jaws) {
-        const double jaw = jaw_m * px_per_m;
-        if (std::abs(t) + jaw / 2 > face / 2 + 1e-9) continue;
-        // The slide direction in (row, col) for the angle convention: -sin, cos.
-        const ImagePoint c{s.center.row - t * std::sin(slide), s.center.col + t * std::cos(slide)};
-        out.push_back({c, wrapAngle(axis + tilt), opening, jaw});
-      }
+    // The jaws' centre line must meet the faces a margin inside their ends; a jaw longer than
+    // the face still holds (the pad overhangs), so every jaw size is annotated, as in Jacquard.
+    for (double t : grid(face / 2 - o.face_margin * px_per_m, step)) {
+      // The slide direction in (row, col) for the angle convention: -sin, cos.
+      const ImagePoint c{s.center.row - t * std::sin(slide), s.center.col + t * std::cos(slide)};
+      for (double jaw_m : o.jaws) out.push_back({c, wrapAngle(axis + tilt), opening, jaw_m * px_per_m});
     }
   }
 }

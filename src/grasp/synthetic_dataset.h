@@ -25,6 +25,7 @@ struct SynthOptions {
   std::vector<double> jaws{0.01, 0.02, 0.03, 0.04, 0.06};  // metres, as Jacquard's
   double clearance = 0.005;      // metres added on each side of the contact width
   double position_step = 0.01;   // metres between grasp centres along a face
+  double face_margin = 0.005;    // metres: grasp centres stay this far inside a face's ends
   double angle_step_deg = 10.0;  // degrees between grasp angles
   double friction = 0.4;         // antipodal tilt allowed up to atan(friction)
   bool stereo = false;           // also write _stereo_depth.tiff (perfect depth + noise)

@@ -57,6 +57,16 @@ TEST(GaussianAt, MatchesTheFullBlur) {
   }
 }
 
+TEST(GaussianBlur, SparseMapsBlurOnlyWhereNeededWithTheSameValues) {
+  cv::Mat img = cv::Mat::zeros(60, 80, CV_32F);
+  img(cv::Rect(2, 30, 6, 5)) = 1.0f;  // near the left border: replication matters
+  const cv::Mat blurred = gaussianBlur(img, 2.0);
+  for (auto [r, c] : {std::pair{32, 4}, std::pair{32, 0}, std::pair{25, 12}, std::pair{5, 70}, std::pair{32, 17}}) {
+    EXPECT_NEAR(blurred.at<float>(r, c), gaussianAt(img, r, c, 2.0), 1e-6) << r << "," << c;
+  }
+  EXPECT_EQ(blurred.at<float>(5, 70), 0.0f);
+}
+
 TEST(FindPeaks, RespectsThresholdDistanceAndBorder) {
   cv::Mat img = cv::Mat::zeros(100, 100, CV_32F);
   img.at<float>(50, 50) = 1.0f;
