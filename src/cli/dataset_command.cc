@@ -18,8 +18,8 @@ struct SynthArgs {
 
 void runSynth(const SynthArgs& a) {
   const auto s = grasp::writeSyntheticDataset(a.out, a.options, !a.no_progress);
-  std::cout << fmt::format("wrote {} images, {} grasp lines ({:.1f} per image) to {} in {:.1f} s\n", s.images,
-                           s.grasps, double(s.grasps) / s.images, a.out, s.seconds);
+  std::cout << fmt::format("wrote {} images, {} grasp lines ({:.1f} per image) to {} in {:.1f} s\n",
+                           s.images, s.grasps, double(s.grasps) / s.images, a.out, s.seconds);
 }
 
 }  // namespace
@@ -45,7 +45,8 @@ void addDatasetCommand(CLI::App& app) {
   synth->add_option("--views", args->options.views_per_object, "images per object folder")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  synth->add_flag("--stereo", args->options.stereo, "also write _stereo_depth.tiff (depth + noise)");
+  synth->add_flag("--stereo", args->options.stereo,
+                  "also write _stereo_depth.tiff (depth + noise)");
   synth->add_flag("--no-progress", args->no_progress, "no progress bar");
   synth->callback([args] { runSynth(*args); });
 }

@@ -24,29 +24,34 @@ struct EvalArgs {
 };
 
 void runEval(const EvalArgs& a) {
-  const grasp::Dataset dataset = a.format == "auto"
-                                     ? grasp::Dataset::open(a.dataset)
-                                     : grasp::Dataset::open(a.dataset, grasp::parseDatasetFormat(a.format));
+  const grasp::Dataset dataset =
+      a.format == "auto" ? grasp::Dataset::open(a.dataset)
+                         : grasp::Dataset::open(a.dataset, grasp::parseDatasetFormat(a.format));
   const grasp::Predictions predictions = grasp::readPredictions(a.predictions);
   const auto r = grasp::evaluatePredictions(dataset, predictions, a.metric.matchOptions(),
                                             a.metric.hitRule(), a.iou);
   Table t{{"IoU threshold", "accuracy (%)", "hits"}, {}};
   for (std::size_t i = 0; i < grasp::Accuracy::kThresholds.size(); ++i) {
     t.rows.push_back({fmt::format("{:.2f}", grasp::Accuracy::kThresholds[i]),
-                      fmt::format("{:.2f}", 100.0 * r.accuracy.fraction(i)), std::to_string(r.accuracy.hits[i])});
+                      fmt::format("{:.2f}", 100.0 * r.accuracy.fraction(i)),
+                      std::to_string(r.accuracy.hits[i])});
   }
   bool standard = false;
   for (double x : grasp::Accuracy::kThresholds) standard |= std::abs(x - a.iou) < 1e-12;
   if (!standard) {
-    t.rows.push_back({fmt::format("{:.2f}", a.iou),
-                      fmt::format("{:.2f}", 100.0 * double(r.hits_at_custom) / double(r.accuracy.images)),
-                      std::to_string(r.hits_at_custom)});
+    t.rows.push_back(
+        {fmt::format("{:.2f}", a.iou),
+         fmt::format("{:.2f}", 100.0 * double(r.hits_at_custom) / double(r.accuracy.images)),
+         std::to_string(r.hits_at_custom)});
   }
-  std::cout << t.toText() << fmt::format("{} images; angle within 30 deg of any ground truth, IoU {}\n",
-                                         r.accuracy.images, a.metric.hit);
-  if (r.missing > 0) log().warn("{} dataset images have no prediction (scored as misses)", r.missing);
+  std::cout << t.toText()
+            << fmt::format("{} images; angle within 30 deg of any ground truth, IoU {}\n",
+                           r.accuracy.images, a.metric.hit);
+  if (r.missing > 0)
+    log().warn("{} dataset images have no prediction (scored as misses)", r.missing);
   if (!r.unknown.empty()) {
-    log().warn("{} predicted images are not in the dataset (first: {})", r.unknown.size(), r.unknown.front());
+    log().warn("{} predicted images are not in the dataset (first: {})", r.unknown.size(),
+               r.unknown.front());
   }
   if (r.extra > 0) log().info("{} grasps after the first of their image were not scored", r.extra);
   if (!a.per_image.empty()) {
@@ -59,16 +64,18 @@ void runEval(const EvalArgs& a) {
 
 void addEvalCommand(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
-  CLI::App* sub = app.add_subcommand("eval", "Score predicted grasps against a dataset (IoU 0.25/0.30/0.50)");
+  CLI::App* sub =
+      app.add_subcommand("eval", "Score predicted grasps against a dataset (IoU 0.25/0.30/0.50)");
   sub->add_option("--dataset", args->dataset, "dataset folder (Jacquard or Cornell layout)")
       ->required()
       ->check(CLI::ExistingDirectory);
   sub->add_option("--format", args->format, "jacquard, cornell or auto")
       ->check(CLI::IsMember({"auto", "jacquard", "cornell"}))
       ->capture_default_str();
-  sub->add_option("--predictions", args->predictions,
-                  "folder of <image>_grasps.txt files, or one file of 'image_name x;y;theta;opening;jaw' "
-                  "lines; the first grasp of an image is its prediction")
+  sub->add_option(
+         "--predictions", args->predictions,
+         "folder of <image>_grasps.txt files, or one file of 'image_name x;y;theta;opening;jaw' "
+         "lines; the first grasp of an image is its prediction")
       ->required()
       ->check(CLI::ExistingPath);
   sub->add_option("--iou", args->iou, "an extra IoU threshold to report")

@@ -30,9 +30,9 @@ struct MapsArgs {
 };
 
 void runMaps(MapsArgs& a) {
-  const grasp::Dataset dataset = a.format == "auto"
-                                     ? grasp::Dataset::open(a.dataset)
-                                     : grasp::Dataset::open(a.dataset, grasp::parseDatasetFormat(a.format));
+  const grasp::Dataset dataset =
+      a.format == "auto" ? grasp::Dataset::open(a.dataset)
+                         : grasp::Dataset::open(a.dataset, grasp::parseDatasetFormat(a.format));
   grasp::ReconstructionOptions& o = a.options;
   o.maps.soft_quality = !a.binary_q;
   o.maps.jaw = a.max_jaw ? grasp::JawChoice::kLargest : grasp::JawChoice::kSmallest;
@@ -51,20 +51,22 @@ void runMaps(MapsArgs& a) {
   }
 
   const grasp::ReconstructionResult r = grasp::reconstructDataset(dataset, o);
-  const std::string summary =
-      fmt::format("{} images ({} format, {} annotation lines), S = {}, N = {}: {:.1f} s, {:.0f} images/s",
-                  r.images, grasp::toString(dataset.format()), r.rectangles, o.maps.size, o.maps.bins,
-                  r.seconds, r.imagesPerSecond());
+  const std::string summary = fmt::format(
+      "{} images ({} format, {} annotation lines), S = {}, N = {}: {:.1f} s, {:.0f} images/s",
+      r.images, grasp::toString(dataset.format()), r.rectangles, o.maps.size, o.maps.bins,
+      r.seconds, r.imagesPerSecond());
   std::cout << grasp::reconstructionReportTable(r).toText() << summary << "\n";
   if (r.no_grasps > 0) std::cout << r.no_grasps << " images without annotations left out\n";
-  if (r.skipped_nan > 0) std::cout << r.skipped_nan << " Cornell rectangles with NaN corners skipped\n";
+  if (r.skipped_nan > 0)
+    std::cout << r.skipped_nan << " Cornell rectangles with NaN corners skipped\n";
   if (!a.out.empty()) {
     const std::filesystem::path out(a.out);
     writeTextFile((out / "reconstruction.csv").string(), grasp::reconstructionCsvTable(r).toCsv());
     writeTextFile((out / "reconstruction.md").string(),
-                  "# Map reconstruction\n\n" + grasp::reconstructionReportTable(r).toMarkdown() + "\n" +
-                      summary + "\n");
-    std::cout << "wrote " << (out / "reconstruction.md").string() << ", reconstruction.csv and pictures/\n";
+                  "# Map reconstruction\n\n" + grasp::reconstructionReportTable(r).toMarkdown() +
+                      "\n" + summary + "\n");
+    std::cout << "wrote " << (out / "reconstruction.md").string()
+              << ", reconstruction.csv and pictures/\n";
   }
 }
 
@@ -89,16 +91,20 @@ void addMapsCommand(CLI::App& app) {
   sub->add_option("--crop", args->options.crop,
                   "square crop in image pixels before resizing (0: whole image; default: 0 for "
                   "Jacquard, 300 around the grasps for Cornell)");
-  sub->add_option("--width-scale", args->options.maps.width_scale, "width normalisation in map pixels")
+  sub->add_option("--width-scale", args->options.maps.width_scale,
+                  "width normalisation in map pixels")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_flag("--binary-q", args->binary_q, "binary quality (1 inside the box) instead of soft Q");
-  sub->add_flag("--max-jaw", args->max_jaw, "draw the largest jaw of a shared grasp, not the smallest");
+  sub->add_flag("--binary-q", args->binary_q,
+                "binary quality (1 inside the box) instead of soft Q");
+  sub->add_flag("--max-jaw", args->max_jaw,
+                "draw the largest jaw of a shared grasp, not the smallest");
   sub->add_option("--threads", args->options.threads, "worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_option("--limit", args->options.limit, "only the first N images (0: all)");
-  sub->add_option("--out", args->out, "write reconstruction.md, reconstruction.csv and pictures/ here");
+  sub->add_option("--out", args->out,
+                  "write reconstruction.md, reconstruction.csv and pictures/ here");
   sub->add_option("--pictures", args->pictures, "map pictures for the first N images (with --out)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

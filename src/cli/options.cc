@@ -3,12 +3,14 @@
 namespace orangesim::cli {
 
 void MetricFlags::add(CLI::App& sub) {
-  sub.add_option("--iou-method", iou_method, "IoU of rotated rectangles: exact (polygon clipping) or "
-                                             "raster (pixel counting, as the reference code)")
+  sub.add_option("--iou-method", iou_method,
+                 "IoU of rotated rectangles: exact (polygon clipping) or "
+                 "raster (pixel counting, as the reference code)")
       ->check(CLI::IsMember({"exact", "raster"}))
       ->capture_default_str();
-  sub.add_option("--hit", hit, "IoU above threshold: strict (>), inclusive (>=) or orange-floor "
-                               "(floor(100 IoU) >= 100 t, ORANGE's code)")
+  sub.add_option("--hit", hit,
+                 "IoU above threshold: strict (>), inclusive (>=) or orange-floor "
+                 "(floor(100 IoU) >= 100 t, ORANGE's code)")
       ->check(CLI::IsMember({"strict", "inclusive", "orange-floor"}))
       ->capture_default_str();
   sub.add_flag("--compat-truncate-corners", compat_truncate_corners,

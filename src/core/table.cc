@@ -11,7 +11,8 @@ namespace {
 std::vector<std::size_t> columnWidths(const Table& t) {
   std::vector<std::size_t> w(t.header.size(), 0);
   auto grow = [&](const std::vector<std::string>& row) {
-    for (std::size_t i = 0; i < row.size() && i < w.size(); ++i) w[i] = std::max(w[i], row[i].size());
+    for (std::size_t i = 0; i < row.size() && i < w.size(); ++i)
+      w[i] = std::max(w[i], row[i].size());
   };
   grow(t.header);
   for (const auto& r : t.rows) grow(r);
@@ -49,7 +50,8 @@ std::string Table::toText() const {
 std::string Table::toMarkdown() const {
   auto line = [&](const std::vector<std::string>& row) {
     std::string s = "|";
-    for (std::size_t i = 0; i < header.size(); ++i) s += " " + (i < row.size() ? row[i] : "") + " |";
+    for (std::size_t i = 0; i < header.size(); ++i)
+      s += " " + (i < row.size() ? row[i] : "") + " |";
     return s + "\n";
   };
   std::string out = line(header) + "|";

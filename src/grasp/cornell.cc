@@ -55,7 +55,8 @@ CornellGrasps readCornellGrasps(const std::string& path) {
     }
   }
   if (filled != 0) {
-    throw fileError(path, first_line, "rectangle has only " + std::to_string(filled) + " of 4 corners");
+    throw fileError(path, first_line,
+                    "rectangle has only " + std::to_string(filled) + " of 4 corners");
   }
   return out;
 }
@@ -83,8 +84,10 @@ cv::Mat readCornellPointCloudDepth(const std::string& path) {
     if (f.size() != 5 || !internal::parseDouble(f[0], first)) continue;
     double xyz[3], index;
     for (int i = 0; i < 3; ++i) {
-      if (!internal::parseDouble(f[static_cast<std::size_t>(i)], xyz[i]) || !std::isfinite(xyz[i])) {
-        throw fileError(path, n, "point coordinate '" + f[static_cast<std::size_t>(i)] + "' is not a number");
+      if (!internal::parseDouble(f[static_cast<std::size_t>(i)], xyz[i]) ||
+          !std::isfinite(xyz[i])) {
+        throw fileError(
+            path, n, "point coordinate '" + f[static_cast<std::size_t>(i)] + "' is not a number");
       }
     }
     if (!internal::parseDouble(f[4], index) || index < 0 || index != std::floor(index) ||

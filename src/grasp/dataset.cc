@@ -17,14 +17,16 @@ const std::string kJacquardSuffix = "_grasps.txt";
 const std::regex kCornellGrasps(R"(pcd(\d{4})cpos\.txt)");
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string ifExists(const fs::path& p) { return fs::exists(p) ? p.string() : std::string(); }
 
 std::vector<fs::path> annotationFiles(const std::string& root, DatasetFormat format) {
   std::vector<fs::path> files;
-  for (const auto& entry : fs::recursive_directory_iterator(root, fs::directory_options::follow_directory_symlink)) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(root, fs::directory_options::follow_directory_symlink)) {
     if (!entry.is_regular_file()) continue;
     const std::string name = entry.path().filename().string();
     const bool match = format == DatasetFormat::kJacquard ? endsWith(name, kJacquardSuffix)
@@ -94,8 +96,8 @@ Dataset Dataset::open(const std::string& root, DatasetFormat format) {
   for (std::size_t i = 0; i < d.samples_.size(); ++i) {
     const auto [it, fresh] = d.by_name_.emplace(d.samples_[i].name, static_cast<int>(i));
     if (!fresh) {
-      throw Error("two images named " + it->first + " in " + root + ": " + d.samples_[it->second].grasps +
-                  " and " + d.samples_[i].grasps);
+      throw Error("two images named " + it->first + " in " + root + ": " +
+                  d.samples_[it->second].grasps + " and " + d.samples_[i].grasps);
     }
   }
   return d;

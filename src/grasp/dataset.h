@@ -20,10 +20,10 @@ DatasetFormat parseDatasetFormat(const std::string& name);
 
 // The files of one image. Paths that the dataset does not have are empty.
 struct Sample {
-  std::string name;        // file stem: "3_1a2b3c" (Jacquard), "pcd0101" (Cornell)
-  std::string object;      // the object folder (Jacquard) or "" (Cornell)
-  std::string grasps;      // annotation file
-  std::string depth;       // _perfect_depth.tiff / pcdXXXX.txt
+  std::string name;    // file stem: "3_1a2b3c" (Jacquard), "pcd0101" (Cornell)
+  std::string object;  // the object folder (Jacquard) or "" (Cornell)
+  std::string grasps;  // annotation file
+  std::string depth;   // _perfect_depth.tiff / pcdXXXX.txt
   std::string stereo_depth;
   std::string rgb;
   std::string mask;

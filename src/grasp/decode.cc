@@ -21,8 +21,8 @@ DecodedGrasp orangeGraspAt(const OrangeMaps& maps, int bin, int row, int col, do
   d.bin = bin;
   d.score = score;
   d.rect.center = {double(row), double(col)};
-  d.rect.angle = wrapAngle(0.5 * std::atan2(maps.sin2[bin].at<float>(row, col),
-                                            maps.cos2[bin].at<float>(row, col)));
+  d.rect.angle = wrapAngle(
+      0.5 * std::atan2(maps.sin2[bin].at<float>(row, col), maps.cos2[bin].at<float>(row, col)));
   d.rect.opening = width_scale * maps.width[bin].at<float>(row, col);
   d.rect.jaw = d.rect.opening / 2;
   return d;
@@ -88,7 +88,8 @@ double gaussianAt(const cv::Mat& image, int row, int col, double sigma) {
   for (int i = -radius; i <= radius; ++i) {
     const float* p = image.ptr<float>(std::clamp(row + i, 0, image.rows - 1));
     double line = 0;
-    for (int j = -radius; j <= radius; ++j) line += k[j + radius] * p[std::clamp(col + j, 0, image.cols - 1)];
+    for (int j = -radius; j <= radius; ++j)
+      line += k[j + radius] * p[std::clamp(col + j, 0, image.cols - 1)];
     sum += k[i + radius] * line;
   }
   return sum;
@@ -126,8 +127,8 @@ std::vector<cv::Point> findPeaks(const cv::Mat& image, int min_distance, double 
   }
   cv::Mat dilated;
   const int k = 2 * std::max(min_distance, 0) + 1;
-  cv::dilate(image, dilated, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)), cv::Point(-1, -1),
-             1, cv::BORDER_REPLICATE);
+  cv::dilate(image, dilated, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)),
+             cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
   std::vector<std::pair<float, cv::Point>> candidates;
   for (int r = inner.y; r < inner.y + inner.height; ++r) {
     for (int c = inner.x; c < inner.x + inner.width; ++c) {
@@ -160,7 +161,8 @@ std::optional<DecodedGrasp> decodeGgcnn(const GgcnnMaps& maps, const GgcnnDecode
     cv::Mat raw(maps.cos2.size(), CV_32F);
     for (int i = 0; i < raw.rows; ++i) {
       for (int j = 0; j < raw.cols; ++j) {
-        raw.at<float>(i, j) = 0.5f * std::atan2(maps.sin2.at<float>(i, j), maps.cos2.at<float>(i, j));
+        raw.at<float>(i, j) =
+            0.5f * std::atan2(maps.sin2.at<float>(i, j), maps.cos2.at<float>(i, j));
       }
     }
     d.rect.angle = wrapAngle(gaussianAt(raw, r, c, o.angle_sigma));

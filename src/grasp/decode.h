@@ -11,14 +11,14 @@
 namespace orangesim::grasp {
 
 struct DecodedGrasp {
-  GraspRect rect;     // map pixels; jaw = opening / 2, the evaluation convention
-  double score = 0;   // final quality at the chosen pixel
-  int bin = -1;       // orientation bin (ORANGE), -1 for GG-CNN
+  GraspRect rect;    // map pixels; jaw = opening / 2, the evaluation convention
+  double score = 0;  // final quality at the chosen pixel
+  int bin = -1;      // orientation bin (ORANGE), -1 for GG-CNN
 };
 
 struct OrangeDecoding {
-  DecodedGrasp best;                 // argmax over (bin, row, col)
-  std::vector<DecodedGrasp> per_bin; // argmax over (row, col) of each bin
+  DecodedGrasp best;                  // argmax over (bin, row, col)
+  std::vector<DecodedGrasp> per_bin;  // argmax over (row, col) of each bin
 };
 
 // Final quality q_b = Q_b * Graspability * O_b; the first maximum in (bin, row, col) order wins
@@ -32,8 +32,8 @@ struct GgcnnDecodeOptions {
   double quality_sigma = 2.0;  // pixels; 0 turns a filter off
   double angle_sigma = 2.0;
   double width_sigma = 1.0;
-  int min_distance = 20;       // pixels between peaks
-  double threshold = 0.2;      // a peak must exceed this filtered quality
+  int min_distance = 20;   // pixels between peaks
+  double threshold = 0.2;  // a peak must exceed this filtered quality
   double width_scale = 150.0;
   // Reference quirks, off by default: blur the raw angle instead of cos and sin (wrong across
   // +-90 degrees), and ignore peaks within min_distance of the border.

@@ -46,7 +46,8 @@ Predictions readPredictions(const std::string& path) {
 }
 
 EvaluationResult evaluatePredictions(const Dataset& dataset, const Predictions& predictions,
-                                     const MatchOptions& match, HitRule rule, double custom_threshold) {
+                                     const MatchOptions& match, HitRule rule,
+                                     double custom_threshold) {
   EvaluationResult r;
   for (std::size_t i = 0; i < dataset.size(); ++i) {
     ImageEvaluation e;

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <tiffio.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/error.h"
 
@@ -13,7 +13,8 @@ namespace orangesim::grasp {
 namespace {
 
 std::uint32_t bigEndian32(const unsigned char* p) {
-  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
+         p[3];
 }
 
 // Reads an unsigned integer of `bytes` bytes from a TIFF stream in its byte order.
@@ -38,12 +39,14 @@ bool tiffSize(std::ifstream& in, cv::Size& size) {
   if (!in.read(reinterpret_cast<char*>(count_bytes), 2)) return false;
   const std::uint32_t count = tiffNumber(count_bytes, 2, little);
   std::vector<unsigned char> entries(count * 12u);
-  if (!in.read(reinterpret_cast<char*>(entries.data()), std::streamsize(entries.size()))) return false;
+  if (!in.read(reinterpret_cast<char*>(entries.data()), std::streamsize(entries.size())))
+    return false;
   int width = -1, height = -1;
   for (std::uint32_t i = 0; i < count; ++i) {
     const unsigned char* e = entries.data() + 12 * i;
     const std::uint32_t tag = tiffNumber(e, 2, little), type = tiffNumber(e + 2, 2, little);
-    const std::uint32_t value = type == 3 ? tiffNumber(e + 8, 2, little) : tiffNumber(e + 8, 4, little);
+    const std::uint32_t value =
+        type == 3 ? tiffNumber(e + 8, 2, little) : tiffNumber(e + 8, 4, little);
     if (tag == 256) width = int(value);
     if (tag == 257) height = int(value);
   }
@@ -58,14 +61,22 @@ cv::Mat readDepth(const std::string& path) {
   cv::Mat raw = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (raw.empty()) throw fileError(path, 0, "cannot read depth image (missing or not an image)");
   if (raw.channels() != 1) {
-    throw fileError(path, 0, "depth image has " + std::to_string(raw.channels()) + " channels, expected 1");
+    throw fileError(path, 0,
+                    "depth image has " + std::to_string(raw.channels()) + " channels, expected 1");
   }
   cv::Mat depth;
   switch (raw.depth()) {
-    case CV_32F: depth = raw; break;
-    case CV_64F: raw.convertTo(depth, CV_32F); break;
-    case CV_16U: raw.convertTo(depth, CV_32F, 1e-3); break;
-    default: throw fileError(path, 0, "depth image must be float (metres) or 16-bit (millimetres)");
+    case CV_32F:
+      depth = raw;
+      break;
+    case CV_64F:
+      raw.convertTo(depth, CV_32F);
+      break;
+    case CV_16U:
+      raw.convertTo(depth, CV_32F, 1e-3);
+      break;
+    default:
+      throw fileError(path, 0, "depth image must be float (metres) or 16-bit (millimetres)");
   }
   return depth;
 }

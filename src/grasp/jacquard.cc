@@ -30,8 +30,9 @@ GraspRect parseJacquardLine(const std::string& line, const std::string& path, in
       throw fileError(path, line_number, "expected 5 fields 'x;y;theta;opening;jaw', got more");
     }
     if (!internal::parseDouble(field, v[count]) || !std::isfinite(v[count])) {
-      throw fileError(path, line_number, "field " + std::to_string(count + 1) + " '" +
-                                             internal::trimmed(field) + "' is not a finite number");
+      throw fileError(path, line_number,
+                      "field " + std::to_string(count + 1) + " '" + internal::trimmed(field) +
+                          "' is not a finite number");
     }
     ++count;
   }

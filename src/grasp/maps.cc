@@ -142,8 +142,8 @@ void MapBuilder::buildOrange(const std::vector<GraspRect>& rects, OrangeMaps& ma
     if (options_.compat_truncate_corners) g = truncatedCorners(g);
     const int b = angleBin(g.angle, n);
     const float angle = static_cast<float>(wrapAngle(g.angle));
-    const float width = static_cast<float>(std::clamp(g.opening, 0.0, options_.width_scale) /
-                                           options_.width_scale);
+    const float width =
+        static_cast<float>(std::clamp(g.opening, 0.0, options_.width_scale) / options_.width_scale);
     int row0, row1, col0, col1;
     shrunkenBox(g, row0, row1, col0, col1);
     const double du = col1 > col0 ? 2.0 / (col1 - col0) : 0.0;
@@ -173,7 +173,8 @@ void MapBuilder::buildOrange(const std::vector<GraspRect>& rects, OrangeMaps& ma
     }
   }
   for (int b = 0; b < n; ++b) {
-    anglesToCosSin(maps.occupancy[b], touched[static_cast<std::size_t>(b)], maps.cos2[b], maps.sin2[b]);
+    anglesToCosSin(maps.occupancy[b], touched[static_cast<std::size_t>(b)], maps.cos2[b],
+                   maps.sin2[b]);
   }
 }
 
@@ -188,8 +189,8 @@ void MapBuilder::buildGgcnn(const std::vector<GraspRect>& rects, GgcnnMaps& maps
   for (GraspRect g : rects) {
     if (options_.compat_truncate_corners) g = truncatedCorners(g);
     const float angle = static_cast<float>(wrapAngle(g.angle));
-    const float width = static_cast<float>(std::clamp(g.opening, 0.0, options_.width_scale) /
-                                           options_.width_scale);
+    const float width =
+        static_cast<float>(std::clamp(g.opening, 0.0, options_.width_scale) / options_.width_scale);
     int row0, row1, col0, col1;
     shrunkenBox(g, row0, row1, col0, col1);
     for (const Span& s : spans_) {

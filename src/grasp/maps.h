@@ -16,12 +16,12 @@ namespace orangesim::grasp {
 enum class JawChoice { kSmallest, kLargest };
 
 struct MapOptions {
-  int size = 320;                  // S: maps are size x size pixels
-  int bins = 3;                    // N orientation bins over [-90, 90) degrees
-  bool soft_quality = true;        // ORANGE's soft Q (1 at the centre, 0.9 on the flat part)
+  int size = 320;            // S: maps are size x size pixels
+  int bins = 3;              // N orientation bins over [-90, 90) degrees
+  bool soft_quality = true;  // ORANGE's soft Q (1 at the centre, 0.9 on the flat part)
   JawChoice jaw = JawChoice::kSmallest;
-  double width_scale = 150.0;      // map pixels; width target = clip(opening, 0, scale) / scale
-  double shrink = 1.0 / 3.0;       // fraction of the opening drawn (the "shrunken box")
+  double width_scale = 150.0;  // map pixels; width target = clip(opening, 0, scale) / scale
+  double shrink = 1.0 / 3.0;   // fraction of the opening drawn (the "shrunken box")
   // Reference-code quirks, off by default (docs/ARCHITECTURE.md says why):
   bool compat_zero_angle_is_empty = false;  // ORANGE: a stored angle of exactly 0 is overwritten
   bool compat_truncate_corners = false;     // GG-CNN: corners truncated to integers first

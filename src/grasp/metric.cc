@@ -68,7 +68,8 @@ double iouExact(const GraspRect& a, const GraspRect& b) {
   // Rectangles whose centres are further apart than their half-diagonals cannot overlap.
   const double reach = 0.5 * (std::hypot(a.opening, a.jaw) + std::hypot(b.opening, b.jaw));
   if (std::hypot(a.center.row - b.center.row, a.center.col - b.center.col) >= reach) return 0.0;
-  const double inter = std::abs(signedArea(clipConvex(oriented(a.corners()), oriented(b.corners()))));
+  const double inter =
+      std::abs(signedArea(clipConvex(oriented(a.corners()), oriented(b.corners()))));
   const double uni = area_a + area_b - inter;
   return uni > 0 ? inter / uni : 0.0;
 }
@@ -122,8 +123,10 @@ Match bestMatch(const GraspRect& prediction, const std::vector<GraspRect>& truth
 
 bool isHit(double iou, double threshold, HitRule rule) {
   switch (rule) {
-    case HitRule::kStrict: return iou > threshold;
-    case HitRule::kInclusive: return iou >= threshold;
+    case HitRule::kStrict:
+      return iou > threshold;
+    case HitRule::kInclusive:
+      return iou >= threshold;
     case HitRule::kOrangeFloor:
       return std::floor(100.0 * iou) >= std::round(100.0 * threshold);
   }
@@ -132,7 +135,8 @@ bool isHit(double iou, double threshold, HitRule rule) {
 
 void Accuracy::add(double best_iou, HitRule rule) {
   ++images;
-  for (std::size_t i = 0; i < kThresholds.size(); ++i) hits[i] += isHit(best_iou, kThresholds[i], rule);
+  for (std::size_t i = 0; i < kThresholds.size(); ++i)
+    hits[i] += isHit(best_iou, kThresholds[i], rule);
 }
 
 }  // namespace orangesim::grasp

@@ -27,14 +27,16 @@ cv::Mat heatOverlay(const cv::Mat& bgr, const cv::Mat& value) {
       const float alpha = 0.35f + 0.5f * a;
       auto& px = out.at<cv::Vec3b>(r, c);
       const auto& h = heat.at<cv::Vec3b>(r, c);
-      for (int k = 0; k < 3; ++k) px[k] = cv::saturate_cast<uchar>((1 - alpha) * px[k] + alpha * h[k]);
+      for (int k = 0; k < 3; ++k)
+        px[k] = cv::saturate_cast<uchar>((1 - alpha) * px[k] + alpha * h[k]);
     }
   }
   return out;
 }
 
 void label(cv::Mat& img, const std::string& text) {
-  cv::putText(img, text, {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  cv::putText(img, text, {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1,
+              cv::LINE_AA);
 }
 
 }  // namespace
@@ -48,7 +50,8 @@ cv::Mat depthToBgr(const cv::Mat& depth) {
   for (int r = 0; r < depth.rows; ++r) {
     for (int c = 0; c < depth.cols; ++c) {
       if (!valid.at<uchar>(r, c)) continue;
-      gray.at<uchar>(r, c) = cv::saturate_cast<uchar>(60 + 180 * (hi - depth.at<float>(r, c)) / span);
+      gray.at<uchar>(r, c) =
+          cv::saturate_cast<uchar>(60 + 180 * (hi - depth.at<float>(r, c)) / span);
     }
   }
   cv::Mat bgr;

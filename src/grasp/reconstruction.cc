@@ -3,8 +3,8 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
-#include <memory>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -24,7 +24,8 @@ int effectiveCrop(const Dataset& d, int crop) {
   return d.format() == DatasetFormat::kCornell ? 300 : 0;
 }
 
-ImageView viewFor(const std::vector<GraspRect>& rects, cv::Size size, const ReconstructionOptions& o) {
+ImageView viewFor(const std::vector<GraspRect>& rects, cv::Size size,
+                  const ReconstructionOptions& o) {
   ImagePoint centroid;
   for (const auto& g : rects) {
     centroid.row += g.center.row / double(rects.size());
@@ -48,9 +49,12 @@ void writePictures(const Dataset& dataset, std::size_t i, const ReconstructionOp
   if (!dataset.samples()[i].depth.empty()) background = depthToBgr(view.apply(dataset.depth(i), 0));
   cv::Mat strip;
   cv::hconcat(orangePanels(background, om, decodeOrange(om, o.maps.width_scale)),
-              ggcnnPanel(background, gaussianBlur(gm.quality, o.ggcnn.quality_sigma), decodeGgcnn(gm, o.ggcnn)),
+              ggcnnPanel(background, gaussianBlur(gm.quality, o.ggcnn.quality_sigma),
+                         decodeGgcnn(gm, o.ggcnn)),
               strip);
-  writeImage((std::filesystem::path(o.picture_dir) / (dataset.samples()[i].name + "_maps.png")).string(), strip);
+  writeImage(
+      (std::filesystem::path(o.picture_dir) / (dataset.samples()[i].name + "_maps.png")).string(),
+      strip);
 }
 
 std::string percent(double f) { return fmt::format("{:.2f}", 100.0 * f); }
@@ -77,7 +81,8 @@ ImageScores reconstructImage(const std::vector<GraspRect>& rects, cv::Size image
   return s;
 }
 
-ReconstructionResult reconstructDataset(const Dataset& dataset, const ReconstructionOptions& options) {
+ReconstructionResult reconstructDataset(const Dataset& dataset,
+                                        const ReconstructionOptions& options) {
   ReconstructionOptions o = options;
   o.crop = effectiveCrop(dataset, options.crop);
   const std::size_t n = o.limit > 0 ? std::min(o.limit, dataset.size()) : dataset.size();
@@ -107,7 +112,8 @@ ReconstructionResult reconstructDataset(const Dataset& dataset, const Reconstruc
         const auto rects = dataset.grasps(i, &out.skipped);
         out.lines = static_cast<long>(rects.size());
         out.has_grasps = !rects.empty();
-        if (out.has_grasps) out.scores = reconstructImage(rects, dataset.imageSize(i), o, builder, om, gm);
+        if (out.has_grasps)
+          out.scores = reconstructImage(rects, dataset.imageSize(i), o, builder, om, gm);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -116,9 +122,11 @@ ReconstructionResult reconstructDataset(const Dataset& dataset, const Reconstruc
       if (bar) bar->advance();
     }
   };
-  const unsigned threads = o.threads > 0 ? unsigned(o.threads) : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads =
+      o.threads > 0 ? unsigned(o.threads) : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)); ++t) pool.emplace_back(worker);
+  for (unsigned t = 0; t < std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)); ++t)
+    pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (bar) bar->finish();
   if (error) std::rethrow_exception(error);
@@ -139,7 +147,8 @@ ReconstructionResult reconstructDataset(const Dataset& dataset, const Reconstruc
 
   if (o.pictures > 0 && !o.picture_dir.empty()) {
     std::filesystem::create_directories(o.picture_dir);
-    for (std::size_t i = 0; i < std::min<std::size_t>(n, std::size_t(o.pictures)); ++i) writePictures(dataset, i, o);
+    for (std::size_t i = 0; i < std::min<std::size_t>(n, std::size_t(o.pictures)); ++i)
+      writePictures(dataset, i, o);
   }
   return r;
 }
@@ -147,14 +156,16 @@ ReconstructionResult reconstructDataset(const Dataset& dataset, const Reconstruc
 Table reconstructionCsvTable(const ReconstructionResult& r) {
   Table t{{"representation", "iou_0.25", "iou_0.30", "iou_0.50"}, {}};
   for (const auto& [name, acc] : {std::pair{"ggcnn", &r.ggcnn}, std::pair{"orange", &r.orange}}) {
-    t.rows.push_back({name, fmt::format("{:.4f}", acc->fraction(0)), fmt::format("{:.4f}", acc->fraction(1)),
+    t.rows.push_back({name, fmt::format("{:.4f}", acc->fraction(0)),
+                      fmt::format("{:.4f}", acc->fraction(1)),
                       fmt::format("{:.4f}", acc->fraction(2))});
   }
   return t;
 }
 
 Table reconstructionReportTable(const ReconstructionResult& r) {
-  Table t{{"representation", "IoU 0.25 (%)", "IoU 0.30 (%)", "IoU 0.50 (%)", "paper, Jacquard (%)"}, {}};
+  Table t{{"representation", "IoU 0.25 (%)", "IoU 0.30 (%)", "IoU 0.50 (%)", "paper, Jacquard (%)"},
+          {}};
   t.rows.push_back({"GG-CNN maps", percent(r.ggcnn.fraction(0)), percent(r.ggcnn.fraction(1)),
                     percent(r.ggcnn.fraction(2)), "96.24 / 94.96 / 84.72"});
   t.rows.push_back({"ORANGE maps", percent(r.orange.fraction(0)), percent(r.orange.fraction(1)),

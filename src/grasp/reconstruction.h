@@ -19,28 +19,29 @@ struct ReconstructionOptions {
   GgcnnDecodeOptions ggcnn;
   MatchOptions match;
   HitRule rule = HitRule::kStrict;
-  int crop = -1;           // square crop in image pixels; -1: 0 (whole image) for Jacquard,
-                           // 300 around the grasps for Cornell (GG-CNN's protocol)
-  int threads = 0;         // 0: all cores
-  std::size_t limit = 0;   // first N images only; 0: all
-  int pictures = 0;        // map pictures for the first N images, written to picture_dir
+  int crop = -1;          // square crop in image pixels; -1: 0 (whole image) for Jacquard,
+                          // 300 around the grasps for Cornell (GG-CNN's protocol)
+  int threads = 0;        // 0: all cores
+  std::size_t limit = 0;  // first N images only; 0: all
+  int pictures = 0;       // map pictures for the first N images, written to picture_dir
   std::string picture_dir;
-  bool progress = true;    // progress bar (drawn only on a terminal)
+  bool progress = true;  // progress bar (drawn only on a terminal)
 };
 
 struct ReconstructionResult {
   Accuracy orange;
   Accuracy ggcnn;
-  std::size_t images = 0;       // scored images
-  std::size_t no_grasps = 0;    // images without any annotation, left out
-  long rectangles = 0;          // annotation lines read
-  int skipped_nan = 0;          // Cornell rectangles with NaN corners
-  double seconds = 0;           // wall time of the whole run
+  std::size_t images = 0;     // scored images
+  std::size_t no_grasps = 0;  // images without any annotation, left out
+  long rectangles = 0;        // annotation lines read
+  int skipped_nan = 0;        // Cornell rectangles with NaN corners
+  double seconds = 0;         // wall time of the whole run
   double imagesPerSecond() const { return seconds > 0 ? double(images + no_grasps) / seconds : 0; }
 };
 
 // Runs the experiment; throws Error (naming the file) on the first unreadable annotation.
-ReconstructionResult reconstructDataset(const Dataset& dataset, const ReconstructionOptions& options);
+ReconstructionResult reconstructDataset(const Dataset& dataset,
+                                        const ReconstructionOptions& options);
 
 // The best decoded grasp of each representation for one image, in image pixels, scored.
 struct ImageScores {

@@ -86,12 +86,14 @@ void facePairGrasps(const SynthObject& s, double axis, double contact, double fa
     for (double t : grid(face / 2 - o.face_margin * px_per_m, step)) {
       // The slide direction in (row, col) for the angle convention: -sin, cos.
       const ImagePoint c{s.center.row - t * std::sin(slide), s.center.col + t * std::cos(slide)};
-      for (double jaw_m : o.jaws) out.push_back({c, wrapAngle(axis + tilt), opening, jaw_m * px_per_m});
+      for (double jaw_m : o.jaws)
+        out.push_back({c, wrapAngle(axis + tilt), opening, jaw_m * px_per_m});
     }
   }
 }
 
-void cylinderGrasps(const SynthObject& s, double px_per_m, const SynthOptions& o, std::vector<GraspRect>& out) {
+void cylinderGrasps(const SynthObject& s, double px_per_m, const SynthOptions& o,
+                    std::vector<GraspRect>& out) {
   const double radius = s.length / 2;
   // An off-centre chord's contact normals stay in the friction cone up to this offset.
   const double max_offset = radius * std::sin(std::atan(o.friction));
@@ -108,7 +110,8 @@ void cylinderGrasps(const SynthObject& s, double px_per_m, const SynthOptions& o
   }
 }
 
-void objectGrasps(const SynthObject& s, double px_per_m, const SynthOptions& o, std::vector<GraspRect>& out) {
+void objectGrasps(const SynthObject& s, double px_per_m, const SynthOptions& o,
+                  std::vector<GraspRect>& out) {
   if (s.shape == Shape::kUprightCylinder) {
     cylinderGrasps(s, px_per_m, o, out);
     return;
@@ -131,7 +134,8 @@ bool placeObjects(std::vector<SynthObject>& objects, Rng& rng, double size_px, d
       for (std::size_t j = 0; j < i && placed; ++j) {
         const SynthObject& q = objects[j];
         const double other = 0.5 * std::hypot(q.length, q.breadth) + margin_px;
-        placed = std::hypot(s.center.row - q.center.row, s.center.col - q.center.col) > reach + other;
+        placed =
+            std::hypot(s.center.row - q.center.row, s.center.col - q.center.col) > reach + other;
       }
     }
     if (!placed) {
@@ -156,7 +160,8 @@ SynthScene synthesizeScene(const SynthOptions& o, int index) {
   for (int i = 0; i < count; ++i) scene.objects.push_back(drawObject(shape_rng, px_per_m, o));
   std::vector<cv::Vec3b> colors;
   for (int i = 0; i < count; ++i) {
-    colors.emplace_back(uchar(uniformInt(shape_rng, 40, 230)), uchar(uniformInt(shape_rng, 40, 230)),
+    colors.emplace_back(uchar(uniformInt(shape_rng, 40, 230)),
+                        uchar(uniformInt(shape_rng, 40, 230)),
                         uchar(uniformInt(shape_rng, 40, 230)));
   }
   // Keep objects a jaw apart so annotated grasps do not reach into a neighbour.
@@ -171,8 +176,10 @@ SynthScene synthesizeScene(const SynthOptions& o, int index) {
   for (std::size_t k = 0; k < scene.objects.size(); ++k) {
     const SynthObject& s = scene.objects[k];
     const double reach = 0.5 * std::hypot(s.length, s.breadth) + 1;
-    const int r0 = std::max(0, int(s.center.row - reach)), r1 = std::min(n - 1, int(s.center.row + reach));
-    const int c0 = std::max(0, int(s.center.col - reach)), c1 = std::min(n - 1, int(s.center.col + reach));
+    const int r0 = std::max(0, int(s.center.row - reach)),
+              r1 = std::min(n - 1, int(s.center.row + reach));
+    const int c0 = std::max(0, int(s.center.col - reach)),
+              c1 = std::min(n - 1, int(s.center.col + reach));
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) {
         const double h = heightAt(s, r, c, px_per_m);
@@ -182,7 +189,8 @@ SynthScene synthesizeScene(const SynthOptions& o, int index) {
         scene.depth.at<float>(r, c) = d;
         scene.mask.at<uchar>(r, c) = 255;
         const double shade = 0.6 + 0.4 * std::min(1.0, h / 0.1);
-        for (int ch = 0; ch < 3; ++ch) scene.rgb.at<cv::Vec3b>(r, c)[ch] = uchar(colors[k][ch] * shade);
+        for (int ch = 0; ch < 3; ++ch)
+          scene.rgb.at<cv::Vec3b>(r, c)[ch] = uchar(colors[k][ch] * shade);
       }
     }
     objectGrasps(s, px_per_m, o, scene.grasps);
@@ -190,7 +198,8 @@ SynthScene synthesizeScene(const SynthOptions& o, int index) {
   return scene;
 }
 
-SynthSummary writeSyntheticDataset(const std::string& out_dir, const SynthOptions& o, bool progress) {
+SynthSummary writeSyntheticDataset(const std::string& out_dir, const SynthOptions& o,
+                                   bool progress) {
   namespace fs = std::filesystem;
   if (o.images <= 0) throw Error("--images must be positive");
   const auto start = std::chrono::steady_clock::now();
@@ -205,14 +214,16 @@ SynthSummary writeSyntheticDataset(const std::string& out_dir, const SynthOption
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw Error("cannot create " + dir.string() + ": " + ec.message());
-    const std::string stem = (dir / fmt::format("{}_{}", i % std::max(1, o.views_per_object), object)).string();
+    const std::string stem =
+        (dir / fmt::format("{}_{}", i % std::max(1, o.views_per_object), object)).string();
     writeJacquardGrasps(stem + "_grasps.txt", scene.grasps);
     writeDepthTiff(stem + "_perfect_depth.tiff", scene.depth);
     if (o.stereo) {
       Rng noise_rng = streamRng(o.seed ^ 0x5157u, std::uint64_t(i));
       std::normal_distribution<float> noise(0.0f, float(o.stereo_noise));
       cv::Mat stereo = scene.depth.clone();
-      for (auto it = stereo.begin<float>(); it != stereo.end<float>(); ++it) *it += noise(noise_rng);
+      for (auto it = stereo.begin<float>(); it != stereo.end<float>(); ++it)
+        *it += noise(noise_rng);
       writeDepthTiff(stem + "_stereo_depth.tiff", stereo);
     }
     writeImage(stem + "_RGB.png", scene.rgb);

@@ -16,12 +16,12 @@ namespace orangesim::grasp {
 struct SynthOptions {
   int images = 100;
   std::uint64_t seed = 1;
-  int image_size = 1024;         // pixels, square (Jacquard's size)
-  double scene_width = 0.40;     // metres seen across the image
-  double camera_height = 0.80;   // metres from the camera to the plane
-  int views_per_object = 5;      // images per object folder, each a new random placement
-  int max_objects = 2;           // objects per image: 1 .. max_objects
-  double max_opening = 0.10;     // metres (Jacquard's 10 cm stroke)
+  int image_size = 1024;        // pixels, square (Jacquard's size)
+  double scene_width = 0.40;    // metres seen across the image
+  double camera_height = 0.80;  // metres from the camera to the plane
+  int views_per_object = 5;     // images per object folder, each a new random placement
+  int max_objects = 2;          // objects per image: 1 .. max_objects
+  double max_opening = 0.10;    // metres (Jacquard's 10 cm stroke)
   std::vector<double> jaws{0.01, 0.02, 0.03, 0.04, 0.06};  // metres, as Jacquard's
   double clearance = 0.005;      // metres added on each side of the contact width
   double position_step = 0.01;   // metres between grasp centres along a face
@@ -37,17 +37,17 @@ struct SynthOptions {
 struct SynthObject {
   enum class Shape { kBox, kUprightCylinder, kLyingCylinder } shape = Shape::kBox;
   ImagePoint center;
-  double yaw = 0;       // radians
-  double length = 0;    // pixels along the yaw axis (cylinders: diameter when upright)
-  double breadth = 0;   // pixels across it (lying cylinder: diameter)
-  double height = 0;    // metres (lying cylinder: its diameter)
+  double yaw = 0;      // radians
+  double length = 0;   // pixels along the yaw axis (cylinders: diameter when upright)
+  double breadth = 0;  // pixels across it (lying cylinder: diameter)
+  double height = 0;   // metres (lying cylinder: its diameter)
 };
 
 struct SynthScene {
   std::vector<SynthObject> objects;
-  cv::Mat depth;  // metres, CV_32F
-  cv::Mat mask;   // CV_8U, 255 on objects
-  cv::Mat rgb;    // CV_8UC3
+  cv::Mat depth;                  // metres, CV_32F
+  cv::Mat mask;                   // CV_8U, 255 on objects
+  cv::Mat rgb;                    // CV_8UC3
   std::vector<GraspRect> grasps;  // image pixels, one line per jaw size
 };
 

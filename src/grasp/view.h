@@ -10,10 +10,10 @@ namespace orangesim::grasp {
 
 // map = (image - (top, left)) * scale, for rows and columns alike.
 struct ImageView {
-  double top = 0.0;   // image pixels
-  double left = 0.0;  // image pixels
-  double scale = 1.0; // map pixels per image pixel
-  int size = 0;       // S: the map grid is size x size
+  double top = 0.0;    // image pixels
+  double left = 0.0;   // image pixels
+  double scale = 1.0;  // map pixels per image pixel
+  int size = 0;        // S: the map grid is size x size
 
   ImagePoint toMap(ImagePoint p) const;
   ImagePoint toImage(ImagePoint p) const;

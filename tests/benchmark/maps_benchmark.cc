@@ -15,8 +15,10 @@ std::vector<GraspRect> fiftyRectangles(std::uint64_t seed) {
   Rng rng = streamRng(seed, 0);
   std::vector<GraspRect> rects;
   for (int g = 0; g < 10; ++g) {
-    const GraspRect base{{uniform(rng, 60, 260), uniform(rng, 60, 260)}, uniform(rng, -kPi / 2, kPi / 2),
-                         uniform(rng, 20, 90), 0};
+    const GraspRect base{{uniform(rng, 60, 260), uniform(rng, 60, 260)},
+                         uniform(rng, -kPi / 2, kPi / 2),
+                         uniform(rng, 20, 90),
+                         0};
     for (double jaw : {3.0, 6.0, 9.0, 12.0, 18.0}) {
       GraspRect r = base;
       r.jaw = jaw;
@@ -79,7 +81,8 @@ void BM_ReconstructImage(benchmark::State& state) {
     const auto d = decodeOrange(om);
     benchmark::DoNotOptimize(bestMatch(d.best.rect, rects));
     builder.buildGgcnn(rects, gm);
-    if (const auto g = decodeGgcnn(gm, GgcnnDecodeOptions{})) benchmark::DoNotOptimize(bestMatch(g->rect, rects));
+    if (const auto g = decodeGgcnn(gm, GgcnnDecodeOptions{}))
+      benchmark::DoNotOptimize(bestMatch(g->rect, rects));
   }
   state.SetItemsProcessed(state.iterations());
 }

@@ -13,8 +13,8 @@
 
 namespace {
 
-using ::testing::HasSubstr;
 using orangesim::testing::TempDir;
+using ::testing::HasSubstr;
 
 struct CommandResult {
   int status;
@@ -70,7 +70,8 @@ TEST(Cli, NoSubcommandIsAnError) {
 TEST(Cli, SynthMapsAndEvalEndToEnd) {
   TempDir dir;
   const std::string data = dir / "data";
-  CommandResult r = run("dataset synth --out " + data + " --images 6 --seed 3 --size 256 --no-progress");
+  CommandResult r =
+      run("dataset synth --out " + data + " --images 6 --seed 3 --size 256 --no-progress");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("wrote 6 images"));
 
@@ -88,10 +89,12 @@ TEST(Cli, SynthMapsAndEvalEndToEnd) {
   EXPECT_THAT(orange, ::testing::StartsWith("orange,"));
   EXPECT_TRUE(std::filesystem::exists(dir / "maps/reconstruction.md"));
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "maps/pictures"),
-                          std::filesystem::directory_iterator{}), 1);
+                          std::filesystem::directory_iterator{}),
+            1);
 
   // The annotations scored against themselves: every image is a hit.
-  r = run("eval --dataset " + data + " --predictions " + data + " --per-image " + (dir / "per.csv"));
+  r = run("eval --dataset " + data + " --predictions " + data + " --per-image " +
+          (dir / "per.csv"));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("100.00"));
   std::ifstream per(dir / "per.csv");

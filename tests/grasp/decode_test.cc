@@ -41,7 +41,8 @@ TEST(DecodeOrange, PerfectMapsGiveBackEachBinsGrasp) {
 TEST(DecodeOrange, OccupancyAndGraspabilityGateTheQuality) {
   MapBuilder builder(smallMaps());
   OrangeMaps m;
-  builder.buildOrange({GraspRect{{30, 30}, 0.0, 45, 12}, GraspRect{{60, 60}, 60 * kDeg, 45, 12}}, m);
+  builder.buildOrange({GraspRect{{30, 30}, 0.0, 45, 12}, GraspRect{{60, 60}, 60 * kDeg, 45, 12}},
+                      m);
   m.occupancy[1] *= 0.5;  // a network unsure about bin 1
   const OrangeDecoding d = decodeOrange(m);
   EXPECT_EQ(d.best.bin, 2);
@@ -61,7 +62,8 @@ TEST(GaussianBlur, SparseMapsBlurOnlyWhereNeededWithTheSameValues) {
   cv::Mat img = cv::Mat::zeros(60, 80, CV_32F);
   img(cv::Rect(2, 30, 6, 5)) = 1.0f;  // near the left border: replication matters
   const cv::Mat blurred = gaussianBlur(img, 2.0);
-  for (auto [r, c] : {std::pair{32, 4}, std::pair{32, 0}, std::pair{25, 12}, std::pair{5, 70}, std::pair{32, 17}}) {
+  for (auto [r, c] : {std::pair{32, 4}, std::pair{32, 0}, std::pair{25, 12}, std::pair{5, 70},
+                      std::pair{32, 17}}) {
     EXPECT_NEAR(blurred.at<float>(r, c), gaussianAt(img, r, c, 2.0), 1e-6) << r << "," << c;
   }
   EXPECT_EQ(blurred.at<float>(5, 70), 0.0f);
@@ -112,7 +114,8 @@ TEST(DecodeGgcnn, RawAngleBlurQuirkBreaksNearNinetyDegrees) {
   MapBuilder builder(smallMaps());
   GgcnnMaps m;
   // Two overlapping grasps at +88 and -88 degrees: the same orientation within 4 degrees.
-  builder.buildGgcnn({GraspRect{{48, 44}, 88 * kDeg, 60, 30}, GraspRect{{48, 52}, -88 * kDeg, 60, 30}}, m);
+  builder.buildGgcnn(
+      {GraspRect{{48, 44}, 88 * kDeg, 60, 30}, GraspRect{{48, 52}, -88 * kDeg, 60, 30}}, m);
   GgcnnDecodeOptions o;
   const auto good = decodeGgcnn(m, o);
   o.compat_blur_raw_angle = true;

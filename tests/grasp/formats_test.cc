@@ -14,9 +14,9 @@
 namespace orangesim::grasp {
 namespace {
 
-using ::testing::HasSubstr;
 using orangesim::testing::TempDir;
 using orangesim::testing::writeFile;
+using ::testing::HasSubstr;
 
 constexpr double kDeg = kPi / 180.0;
 
@@ -31,7 +31,8 @@ std::string errorOf(const std::function<void()>& f) {
 
 TEST(JacquardFile, WrittenReadBackAndScored) {
   TempDir dir;
-  const std::vector<GraspRect> grasps{{{512.5, 300.25}, 15 * kDeg, 120, 20}, {{100, 900}, -70 * kDeg, 80.5, 40}};
+  const std::vector<GraspRect> grasps{{{512.5, 300.25}, 15 * kDeg, 120, 20},
+                                      {{100, 900}, -70 * kDeg, 80.5, 40}};
   const std::string path = dir / "0_obj_grasps.txt";
   writeJacquardGrasps(path, grasps);
   const auto back = readJacquardGrasps(path);
@@ -50,7 +51,8 @@ TEST(JacquardFile, BadLinesNameFileAndLine) {
   TempDir dir;
   const std::string path = dir / "bad_grasps.txt";
   writeFile(path, "1;2;3;4;5\n\n1;2;x;4;5\n");
-  EXPECT_THAT(errorOf([&] { readJacquardGrasps(path); }), HasSubstr("bad_grasps.txt:3: field 3 'x'"));
+  EXPECT_THAT(errorOf([&] { readJacquardGrasps(path); }),
+              HasSubstr("bad_grasps.txt:3: field 3 'x'"));
   writeFile(path, "1;2;3;4\n");
   EXPECT_THAT(errorOf([&] { readJacquardGrasps(path); }), HasSubstr(":1: expected 5 fields"));
   writeFile(path, "1;2;3;4;5;6\n");
@@ -59,24 +61,29 @@ TEST(JacquardFile, BadLinesNameFileAndLine) {
   EXPECT_THAT(errorOf([&] { readJacquardGrasps(path); }), HasSubstr("not a finite number"));
   writeFile(path, "1;2;3;0;5\n");
   EXPECT_THAT(errorOf([&] { readJacquardGrasps(path); }), HasSubstr("must be positive"));
-  EXPECT_THAT(errorOf([&] { readJacquardGrasps(dir / "missing_grasps.txt"); }), HasSubstr("cannot open"));
+  EXPECT_THAT(errorOf([&] { readJacquardGrasps(dir / "missing_grasps.txt"); }),
+              HasSubstr("cannot open"));
 }
 
 TEST(CornellFile, WrittenReadBackAndScored) {
   TempDir dir;
-  const std::vector<GraspRect> rects{{{240, 320}, 30 * kDeg, 50, 20}, {{200, 300}, -80 * kDeg, 40, 15}};
+  const std::vector<GraspRect> rects{{{240, 320}, 30 * kDeg, 50, 20},
+                                     {{200, 300}, -80 * kDeg, 40, 15}};
   const std::string path = dir / "pcd0100cpos.txt";
   writeCornellGrasps(path, rects);
   const CornellGrasps back = readCornellGrasps(path);
   ASSERT_EQ(back.rects.size(), 2u);
   EXPECT_EQ(back.skipped_nan, 0);
-  for (std::size_t i = 0; i < 2; ++i) EXPECT_NEAR(bestMatch(rects[i], back.rects).best_iou, 1.0, 1e-9);
+  for (std::size_t i = 0; i < 2; ++i)
+    EXPECT_NEAR(bestMatch(rects[i], back.rects).best_iou, 1.0, 1e-9);
 }
 
 TEST(CornellFile, NanRectanglesAreSkippedAndCounted) {
   TempDir dir;
   const std::string path = dir / "pcd0101cpos.txt";
-  writeFile(path, "10 10\n60 10\n60 30\n10 30\nNaN NaN\nNaN NaN\n1 2\n3 4\n100 100\n150 100\n150 120\n100 120\n");
+  writeFile(path,
+            "10 10\n60 10\n60 30\n10 30\nNaN NaN\nNaN NaN\n1 2\n3 4\n100 100\n150 100\n150 "
+            "120\n100 120\n");
   const CornellGrasps g = readCornellGrasps(path);
   EXPECT_EQ(g.rects.size(), 2u);
   EXPECT_EQ(g.skipped_nan, 1);
@@ -89,9 +96,11 @@ TEST(CornellFile, BadCornersNameFileAndLine) {
   TempDir dir;
   const std::string path = dir / "pcd0102cpos.txt";
   writeFile(path, "10 10\n60 10\n60 oops\n10 30\n");
-  EXPECT_THAT(errorOf([&] { readCornellGrasps(path); }), HasSubstr("pcd0102cpos.txt:3: expected a corner"));
+  EXPECT_THAT(errorOf([&] { readCornellGrasps(path); }),
+              HasSubstr("pcd0102cpos.txt:3: expected a corner"));
   writeFile(path, "10 10\n60 10\n60 30\n10 30\n1 1\n2 2\n");
-  EXPECT_THAT(errorOf([&] { readCornellGrasps(path); }), HasSubstr(":5: rectangle has only 2 of 4 corners"));
+  EXPECT_THAT(errorOf([&] { readCornellGrasps(path); }),
+              HasSubstr(":5: rectangle has only 2 of 4 corners"));
 }
 
 TEST(CornellPointCloud, DepthRoundTripAndInpainting) {
@@ -113,10 +122,13 @@ TEST(CornellPointCloud, DepthRoundTripAndInpainting) {
 TEST(CornellPointCloud, BadPointsNameTheLine) {
   TempDir dir;
   const std::string path = dir / "pcd0103.txt";
-  writeFile(path, "VERSION .7\nFIELDS x y z rgb index\nSIZE 4 4 4 4 4\n1 2 3 0 5\n1 2 3 0 999999999\n");
-  EXPECT_THAT(errorOf([&] { readCornellPointCloudDepth(path); }), HasSubstr("pcd0103.txt:5: point index"));
+  writeFile(path,
+            "VERSION .7\nFIELDS x y z rgb index\nSIZE 4 4 4 4 4\n1 2 3 0 5\n1 2 3 0 999999999\n");
+  EXPECT_THAT(errorOf([&] { readCornellPointCloudDepth(path); }),
+              HasSubstr("pcd0103.txt:5: point index"));
   writeFile(path, "1 2 3 0 5\n1 zz 3 0 6\n");
-  EXPECT_THAT(errorOf([&] { readCornellPointCloudDepth(path); }), HasSubstr(":2: point coordinate 'zz'"));
+  EXPECT_THAT(errorOf([&] { readCornellPointCloudDepth(path); }),
+              HasSubstr(":2: point coordinate 'zz'"));
 }
 
 TEST(Dataset, WalksJacquardLayoutAndDetectsFormat) {

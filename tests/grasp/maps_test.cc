@@ -83,7 +83,8 @@ TEST(OrangeMaps, SmallerAngleWinsWhateverTheOrder) {
     EXPECT_NEAR(m.sin2[1].at<float>(32, 32), 0.0, 1e-6);
   }
   const GraspRect minus{{32, 32}, -20 * kDeg, 30, 20};
-  for (const auto& rects : {std::vector<GraspRect>{ten, minus}, std::vector<GraspRect>{minus, ten}}) {
+  for (const auto& rects :
+       {std::vector<GraspRect>{ten, minus}, std::vector<GraspRect>{minus, ten}}) {
     OrangeMaps m;
     builder.buildOrange(rects, m);
     EXPECT_NEAR(m.sin2[1].at<float>(32, 32), std::sin(-40 * kDeg), 1e-6);
@@ -113,7 +114,8 @@ TEST(OrangeMaps, WidthIsThePixelMaximumAndNormalised) {
 }
 
 TEST(OrangeMaps, SharedGraspKeepsTheSmallestJawByDefault) {
-  const std::vector<GraspRect> lines{{{32, 32}, 0.0, 30, 20}, {{32, 32}, 0.0, 30, 6}, {{32, 32}, 0.0, 30, 12}};
+  const std::vector<GraspRect> lines{
+      {{32, 32}, 0.0, 30, 20}, {{32, 32}, 0.0, 30, 6}, {{32, 32}, 0.0, 30, 12}};
   MapBuilder small(smallMaps());
   ASSERT_EQ(small.uniqueGrasps(lines).size(), 1u);
   EXPECT_DOUBLE_EQ(small.uniqueGrasps(lines)[0].jaw, 6);

@@ -25,7 +25,8 @@ TEST(IouExact, KnownCases) {
   // A rectangle inside another: area ratio.
   EXPECT_NEAR(iouExact(GraspRect{{0, 0}, 0, 40, 20}, GraspRect{{0, 0}, 0, 20, 10}), 0.25, 1e-12);
   // Two crossed rectangles 40 x 10: overlap 100, union 700.
-  EXPECT_NEAR(iouExact(GraspRect{{0, 0}, 0, 40, 10}, GraspRect{{0, 0}, kPi / 2, 40, 10}), 100.0 / 700.0, 1e-12);
+  EXPECT_NEAR(iouExact(GraspRect{{0, 0}, 0, 40, 10}, GraspRect{{0, 0}, kPi / 2, 40, 10}),
+              100.0 / 700.0, 1e-12);
 }
 
 TEST(IouRaster, CountsPixelsLikeTheReference) {
