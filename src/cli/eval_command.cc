@@ -15,8 +15,7 @@ namespace orangesim::cli {
 namespace {
 
 struct EvalArgs {
-  std::string dataset;
-  std::string format = "auto";
+  DatasetFlags dataset;
   std::string predictions;
   std::string per_image;
   double iou = 0.25;
@@ -24,9 +23,7 @@ struct EvalArgs {
 };
 
 void runEval(const EvalArgs& a) {
-  const grasp::Dataset dataset =
-      a.format == "auto" ? grasp::Dataset::open(a.dataset)
-                         : grasp::Dataset::open(a.dataset, grasp::parseDatasetFormat(a.format));
+  const grasp::Dataset dataset = a.dataset.open();
   const grasp::Predictions predictions = grasp::readPredictions(a.predictions);
   const auto r = grasp::evaluatePredictions(dataset, predictions, a.metric.matchOptions(),
                                             a.metric.hitRule(), a.iou);
@@ -66,12 +63,7 @@ void addEvalCommand(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* sub =
       app.add_subcommand("eval", "Score predicted grasps against a dataset (IoU 0.25/0.30/0.50)");
-  sub->add_option("--dataset", args->dataset, "dataset folder (Jacquard or Cornell layout)")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  sub->add_option("--format", args->format, "jacquard, cornell or auto")
-      ->check(CLI::IsMember({"auto", "jacquard", "cornell"}))
-      ->capture_default_str();
+  args->dataset.add(*sub);
   sub->add_option(
          "--predictions", args->predictions,
          "folder of <image>_grasps.txt files, or one file of 'image_name x;y;theta;opening;jaw' "

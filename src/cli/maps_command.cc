@@ -15,8 +15,7 @@ namespace orangesim::cli {
 namespace {
 
 struct MapsArgs {
-  std::string dataset;
-  std::string format = "auto";
+  DatasetFlags dataset;
   std::string out;
   bool binary_q = false;
   bool max_jaw = false;
@@ -30,9 +29,7 @@ struct MapsArgs {
 };
 
 void runMaps(MapsArgs& a) {
-  const grasp::Dataset dataset =
-      a.format == "auto" ? grasp::Dataset::open(a.dataset)
-                         : grasp::Dataset::open(a.dataset, grasp::parseDatasetFormat(a.format));
+  const grasp::Dataset dataset = a.dataset.open();
   grasp::ReconstructionOptions& o = a.options;
   o.maps.soft_quality = !a.binary_q;
   o.maps.jaw = a.max_jaw ? grasp::JawChoice::kLargest : grasp::JawChoice::kSmallest;
@@ -76,12 +73,7 @@ void addMapsCommand(CLI::App& app) {
   auto args = std::make_shared<MapsArgs>();
   CLI::App* sub = app.add_subcommand(
       "maps", "How well ground-truth maps (GG-CNN and ORANGE) reconstruct a dataset's annotations");
-  sub->add_option("--dataset", args->dataset, "dataset folder (Jacquard or Cornell layout)")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  sub->add_option("--format", args->format, "jacquard, cornell or auto (from the file names)")
-      ->check(CLI::IsMember({"auto", "jacquard", "cornell"}))
-      ->capture_default_str();
+  args->dataset.add(*sub);
   sub->add_option("--size", args->options.maps.size, "map size S in pixels")
       ->check(CLI::Range(8, 4096))
       ->capture_default_str();

@@ -2,6 +2,20 @@
 
 namespace orangesim::cli {
 
+void DatasetFlags::add(CLI::App& sub) {
+  sub.add_option("--dataset", folder, "dataset folder (Jacquard or Cornell layout)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub.add_option("--format", format, "jacquard, cornell or auto (from the file names)")
+      ->check(CLI::IsMember({"auto", "jacquard", "cornell"}))
+      ->capture_default_str();
+}
+
+grasp::Dataset DatasetFlags::open() const {
+  if (format == "auto") return grasp::Dataset::open(folder);
+  return grasp::Dataset::open(folder, grasp::parseDatasetFormat(format));
+}
+
 void MetricFlags::add(CLI::App& sub) {
   sub.add_option("--iou-method", iou_method,
                  "IoU of rotated rectangles: exact (polygon clipping) or "

@@ -1,13 +1,24 @@
-// cli: option groups shared by several subcommands (metric settings), so each is declared once.
+// cli: option groups shared by several subcommands (dataset and metric settings), so each is
+// declared once.
 #pragma once
 
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "grasp/dataset.h"
 #include "grasp/metric.h"
 
 namespace orangesim::cli {
+
+// --dataset (required, an existing folder) and --format (auto-detected by default).
+struct DatasetFlags {
+  std::string folder;
+  std::string format = "auto";
+
+  void add(CLI::App& sub);
+  grasp::Dataset open() const;
+};
 
 // --iou-method and --hit, parsed into grasp::MatchOptions and grasp::HitRule.
 struct MetricFlags {

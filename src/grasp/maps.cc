@@ -24,12 +24,6 @@ void ensureBins(std::vector<cv::Mat>& v, int bins, int size, float fill) {
   for (auto& m : v) ensure(m, size, fill);
 }
 
-GraspRect truncatedCorners(const GraspRect& g) {
-  Corners c = g.corners();
-  for (auto& p : c) p = {std::trunc(p.row), std::trunc(p.col)};
-  return GraspRect::fromCorners(c);
-}
-
 // The rows and columns a set of spans touched, so finishing passes skip the empty rest.
 struct TouchedBox {
   int row0 = std::numeric_limits<int>::max(), row1 = -1;
@@ -139,7 +133,7 @@ void MapBuilder::buildOrange(const std::vector<GraspRect>& rects, OrangeMaps& ma
   std::vector<TouchedBox> touched(static_cast<std::size_t>(n));
 
   for (GraspRect g : uniqueGrasps(rects)) {
-    if (options_.compat_truncate_corners) g = truncatedCorners(g);
+    if (options_.compat_truncate_corners) g = withTruncatedCorners(g);
     const int b = angleBin(g.angle, n);
     const float angle = static_cast<float>(wrapAngle(g.angle));
     const float width =
@@ -187,7 +181,7 @@ void MapBuilder::buildGgcnn(const std::vector<GraspRect>& rects, GgcnnMaps& maps
   TouchedBox touched;
 
   for (GraspRect g : rects) {
-    if (options_.compat_truncate_corners) g = truncatedCorners(g);
+    if (options_.compat_truncate_corners) g = withTruncatedCorners(g);
     const float angle = static_cast<float>(wrapAngle(g.angle));
     const float width =
         static_cast<float>(std::clamp(g.opening, 0.0, options_.width_scale) / options_.width_scale);

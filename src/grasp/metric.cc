@@ -54,12 +54,6 @@ Polygon clipConvex(Polygon subject, const Polygon& clip) {
   return subject;
 }
 
-GraspRect truncated(const GraspRect& g) {
-  Corners c = g.corners();
-  for (auto& p : c) p = {std::trunc(p.row), std::trunc(p.col)};
-  return GraspRect::fromCorners(c);
-}
-
 }  // namespace
 
 double iouExact(const GraspRect& a, const GraspRect& b) {
@@ -104,9 +98,11 @@ Match bestMatch(const GraspRect& prediction, const std::vector<GraspRect>& truth
   Match m;
   m.angle_diff = truth.empty() ? 0.0 : kPi;
   double closest_angle = kPi;
-  const GraspRect pred = options.compat_truncate_corners ? truncated(prediction) : prediction;
+  const GraspRect pred =
+      options.compat_truncate_corners ? withTruncatedCorners(prediction) : prediction;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    const GraspRect gt = options.compat_truncate_corners ? truncated(truth[i]) : truth[i];
+    const GraspRect gt =
+        options.compat_truncate_corners ? withTruncatedCorners(truth[i]) : truth[i];
     const double diff = angleDifference(pred.angle, gt.angle);
     closest_angle = std::min(closest_angle, diff);
     if (diff > options.max_angle) continue;

@@ -40,4 +40,10 @@ GraspRect GraspRect::fromCorners(const Corners& p) {
   return g;
 }
 
+GraspRect withTruncatedCorners(const GraspRect& g) {
+  Corners c = g.corners();
+  for (auto& p : c) p = {std::trunc(p.row), std::trunc(p.col)};
+  return GraspRect::fromCorners(c);
+}
+
 }  // namespace orangesim::grasp

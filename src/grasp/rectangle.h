@@ -38,4 +38,7 @@ struct GraspRect {
   static GraspRect fromCorners(const Corners& corners);
 };
 
+// The rectangle through its corners truncated to integers, as GG-CNN's code stores them.
+GraspRect withTruncatedCorners(const GraspRect& g);
+
 }  // namespace orangesim::grasp
