@@ -20,7 +20,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config
   # core/ and cli/
-  libeigen3-dev libfmt-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libfmt-dev libspdlog-dev libcli11-dev
   # grasp/
   libopencv-dev libtiff-dev
   # tests and benchmarks
