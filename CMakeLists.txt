@@ -22,6 +22,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TIFF REQUIRED)
+find_package(urdfdom REQUIRED)
 
 add_subdirectory(src)
 

@@ -23,6 +23,8 @@ packages=(
   libeigen3-dev libfmt-dev libspdlog-dev libcli11-dev
   # grasp/
   libopencv-dev libtiff-dev
+  # sim/
+  liburdfdom-dev liburdfdom-tools
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -1,4 +1,5 @@
-# One library per folder; dependencies point one way: core <- grasp <- cli.
+# One library per folder; dependencies point one way: core <- grasp <- cli, core <- sim.
 add_subdirectory(core)
 add_subdirectory(grasp)
+add_subdirectory(sim)
 add_subdirectory(cli)

@@ -22,6 +22,10 @@ orangesim_test(grasp_test
           grasp/formats_test.cc grasp/reconstruction_test.cc grasp/evaluation_test.cc
   LIBS orangesim::grasp)
 
+orangesim_test(sim_test
+  SOURCES sim/urdf_loader_test.cc
+  LIBS orangesim::sim)
+
 orangesim_test(cli_test
   SOURCES cli/cli_test.cc
   LIBS orangesim::core)

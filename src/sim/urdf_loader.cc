@@ -1,0 +1,109 @@
+#include "sim/urdf_loader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "core/error.h"
+
+namespace orangesim::sim {
+namespace fs = std::filesystem;
+namespace {
+
+// Collects urdfdom's messages (it reports errors through console_bridge, not exceptions) so the
+// reason can go into the one-line error instead of scattered stderr lines.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      errors += (errors.empty() ? "" : "; ") + text;
+  }
+  std::string errors;
+};
+
+std::string trimmedMessage(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+std::string resolveMesh(const std::string& filename, const fs::path& dir) {
+  std::string f = filename;
+  if (f.rfind("file://", 0) == 0) f = f.substr(7);
+  if (f.rfind("package://", 0) == 0) {
+    // package://NAME/rest -> rest, relative to the URDF's folder (the robots/ layout).
+    const auto slash = f.find('/', 10);
+    f = slash == std::string::npos ? "" : f.substr(slash + 1);
+  }
+  const fs::path p(f);
+  return (p.is_absolute() ? p : dir / p).lexically_normal().string();
+}
+
+void checkMeshes(const urdf::ModelInterface& model, const std::string& origin, UrdfFile& out) {
+  const fs::path dir = fs::path(origin).parent_path();
+  for (const auto& [name, link] : model.links_) {
+    std::vector<urdf::GeometrySharedPtr> geometries;
+    for (const auto& c : link->collision_array) geometries.push_back(c->geometry);
+    for (const auto& v : link->visual_array) geometries.push_back(v->geometry);
+    for (const auto& g : geometries) {
+      if (!g || g->type != urdf::Geometry::MESH) continue;
+      const auto& mesh = static_cast<const urdf::Mesh&>(*g);
+      const std::string resolved = resolveMesh(mesh.filename, dir);
+      if (!fs::is_regular_file(resolved)) {
+        throw fileError(origin, 0,
+                        "link '" + name + "': mesh '" + mesh.filename + "' not found (looked for " +
+                            resolved + ")");
+      }
+      out.mesh_paths[mesh.filename] = resolved;
+    }
+  }
+}
+
+void checkMasses(const urdf::ModelInterface& model, const std::string& origin) {
+  for (const auto& [name, joint] : model.joints_) {
+    if (joint->type == urdf::Joint::FIXED) continue;
+    const auto link = model.getLink(joint->child_link_name);
+    if (!link || !link->inertial || !(link->inertial->mass > 0)) {
+      throw fileError(origin, 0,
+                      "link '" + joint->child_link_name + "' moves (joint '" + name +
+                          "') but has no positive mass in <inertial>");
+    }
+  }
+}
+
+}  // namespace
+
+UrdfFile parseUrdf(const std::string& xml, const std::string& origin) {
+  UrdfFile out;
+  out.path = origin;
+  {
+    static std::mutex mutex;  // console_bridge's handler is process-wide
+    std::lock_guard<std::mutex> lock(mutex);
+    CapturingHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    out.model = urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+    if (!out.model) {
+      throw fileError(
+          origin, 0,
+          "not a valid URDF: " + (handler.errors.empty() ? std::string("urdfdom gave no reason")
+                                                         : trimmedMessage(handler.errors)));
+    }
+  }
+  checkMasses(*out.model, origin);
+  checkMeshes(*out.model, origin, out);
+  return out;
+}
+
+UrdfFile loadUrdf(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw fileError(path, 0, "cannot open URDF");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseUrdf(text.str(), path);
+}
+
+}  // namespace orangesim::sim

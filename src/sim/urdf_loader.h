@@ -1,0 +1,30 @@
+// sim: reading a URDF file through urdfdom and checking what Bullet will need (meshes that exist,
+// mass on every moving link); errors name the file and the link or joint at fault. Thread-safe.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include <urdf_model/model.h>
+#include <urdf_world/types.h>
+
+namespace orangesim::sim {
+
+// A parsed, checked URDF. `mesh_paths` maps each mesh filename as written in the URDF to the
+// file it resolves to (relative to the URDF's folder; "file://" and "package://NAME/" prefixes
+// are resolved against that folder too).
+struct UrdfFile {
+  std::string path;
+  urdf::ModelInterfaceSharedPtr model;
+  std::map<std::string, std::string> mesh_paths;
+};
+
+// Throws orangesim::Error "PATH: MESSAGE" for unreadable files, XML or URDF errors (with
+// urdfdom's own message), missing meshes and moving links without a positive mass.
+UrdfFile loadUrdf(const std::string& path);
+
+// The same for a URDF held in a string; `origin` names it in messages and its folder resolves
+// relative mesh paths.
+UrdfFile parseUrdf(const std::string& xml, const std::string& origin);
+
+}  // namespace orangesim::sim
