@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TIFF REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(Bullet REQUIRED)
 
 add_subdirectory(src)
 

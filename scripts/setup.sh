@@ -24,7 +24,7 @@ packages=(
   # grasp/
   libopencv-dev libtiff-dev
   # sim/
-  liburdfdom-dev liburdfdom-tools
+  libbullet-dev liburdfdom-dev liburdfdom-tools
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -1,5 +1,11 @@
 add_library(orangesim_sim
+  body.cc
+  detail_multibody_builder.cc
+  mesh.cc
   urdf_loader.cc
+  world.cc
 )
 add_library(orangesim::sim ALIAS orangesim_sim)
-target_link_libraries(orangesim_sim PUBLIC orangesim::core urdfdom::urdfdom_model)
+target_link_libraries(orangesim_sim PUBLIC orangesim::core urdfdom::urdfdom_model ${BULLET_LIBRARIES})
+target_include_directories(orangesim_sim SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
+target_compile_definitions(orangesim_sim PUBLIC ${BULLET_DEFINITIONS})

@@ -1,0 +1,88 @@
+#include "sim/body.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "core/error.h"
+#include "sim/bullet_convert.h"
+
+namespace orangesim::sim {
+
+using internal::toBt;
+using internal::toEigen;
+
+bool Body::fixedBase() const { return multibody_->hasFixedBase(); }
+
+int Body::linkIndex(const std::string& link) const {
+  const auto it = link_index_.find(link);
+  if (it == link_index_.end()) throw Error("body '" + name_ + "' has no link '" + link + "'");
+  return it->second;
+}
+
+const Joint& Body::joint(const std::string& name) const {
+  const auto it = joint_index_.find(name);
+  if (it == joint_index_.end()) throw Error("body '" + name_ + "' has no joint '" + name + "'");
+  return joints_[it->second];
+}
+
+Pose Body::linkPose(int index) const {
+  const btTransform com_world = colliders_.at(static_cast<std::size_t>(index + 1))->getWorldTransform();
+  return toEigen(com_world) * com_in_link_[static_cast<std::size_t>(index + 1)].inverse();
+}
+
+Pose Body::linkPose(const std::string& link) const { return linkPose(linkIndex(link)); }
+
+double Body::mass() const {
+  double m = multibody_->getBaseMass();
+  for (int i = 0; i < multibody_->getNumLinks(); ++i) m += multibody_->getLinkMass(i);
+  return m;
+}
+
+Eigen::Vector3d Body::centerOfMass() const {
+  Eigen::Vector3d sum = multibody_->getBaseMass() * toEigen(multibody_->getBasePos());
+  for (int i = 0; i < multibody_->getNumLinks(); ++i) {
+    sum += multibody_->getLinkMass(i) * toEigen(colliders_[static_cast<std::size_t>(i + 1)]->getWorldTransform().getOrigin());
+  }
+  return sum / mass();
+}
+
+double Body::jointPosition(const std::string& name) const {
+  return multibody_->getJointPos(joint(name).link);
+}
+
+double Body::jointVelocity(const std::string& name) const {
+  return multibody_->getJointVel(joint(name).link);
+}
+
+void Body::resetJoint(const std::string& name, double position, double velocity) {
+  const Joint& j = joint(name);
+  multibody_->setJointPos(j.link, btScalar(position));
+  multibody_->setJointVel(j.link, btScalar(velocity));
+  btAlignedObjectArray<btQuaternion> r;
+  btAlignedObjectArray<btVector3> o;
+  multibody_->forwardKinematics(r, o);
+  multibody_->updateCollisionObjectWorldTransforms(r, o);
+}
+
+void Body::resetBasePose(const Pose& link_pose) {
+  multibody_->setBaseWorldTransform(toBt(link_pose * com_in_link_[0]));
+  multibody_->setBaseVel(btVector3(0, 0, 0));
+  multibody_->setBaseOmega(btVector3(0, 0, 0));
+  btAlignedObjectArray<btQuaternion> r;
+  btAlignedObjectArray<btVector3> o;
+  multibody_->forwardKinematics(r, o);
+  multibody_->updateCollisionObjectWorldTransforms(r, o);
+}
+
+Eigen::Vector3d Body::baseLinearVelocity() const { return toEigen(multibody_->getBaseVel()); }
+
+btMultiBodyLinkCollider* Body::collider(int link) const { return colliders_.at(static_cast<std::size_t>(link + 1)); }
+
+void Body::setFriction(int link, double lateral, double rolling, double spinning) {
+  btMultiBodyLinkCollider* c = collider(link);
+  c->setFriction(btScalar(lateral));
+  c->setRollingFriction(btScalar(rolling));
+  c->setSpinningFriction(btScalar(spinning));
+}
+
+}  // namespace orangesim::sim

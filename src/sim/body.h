@@ -1,0 +1,89 @@
+// sim: one body of a world — a robot, an object or a free-floating end effector — as a Bullet
+// multibody built from a URDF, with its links and joints by name. Owned by World.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/pose.h"
+
+class btMultiBody;
+class btMultiBodyLinkCollider;
+class btCollisionShape;
+
+class btMultiBodyDynamicsWorld;
+
+namespace orangesim::sim {
+
+struct UrdfFile;
+struct WorldSettings;
+class Body;
+namespace internal {
+struct BulletStorage;
+void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base, const WorldSettings& settings,
+                    btMultiBodyDynamicsWorld& world, BulletStorage& storage, Body& body);
+}  // namespace internal
+
+enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
+
+// A URDF joint and the Bullet link it moves. Limits in rad or m, effort in N*m or N, velocity
+// in rad/s or m/s; continuous joints have infinite limits.
+struct Joint {
+  std::string name;
+  std::string child_link;
+  JointType type = JointType::kFixed;
+  int link = -1;  // Bullet link index (the child link's)
+  double lower = 0, upper = 0, effort = 0, velocity = 0, damping = 0;
+  bool moves() const { return type != JointType::kFixed; }
+};
+
+class Body {
+ public:
+  const std::string& name() const { return name_; }
+  btMultiBody* multibody() const { return multibody_; }
+  bool fixedBase() const;
+
+  // -1 for the root link; throws Error for an unknown name.
+  int linkIndex(const std::string& link) const;
+  const std::vector<std::string>& linkNames() const { return link_names_; }  // root first
+  const Joint& joint(const std::string& name) const;
+  const std::vector<Joint>& joints() const { return joints_; }
+
+  // The link's URDF frame in the world (not its centre of mass).
+  Pose linkPose(const std::string& link) const;
+  Pose linkPose(int index) const;
+  // Centre of mass of the whole body, world frame (m), and its total mass (kg).
+  Eigen::Vector3d centerOfMass() const;
+  double mass() const;
+
+  double jointPosition(const std::string& joint) const;
+  double jointVelocity(const std::string& joint) const;
+  // Teleports a joint (before a trial starts; not during one).
+  void resetJoint(const std::string& joint, double position, double velocity = 0);
+  // Teleports the root link's URDF frame (and zeroes the base velocity).
+  void resetBasePose(const Pose& link_pose);
+
+  Eigen::Vector3d baseLinearVelocity() const;
+
+  // Friction coefficients of one link's collider (-1: root); Bullet multiplies the two bodies'
+  // lateral coefficients in a contact.
+  void setFriction(int link, double lateral, double rolling, double spinning);
+  btMultiBodyLinkCollider* collider(int link) const;
+
+ private:
+  friend class World;
+  friend void internal::buildMultiBody(const UrdfFile&, const Pose&, bool, const WorldSettings&,
+                                       btMultiBodyDynamicsWorld&, internal::BulletStorage&, Body&);
+  std::string name_;
+  btMultiBody* multibody_ = nullptr;
+  std::vector<std::string> link_names_;
+  std::map<std::string, int> link_index_;
+  std::vector<Joint> joints_;
+  std::map<std::string, std::size_t> joint_index_;
+  std::vector<Pose> com_in_link_;  // per link (root first): the inertial (COM) frame in the link frame
+  std::vector<btMultiBodyLinkCollider*> colliders_;  // root first
+};
+
+}  // namespace orangesim::sim

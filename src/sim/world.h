@@ -1,0 +1,82 @@
+// sim: the Bullet world of one trial — a btMultiBodyDynamicsWorld with its settings, static
+// boxes (table, planes), bodies built from URDFs, a fixed-step loop with pre-step callbacks for
+// controllers, and health checks. Not thread-safe; parallel trials each own a World.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/pose.h"
+#include "sim/body.h"
+#include "sim/urdf_loader.h"
+#include "sim/world_settings.h"
+
+class btMultiBodyDynamicsWorld;
+class btCollisionObject;
+
+namespace orangesim::sim {
+
+// A physics blow-up (NaN, runaway speed, deep penetration), naming the body and the value.
+class SimulationError : public Error {
+ public:
+  using Error::Error;
+};
+
+// One contact point between two colliders, world frame.
+struct ContactPoint {
+  std::string body_a, link_a, body_b, link_b;
+  Eigen::Vector3d position;   // m, on body b
+  Eigen::Vector3d normal;     // on body b, pointing towards a
+  double distance = 0;        // m, negative when penetrating
+  double normal_force = 0;    // N, from the last step's impulse
+};
+
+class World {
+ public:
+  explicit World(const WorldSettings& settings = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldSettings& settings() const { return settings_; }
+  double time() const { return time_; }  // s since construction
+
+  // A static box of full `size` (m) centred at `pose`; lateral friction `friction`.
+  void addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Pose& pose,
+                    double friction = 1.0);
+
+  // Builds a multibody from a checked URDF with its root link frame at `base_pose`. Names must
+  // be unique in the world; throws Error naming the URDF and the link or joint at fault.
+  Body& addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base, const std::string& name);
+  Body& body(const std::string& name);
+  const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
+
+  // Runs before every internal Bullet step with that step's dt: controllers apply torques and
+  // motor targets here (Bullet clears joint torques after each step).
+  void addPreStep(std::function<void(double dt)> callback);
+
+  // Advances one time step (settings().time_step); throws SimulationError on a blow-up.
+  void step();
+  // Steps until `seconds` more have passed (rounded to whole steps).
+  void stepFor(double seconds);
+
+  // Current contacts, optionally only those between two bodies (by name; "" = any).
+  std::vector<ContactPoint> contacts(const std::string& body_a = "", const std::string& body_b = "") const;
+
+  btMultiBodyDynamicsWorld& bullet();
+
+ private:
+  struct Impl;
+  void checkHealth() const;
+
+  WorldSettings settings_;
+  std::unique_ptr<Impl> impl_;
+  std::vector<std::unique_ptr<Body>> bodies_;
+  std::vector<std::function<void(double)>> pre_steps_;
+  double time_ = 0;
+};
+
+}  // namespace orangesim::sim

@@ -1,0 +1,136 @@
+#include "sim/world.h"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace orangesim::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A free box of size (x, y, z) metres and `mass` kg with a uniform-density inertia.
+UrdfFile boxUrdf(double x, double y, double z, double mass) {
+  const double ixx = mass * (y * y + z * z) / 12, iyy = mass * (x * x + z * z) / 12, izz = mass * (x * x + y * y) / 12;
+  const std::string xml = "<robot name='box'><link name='box'><inertial><mass value='" + std::to_string(mass) +
+                          "'/><inertia ixx='" + std::to_string(ixx) + "' ixy='0' ixz='0' iyy='" + std::to_string(iyy) +
+                          "' iyz='0' izz='" + std::to_string(izz) + "'/></inertial><collision><geometry><box size='" +
+                          std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) +
+                          "'/></geometry></collision></link></robot>";
+  return parseUrdf(xml, "box.urdf");
+}
+
+Pose at(double x, double y, double z) {
+  Pose p = Pose::Identity();
+  p.translate(Eigen::Vector3d(x, y, z));
+  return p;
+}
+
+TEST(World, BoxSettlesOnTheTable) {
+  World world;
+  world.addStaticBox("table", {1.0, 1.0, 0.1}, at(0, 0, -0.05));
+  Body& box = world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), at(0, 0, 0.2), false, "box");
+  world.stepFor(1.5);
+  EXPECT_NEAR(box.linkPose("box").translation().z(), 0.05, 0.002);
+  EXPECT_LT(box.baseLinearVelocity().norm(), 1e-3);
+  const auto contacts = world.contacts("box", "table");
+  ASSERT_FALSE(contacts.empty());
+  double force = 0;
+  for (const auto& c : contacts) force += c.normal_force;
+  EXPECT_NEAR(force, 0.5 * 9.81, 0.2);  // the table carries the box's weight
+}
+
+// A box on a plane tilted by `deg` slides once tan(angle) exceeds the friction coefficient
+// (Bullet multiplies the two coefficients: 0.5 x 1.0 here, so atan(0.5) = 26.57 deg).
+double slideAfterOneSecond(double deg) {
+  World world;
+  const double a = deg * kPi / 180;
+  Pose plane = Pose::Identity();
+  plane.rotate(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()));
+  world.addStaticBox("plane", {2.0, 1.0, 0.1}, plane * at(0, 0, -0.05), 1.0);
+  Body& box = world.addBody(boxUrdf(0.1, 0.1, 0.05, 0.3), plane * at(0, 0, 0.0251), false, "box");
+  box.setFriction(-1, 0.5, 0.0, 0.0);
+  world.stepFor(0.2);  // settle the contact
+  const Eigen::Vector3d start = box.linkPose("box").translation();
+  world.stepFor(1.0);
+  return (box.linkPose("box").translation() - start).norm();
+}
+
+TEST(World, SlidesAtTheCoulombAngle) {
+  const double critical = std::atan(0.5) * 180 / kPi;
+  EXPECT_LT(slideAfterOneSecond(critical - 2), 0.001);
+  EXPECT_GT(slideAfterOneSecond(critical + 2), 0.05);
+}
+
+// A point-like bob on a massless-looking rod: small swings have period 2 pi sqrt(L / g).
+TEST(World, PendulumPeriodMatchesTheory) {
+  const std::string xml = R"(<robot name="pendulum">
+    <link name="base"/>
+    <link name="bob"><inertial><origin xyz="0 0 -0.5"/><mass value="1"/>
+      <inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial></link>
+    <joint name="hinge" type="continuous"><parent link="base"/><child link="bob"/><axis xyz="0 1 0"/>
+      <origin xyz="0 0 1" rpy="0 0 0"/><limit effort="10" velocity="10"/></joint>
+  </robot>)";
+  World world;
+  Body& p = world.addBody(parseUrdf(xml, "pendulum.urdf"), Pose::Identity(), true, "pendulum");
+  p.resetJoint("hinge", 0.05);
+  // Time between two successive downward zero crossings of the angle.
+  double previous = p.jointPosition("hinge"), first = -1, period = -1;
+  while (world.time() < 5 && period < 0) {
+    world.step();
+    const double q = p.jointPosition("hinge");
+    if (previous > 0 && q <= 0) {
+      if (first < 0) {
+        first = world.time();
+      } else {
+        period = world.time() - first;
+      }
+    }
+    previous = q;
+  }
+  EXPECT_NEAR(period, 2 * kPi * std::sqrt(0.5 / 9.81), 2 * world.settings().time_step);
+  // The bob hangs 0.5 m below the hinge: the link frame is at the hinge.
+  EXPECT_NEAR(p.linkPose("bob").translation().z(), 1.0, 1e-6);
+}
+
+TEST(World, PrismaticJointStopsAtItsLimit) {
+  const std::string xml = R"(<robot name="slider">
+    <link name="base"/>
+    <link name="carriage"><inertial><mass value="0.2"/>
+      <inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+    <joint name="lift" type="prismatic"><parent link="base"/><child link="carriage"/><axis xyz="0 0 1"/>
+      <limit lower="-0.1" upper="0.3" effort="100" velocity="1"/></joint>
+  </robot>)";
+  World world;
+  Body& s = world.addBody(parseUrdf(xml, "slider.urdf"), Pose::Identity(), true, "slider");
+  world.stepFor(1.0);  // falls under gravity onto the lower limit
+  EXPECT_NEAR(s.jointPosition("lift"), -0.1, 0.005);
+  EXPECT_EQ(s.joint("lift").type, JointType::kPrismatic);
+  EXPECT_DOUBLE_EQ(s.joint("lift").effort, 100);
+}
+
+TEST(World, BlowUpIsASimulationErrorNamingTheBody) {
+  WorldSettings settings;
+  settings.max_linear_speed = 2.0;
+  World world(settings);
+  world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), at(0, 0, 5), false, "falling_box");
+  try {
+    world.stepFor(2.0);  // free fall passes 2 m/s after 0.2 s
+    FAIL() << "expected a simulation error";
+  } catch (const SimulationError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("'falling_box' moves at"));
+  }
+}
+
+TEST(World, UnknownNamesAreErrors) {
+  World world;
+  Body& b = world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), at(0, 0, 1), false, "b");
+  EXPECT_THROW(b.linkIndex("nope"), Error);
+  EXPECT_THROW(b.joint("nope"), Error);
+  EXPECT_THROW(world.body("nope"), Error);
+  EXPECT_THROW(world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), at(0, 0, 1), false, "b"), Error);
+}
+
+}  // namespace
+}  // namespace orangesim::sim
