@@ -24,6 +24,7 @@ find_package(Threads REQUIRED)
 find_package(TIFF REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Bullet REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 add_subdirectory(src)
 

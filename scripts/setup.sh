@@ -24,7 +24,7 @@ packages=(
   # grasp/
   libopencv-dev libtiff-dev
   # sim/
-  libbullet-dev liburdfdom-dev liburdfdom-tools
+  libbullet-dev liburdfdom-dev liburdfdom-tools libtinyxml2-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -6,6 +6,6 @@ add_library(orangesim_sim
   world.cc
 )
 add_library(orangesim::sim ALIAS orangesim_sim)
-target_link_libraries(orangesim_sim PUBLIC orangesim::core urdfdom::urdfdom_model ${BULLET_LIBRARIES})
+target_link_libraries(orangesim_sim PUBLIC orangesim::core urdfdom::urdfdom_model ${BULLET_LIBRARIES} PRIVATE tinyxml2::tinyxml2)
 target_include_directories(orangesim_sim SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
 target_compile_definitions(orangesim_sim PUBLIC ${BULLET_DEFINITIONS})

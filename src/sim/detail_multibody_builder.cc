@@ -204,7 +204,17 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
     auto* collider = new btMultiBodyLinkCollider(mb, i - 1);
     storage.objects.emplace_back(collider);
     collider->setCollisionShape(shape);
+    // Links without <contact> get lateral friction 1: Bullet multiplies the two coefficients of
+    // a contact, so against such a link (a finger pad, the table) the object's own coefficient is
+    // the one that acts.
     collider->setFriction(1.0);
+    const auto contact = urdf.contacts.find(order[static_cast<std::size_t>(i)]->name);
+    if (contact != urdf.contacts.end()) {
+      const LinkContact& c = contact->second;
+      if (c.lateral >= 0) collider->setFriction(btScalar(c.lateral));
+      if (c.rolling >= 0) collider->setRollingFriction(btScalar(c.rolling));
+      if (c.spinning >= 0) collider->setSpinningFriction(btScalar(c.spinning));
+    }
     if (s.friction_anchors) collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     const int group = real ? int(btBroadphaseProxy::DefaultFilter) : 0;
     const int mask = real ? int(btBroadphaseProxy::AllFilter) : 0;

@@ -1,11 +1,13 @@
 #include "sim/urdf_loader.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "core/error.h"
@@ -74,6 +76,29 @@ void checkMasses(const urdf::ModelInterface& model, const std::string& origin) {
   }
 }
 
+// urdfdom skips <contact>; read it from the XML. Values must be finite and non-negative.
+void readContacts(const std::string& xml, const std::string& origin, UrdfFile& out) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str()) != tinyxml2::XML_SUCCESS) return;  // urdfdom already accepted it
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  for (auto* link = robot ? robot->FirstChildElement("link") : nullptr; link; link = link->NextSiblingElement("link")) {
+    const tinyxml2::XMLElement* c = link->FirstChildElement("contact");
+    if (!c) continue;
+    const std::string name = link->Attribute("name") ? link->Attribute("name") : "";
+    LinkContact lc;
+    const std::pair<const char*, double*> fields[] = {
+        {"lateral_friction", &lc.lateral}, {"rolling_friction", &lc.rolling}, {"spinning_friction", &lc.spinning}};
+    for (const auto& [tag, value] : fields) {
+      const tinyxml2::XMLElement* e = c->FirstChildElement(tag);
+      if (!e) continue;
+      if (e->QueryDoubleAttribute("value", value) != tinyxml2::XML_SUCCESS || !std::isfinite(*value) || *value < 0) {
+        throw fileError(origin, e->GetLineNum(), "link '" + name + "': <" + tag + "> needs a non-negative value");
+      }
+    }
+    out.contacts[name] = lc;
+  }
+}
+
 }  // namespace
 
 UrdfFile parseUrdf(const std::string& xml, const std::string& origin) {
@@ -93,6 +118,7 @@ UrdfFile parseUrdf(const std::string& xml, const std::string& origin) {
                                                          : trimmedMessage(handler.errors)));
     }
   }
+  readContacts(xml, origin, out);
   checkMasses(*out.model, origin);
   checkMeshes(*out.model, origin, out);
   return out;

@@ -13,10 +13,18 @@ namespace orangesim::sim {
 // A parsed, checked URDF. `mesh_paths` maps each mesh filename as written in the URDF to the
 // file it resolves to (relative to the URDF's folder; "file://" and "package://NAME/" prefixes
 // are resolved against that folder too).
+// Contact coefficients of one link from the URDF <contact> extension (as PyBullet reads it):
+// <lateral_friction value=".."/>, <rolling_friction .../>, <spinning_friction .../>. A value
+// the link does not give stays negative and the world's default applies.
+struct LinkContact {
+  double lateral = -1, rolling = -1, spinning = -1;
+};
+
 struct UrdfFile {
   std::string path;
   urdf::ModelInterfaceSharedPtr model;
   std::map<std::string, std::string> mesh_paths;
+  std::map<std::string, LinkContact> contacts;  // by link name, only links with <contact>
 };
 
 // Throws orangesim::Error "PATH: MESSAGE" for unreadable files, XML or URDF errors (with
