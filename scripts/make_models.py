@@ -27,7 +27,7 @@ def sphere_inertia(m, r):
 
 
 def f(v):
-    return "%.7g" % v if abs(v) > 1e-15 else "0"
+    return "%.10g" % v if abs(v) > 1e-15 else "0"
 
 
 def vec(*v):

@@ -34,7 +34,7 @@
     <parent link="mount_z_link"/><child link="mount_roll_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-3.141593" upper="3.141593" effort="60" velocity="3"/>
+    <limit lower="-3.141592654" upper="3.141592654" effort="60" velocity="3"/>
   </joint>
   <link name="mount_roll_link">
     <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0001"/></inertial>
@@ -43,7 +43,7 @@
     <parent link="mount_roll_link"/><child link="mount_pitch_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-3.141593" upper="3.141593" effort="60" velocity="3"/>
+    <limit lower="-3.141592654" upper="3.141592654" effort="60" velocity="3"/>
   </joint>
   <link name="mount_pitch_link">
     <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0001"/></inertial>
@@ -52,7 +52,7 @@
     <parent link="mount_pitch_link"/><child link="mount_yaw_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141593" upper="3.141593" effort="60" velocity="3"/>
+    <limit lower="-3.141592654" upper="3.141592654" effort="60" velocity="3"/>
   </joint>
   <link name="mount_yaw_link">
     <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0001"/></inertial>
@@ -75,7 +75,7 @@
     <dynamics damping="0.5"/>
   </joint>
   <link name="gripper_left_finger_link">
-    <inertial><origin xyz="0.165 0.005 0"/><mass value="0.11"/><inertia ixx="2.383333e-05" ixy="0" ixz="0" iyy="0.0001338333" iyz="0" izz="0.0001118333"/></inertial>
+    <inertial><origin xyz="0.165 0.005 0"/><mass value="0.11"/><inertia ixx="2.383333333e-05" ixy="0" ixz="0" iyy="0.0001338333333" iyz="0" izz="0.0001118333333"/></inertial>
     <visual><origin xyz="0.165 0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.01 0.05"/></geometry><material name="c191919"><color rgba="0.1 0.1 0.1 1"/></material></visual>
     <collision><origin xyz="0.165 0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.01 0.05"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -88,7 +88,7 @@
     <dynamics damping="0.5"/>
   </joint>
   <link name="gripper_right_finger_link">
-    <inertial><origin xyz="0.165 -0.005 0"/><mass value="0.11"/><inertia ixx="2.383333e-05" ixy="0" ixz="0" iyy="0.0001338333" iyz="0" izz="0.0001118333"/></inertial>
+    <inertial><origin xyz="0.165 -0.005 0"/><mass value="0.11"/><inertia ixx="2.383333333e-05" ixy="0" ixz="0" iyy="0.0001338333333" iyz="0" izz="0.0001118333333"/></inertial>
     <visual><origin xyz="0.165 -0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.01 0.05"/></geometry><material name="c191919"><color rgba="0.1 0.1 0.1 1"/></material></visual>
     <collision><origin xyz="0.165 -0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.01 0.05"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>

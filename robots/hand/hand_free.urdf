@@ -34,7 +34,7 @@
     <parent link="mount_z_link"/><child link="mount_roll_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-3.141593" upper="3.141593" effort="60" velocity="3"/>
+    <limit lower="-3.141592654" upper="3.141592654" effort="60" velocity="3"/>
   </joint>
   <link name="mount_roll_link">
     <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0001"/></inertial>
@@ -43,7 +43,7 @@
     <parent link="mount_roll_link"/><child link="mount_pitch_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-3.141593" upper="3.141593" effort="60" velocity="3"/>
+    <limit lower="-3.141592654" upper="3.141592654" effort="60" velocity="3"/>
   </joint>
   <link name="mount_pitch_link">
     <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0001"/></inertial>
@@ -52,7 +52,7 @@
     <parent link="mount_pitch_link"/><child link="mount_yaw_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141593" upper="3.141593" effort="60" velocity="3"/>
+    <limit lower="-3.141592654" upper="3.141592654" effort="60" velocity="3"/>
   </joint>
   <link name="mount_yaw_link">
     <inertial><origin xyz="0 0 0"/><mass value="0.05"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0001"/></inertial>
@@ -62,7 +62,7 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
   <link name="hand_link">
-    <inertial><origin xyz="0.06 -0.005 0"/><mass value="0.4"/><inertia ixx="0.0002708333" ixy="0" ixz="0" iyy="0.0006441667" iyz="0" izz="0.0004333333"/></inertial>
+    <inertial><origin xyz="0.06 -0.005 0"/><mass value="0.4"/><inertia ixx="0.0002708333333" ixy="0" ixz="0" iyy="0.0006441666667" iyz="0" izz="0.0004333333333"/></inertial>
     <visual><origin xyz="0.06 -0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.03 0.085"/></geometry><material name="c4c4c54"><color rgba="0.3 0.3 0.33 1"/></material></visual>
     <collision><origin xyz="0.06 -0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.03 0.085"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -71,7 +71,7 @@
     <parent link="hand_link"/><child link="hand_index_1_link"/>
     <origin xyz="0.1265 0 0.03" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_index_1_link">
@@ -84,7 +84,7 @@
     <parent link="hand_index_1_link"/><child link="hand_index_2_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_index_2_link">
@@ -97,11 +97,11 @@
     <parent link="hand_index_2_link"/><child link="hand_index_3_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_index_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766667e-07" ixy="0" ixz="0" iyy="8.666667e-07" iyz="0" izz="8.166667e-07"/></inertial>
+    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
     <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -110,7 +110,7 @@
     <parent link="hand_link"/><child link="hand_middle_1_link"/>
     <origin xyz="0.1335 0 0.01" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_middle_1_link">
@@ -123,7 +123,7 @@
     <parent link="hand_middle_1_link"/><child link="hand_middle_2_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_middle_2_link">
@@ -136,11 +136,11 @@
     <parent link="hand_middle_2_link"/><child link="hand_middle_3_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_middle_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766667e-07" ixy="0" ixz="0" iyy="8.666667e-07" iyz="0" izz="8.166667e-07"/></inertial>
+    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
     <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -149,7 +149,7 @@
     <parent link="hand_link"/><child link="hand_ring_1_link"/>
     <origin xyz="0.1265 0 -0.01" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_ring_1_link">
@@ -162,7 +162,7 @@
     <parent link="hand_ring_1_link"/><child link="hand_ring_2_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_ring_2_link">
@@ -175,11 +175,11 @@
     <parent link="hand_ring_2_link"/><child link="hand_ring_3_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_ring_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766667e-07" ixy="0" ixz="0" iyy="8.666667e-07" iyz="0" izz="8.166667e-07"/></inertial>
+    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
     <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -188,7 +188,7 @@
     <parent link="hand_link"/><child link="hand_little_1_link"/>
     <origin xyz="0.1165 0 -0.03" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_little_1_link">
@@ -201,7 +201,7 @@
     <parent link="hand_little_1_link"/><child link="hand_little_2_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_little_2_link">
@@ -214,24 +214,24 @@
     <parent link="hand_little_2_link"/><child link="hand_little_3_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_little_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766667e-07" ixy="0" ixz="0" iyy="8.666667e-07" iyz="0" izz="8.166667e-07"/></inertial>
+    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
     <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
   </link>
   <joint name="hand_thumb_1_joint" type="revolute">
     <parent link="hand_link"/><child link="hand_thumb_1_link"/>
-    <origin xyz="0.0901 0.0134 -0.038" rpy="1.134464 0 0"/>
+    <origin xyz="0.0901 0.0134 -0.038" rpy="1.134464014 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_thumb_1_link">
-    <inertial><origin xyz="0.01435 0 0"/><mass value="0.014"/><inertia ixx="6.766667e-07" ixy="0" ixz="0" iyy="1.338972e-06" iyz="0" izz="1.259638e-06"/></inertial>
+    <inertial><origin xyz="0.01435 0 0"/><mass value="0.014"/><inertia ixx="6.766666667e-07" ixy="0" ixz="0" iyy="1.338971667e-06" iyz="0" izz="1.259638333e-06"/></inertial>
     <visual><origin xyz="0.01435 0 0" rpy="0 0 0"/><geometry><box size="0.0287 0.016 0.018"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.01435 0 0" rpy="0 0 0"/><geometry><box size="0.0287 0.016 0.018"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -240,11 +240,11 @@
     <parent link="hand_thumb_1_link"/><child link="hand_thumb_2_link"/>
     <origin xyz="0.0287 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_thumb_2_link">
-    <inertial><origin xyz="0.01435 0 0"/><mass value="0.014"/><inertia ixx="6.766667e-07" ixy="0" ixz="0" iyy="1.338972e-06" iyz="0" izz="1.259638e-06"/></inertial>
+    <inertial><origin xyz="0.01435 0 0"/><mass value="0.014"/><inertia ixx="6.766666667e-07" ixy="0" ixz="0" iyy="1.338971667e-06" iyz="0" izz="1.259638333e-06"/></inertial>
     <visual><origin xyz="0.01435 0 0" rpy="0 0 0"/><geometry><box size="0.0287 0.016 0.018"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.01435 0 0" rpy="0 0 0"/><geometry><box size="0.0287 0.016 0.018"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>

@@ -8,7 +8,7 @@
     <origin xyz="0 0 0.0985" rpy="0 0 0"/>
   </joint>
   <link name="base_link">
-    <inertial><origin xyz="0 0 0.05"/><mass value="28"/><inertia ixx="0.6036333" ixy="0" ixz="0" iyy="0.6036333" iyz="0" izz="1.0206"/></inertial>
+    <inertial><origin xyz="0 0 0.05"/><mass value="28"/><inertia ixx="0.6036333333" ixy="0" ixz="0" iyy="0.6036333333" iyz="0" izz="1.0206"/></inertial>
     <visual><origin xyz="0 0 0.05" rpy="0 0 0"/><geometry><cylinder radius="0.27" length="0.2"/></geometry><material name="cf2f2f2"><color rgba="0.95 0.95 0.95 1"/></material></visual>
     <collision><origin xyz="0 0 0.05" rpy="0 0 0"/><geometry><cylinder radius="0.27" length="0.2"/></geometry></collision>
   </link>
@@ -17,7 +17,7 @@
     <origin xyz="-0.062 0 0.193" rpy="0 0 0"/>
   </joint>
   <link name="torso_fixed_link">
-    <inertial><origin xyz="0 0 0.3"/><mass value="8"/><inertia ixx="0.3082667" ixy="0" ixz="0" iyy="0.2752667" iyz="0" izz="0.1035333"/></inertial>
+    <inertial><origin xyz="0 0 0.3"/><mass value="8"/><inertia ixx="0.3082666667" ixy="0" ixz="0" iyy="0.2752666667" iyz="0" izz="0.1035333333"/></inertial>
     <visual><origin xyz="0 0 0.3" rpy="0 0 0"/><geometry><box size="0.23 0.32 0.6"/></geometry><material name="ce5e5e5"><color rgba="0.9 0.9 0.9 1"/></material></visual>
     <collision><origin xyz="0 0 0.3" rpy="0 0 0"/><geometry><box size="0.23 0.32 0.6"/></geometry></collision>
   </link>
@@ -37,7 +37,7 @@
     <parent link="torso_lift_link"/><child link="head_1_link"/>
     <origin xyz="0.182 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.308997" upper="1.308997" effort="5.2" velocity="3"/>
+    <limit lower="-1.308996939" upper="1.308996939" effort="5.2" velocity="3"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="head_1_link">
@@ -47,7 +47,7 @@
     <parent link="head_1_link"/><child link="head_2_link"/>
     <origin xyz="0.005 0 0.098" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-1.047198" upper="0.7853982" effort="2.8" velocity="3"/>
+    <limit lower="-1.047197551" upper="0.7853981634" effort="2.8" velocity="3"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="head_2_link">
@@ -63,7 +63,7 @@
   </link>
   <joint name="head_camera_optical_joint" type="fixed">
     <parent link="head_camera_link"/><child link="head_camera_optical_frame"/>
-    <origin xyz="0 0 0" rpy="-1.570796 0 -1.570796"/>
+    <origin xyz="0 0 0" rpy="-1.570796327 0 -1.570796327"/>
   </joint>
   <link name="head_camera_optical_frame">
   </link>
@@ -71,85 +71,85 @@
     <parent link="torso_lift_link"/><child link="arm_left_1_link"/>
     <origin xyz="0.02556 0.19 -0.171" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.178097" upper="1.570796" effort="43" velocity="1.95"/>
+    <limit lower="-1.178097245" upper="1.570796327" effort="43" velocity="1.95"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_left_1_link">
     <inertial><origin xyz="0.0625 0 0"/><mass value="1.5"/><inertia ixx="0.0027125" ixy="0" ixz="0" iyy="0.0027125" iyz="0" izz="0.00151875"/></inertial>
-    <visual><origin xyz="0.0625 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.125"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.0625 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.125"/></geometry></collision>
+    <visual><origin xyz="0.0625 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.125"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.0625 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.125"/></geometry></collision>
   </link>
   <joint name="arm_left_2_joint" type="revolute">
     <parent link="arm_left_1_link"/><child link="arm_left_2_link"/>
     <origin xyz="0.125 0.0195 -0.031" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.178097" upper="1.570796" effort="43" velocity="1.95"/>
+    <limit lower="-1.178097245" upper="1.570796327" effort="43" velocity="1.95"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_left_2_link">
-    <inertial><origin xyz="0.04475 0 0"/><mass value="1.6"/><inertia ixx="0.001878033" ixy="0" ixz="0" iyy="0.001878033" iyz="0" izz="0.00162"/></inertial>
-    <visual><origin xyz="0.04475 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.0895"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.04475 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.0895"/></geometry></collision>
+    <inertial><origin xyz="0.04475 0 0"/><mass value="1.6"/><inertia ixx="0.001878033333" ixy="0" ixz="0" iyy="0.001878033333" iyz="0" izz="0.00162"/></inertial>
+    <visual><origin xyz="0.04475 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.0895"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.04475 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.0895"/></geometry></collision>
   </link>
   <joint name="arm_left_3_joint" type="revolute">
     <parent link="arm_left_2_link"/><child link="arm_left_3_link"/>
     <origin xyz="0.0895 0 -0.0015" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.7853982" upper="3.926991" effort="26" velocity="2.35"/>
+    <limit lower="-0.7853981634" upper="3.926990817" effort="26" velocity="2.35"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_left_3_link">
     <inertial><origin xyz="0.111 0 0"/><mass value="1.4"/><inertia ixx="0.00645855" ixy="0" ixz="0" iyy="0.00645855" iyz="0" izz="0.0014175"/></inertial>
-    <visual><origin xyz="0.111 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.222"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.111 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.222"/></geometry></collision>
+    <visual><origin xyz="0.111 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.222"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.111 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.222"/></geometry></collision>
   </link>
   <joint name="arm_left_4_joint" type="revolute">
     <parent link="arm_left_3_link"/><child link="arm_left_4_link"/>
     <origin xyz="0.222 0.027 -0.02" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.3926991" upper="2.356194" effort="26" velocity="2.35"/>
+    <limit lower="-0.3926990817" upper="2.35619449" effort="26" velocity="2.35"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_left_4_link">
     <inertial><origin xyz="0.081 0 0"/><mass value="1.2"/><inertia ixx="0.0032319" ixy="0" ixz="0" iyy="0.0032319" iyz="0" izz="0.001215"/></inertial>
-    <visual><origin xyz="0.081 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.162"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.081 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.162"/></geometry></collision>
+    <visual><origin xyz="0.081 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.162"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.081 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.162"/></geometry></collision>
   </link>
   <joint name="arm_left_5_joint" type="revolute">
     <parent link="arm_left_4_link"/><child link="arm_left_5_link"/>
     <origin xyz="0.162 -0.02 0.027" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-2.094395" upper="2.094395" effort="3" velocity="1.95"/>
+    <limit lower="-2.094395102" upper="2.094395102" effort="3" velocity="1.95"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_left_5_link">
     <inertial><origin xyz="0.075 0 0"/><mass value="0.8"/><inertia ixx="0.001745" ixy="0" ixz="0" iyy="0.001745" iyz="0" izz="0.00049"/></inertial>
-    <visual><origin xyz="0.075 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.15"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.075 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.15"/></geometry></collision>
+    <visual><origin xyz="0.075 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.15"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.075 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.15"/></geometry></collision>
   </link>
   <joint name="arm_left_6_joint" type="revolute">
     <parent link="arm_left_5_link"/><child link="arm_left_6_link"/>
     <origin xyz="0.15 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.413717" upper="1.413717" effort="6.6" velocity="1.76"/>
+    <limit lower="-1.413716694" upper="1.413716694" effort="6.6" velocity="1.76"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_left_6_link">
     <inertial><origin xyz="0.025 0 0"/><mass value="0.6"/><inertia ixx="0.00030875" ixy="0" ixz="0" iyy="0.00030875" iyz="0" izz="0.0003675"/></inertial>
-    <visual><origin xyz="0.025 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.05"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.025 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.05"/></geometry></collision>
+    <visual><origin xyz="0.025 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.05"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.025 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.05"/></geometry></collision>
   </link>
   <joint name="arm_left_7_joint" type="revolute">
     <parent link="arm_left_6_link"/><child link="arm_left_7_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-2.094395" upper="2.094395" effort="6.6" velocity="1.76"/>
+    <limit lower="-2.094395102" upper="2.094395102" effort="6.6" velocity="1.76"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_left_7_link">
-    <inertial><origin xyz="0.02865 0 0"/><mass value="0.3"/><inertia ixx="0.0001739573" ixy="0" ixz="0" iyy="0.0001739573" iyz="0" izz="0.00018375"/></inertial>
-    <visual><origin xyz="0.02865 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.0573"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.02865 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.0573"/></geometry></collision>
+    <inertial><origin xyz="0.02865 0 0"/><mass value="0.3"/><inertia ixx="0.00017395725" ixy="0" ixz="0" iyy="0.00017395725" iyz="0" izz="0.00018375"/></inertial>
+    <visual><origin xyz="0.02865 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.0573"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.02865 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.0573"/></geometry></collision>
   </link>
   <joint name="arm_left_tool_joint" type="fixed">
     <parent link="arm_left_7_link"/><child link="arm_left_tool_link"/>
@@ -161,85 +161,85 @@
     <parent link="torso_lift_link"/><child link="arm_right_1_link"/>
     <origin xyz="0.02556 -0.19 -0.171" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.178097" upper="1.570796" effort="43" velocity="1.95"/>
+    <limit lower="-1.178097245" upper="1.570796327" effort="43" velocity="1.95"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_right_1_link">
     <inertial><origin xyz="0.0625 0 0"/><mass value="1.5"/><inertia ixx="0.0027125" ixy="0" ixz="0" iyy="0.0027125" iyz="0" izz="0.00151875"/></inertial>
-    <visual><origin xyz="0.0625 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.125"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.0625 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.125"/></geometry></collision>
+    <visual><origin xyz="0.0625 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.125"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.0625 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.125"/></geometry></collision>
   </link>
   <joint name="arm_right_2_joint" type="revolute">
     <parent link="arm_right_1_link"/><child link="arm_right_2_link"/>
     <origin xyz="0.125 -0.0195 -0.031" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.178097" upper="1.570796" effort="43" velocity="1.95"/>
+    <limit lower="-1.178097245" upper="1.570796327" effort="43" velocity="1.95"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_right_2_link">
-    <inertial><origin xyz="0.04475 0 0"/><mass value="1.6"/><inertia ixx="0.001878033" ixy="0" ixz="0" iyy="0.001878033" iyz="0" izz="0.00162"/></inertial>
-    <visual><origin xyz="0.04475 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.0895"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.04475 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.0895"/></geometry></collision>
+    <inertial><origin xyz="0.04475 0 0"/><mass value="1.6"/><inertia ixx="0.001878033333" ixy="0" ixz="0" iyy="0.001878033333" iyz="0" izz="0.00162"/></inertial>
+    <visual><origin xyz="0.04475 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.0895"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.04475 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.0895"/></geometry></collision>
   </link>
   <joint name="arm_right_3_joint" type="revolute">
     <parent link="arm_right_2_link"/><child link="arm_right_3_link"/>
     <origin xyz="0.0895 0 -0.0015" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.7853982" upper="3.926991" effort="26" velocity="2.35"/>
+    <limit lower="-0.7853981634" upper="3.926990817" effort="26" velocity="2.35"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_right_3_link">
     <inertial><origin xyz="0.111 0 0"/><mass value="1.4"/><inertia ixx="0.00645855" ixy="0" ixz="0" iyy="0.00645855" iyz="0" izz="0.0014175"/></inertial>
-    <visual><origin xyz="0.111 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.222"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.111 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.222"/></geometry></collision>
+    <visual><origin xyz="0.111 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.222"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.111 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.222"/></geometry></collision>
   </link>
   <joint name="arm_right_4_joint" type="revolute">
     <parent link="arm_right_3_link"/><child link="arm_right_4_link"/>
     <origin xyz="0.222 -0.027 -0.02" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.3926991" upper="2.356194" effort="26" velocity="2.35"/>
+    <limit lower="-0.3926990817" upper="2.35619449" effort="26" velocity="2.35"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_right_4_link">
     <inertial><origin xyz="0.081 0 0"/><mass value="1.2"/><inertia ixx="0.0032319" ixy="0" ixz="0" iyy="0.0032319" iyz="0" izz="0.001215"/></inertial>
-    <visual><origin xyz="0.081 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.162"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.081 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.045" length="0.162"/></geometry></collision>
+    <visual><origin xyz="0.081 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.162"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.081 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.045" length="0.162"/></geometry></collision>
   </link>
   <joint name="arm_right_5_joint" type="revolute">
     <parent link="arm_right_4_link"/><child link="arm_right_5_link"/>
     <origin xyz="0.162 0.02 0.027" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-2.094395" upper="2.094395" effort="3" velocity="1.95"/>
+    <limit lower="-2.094395102" upper="2.094395102" effort="3" velocity="1.95"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_right_5_link">
     <inertial><origin xyz="0.075 0 0"/><mass value="0.8"/><inertia ixx="0.001745" ixy="0" ixz="0" iyy="0.001745" iyz="0" izz="0.00049"/></inertial>
-    <visual><origin xyz="0.075 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.15"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.075 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.15"/></geometry></collision>
+    <visual><origin xyz="0.075 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.15"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.075 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.15"/></geometry></collision>
   </link>
   <joint name="arm_right_6_joint" type="revolute">
     <parent link="arm_right_5_link"/><child link="arm_right_6_link"/>
     <origin xyz="0.15 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.413717" upper="1.413717" effort="6.6" velocity="1.76"/>
+    <limit lower="-1.413716694" upper="1.413716694" effort="6.6" velocity="1.76"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_right_6_link">
     <inertial><origin xyz="0.025 0 0"/><mass value="0.6"/><inertia ixx="0.00030875" ixy="0" ixz="0" iyy="0.00030875" iyz="0" izz="0.0003675"/></inertial>
-    <visual><origin xyz="0.025 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.05"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.025 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.05"/></geometry></collision>
+    <visual><origin xyz="0.025 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.05"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.025 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.05"/></geometry></collision>
   </link>
   <joint name="arm_right_7_joint" type="revolute">
     <parent link="arm_right_6_link"/><child link="arm_right_7_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-2.094395" upper="2.094395" effort="6.6" velocity="1.76"/>
+    <limit lower="-2.094395102" upper="2.094395102" effort="6.6" velocity="1.76"/>
     <dynamics damping="0.5"/>
   </joint>
   <link name="arm_right_7_link">
-    <inertial><origin xyz="0.02865 0 0"/><mass value="0.3"/><inertia ixx="0.0001739573" ixy="0" ixz="0" iyy="0.0001739573" iyz="0" izz="0.00018375"/></inertial>
-    <visual><origin xyz="0.02865 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.0573"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
-    <collision><origin xyz="0.02865 0 0" rpy="0 1.570796 0"/><geometry><cylinder radius="0.035" length="0.0573"/></geometry></collision>
+    <inertial><origin xyz="0.02865 0 0"/><mass value="0.3"/><inertia ixx="0.00017395725" ixy="0" ixz="0" iyy="0.00017395725" iyz="0" izz="0.00018375"/></inertial>
+    <visual><origin xyz="0.02865 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.0573"/></geometry><material name="cd8d8d8"><color rgba="0.85 0.85 0.85 1"/></material></visual>
+    <collision><origin xyz="0.02865 0 0" rpy="0 1.570796327 0"/><geometry><cylinder radius="0.035" length="0.0573"/></geometry></collision>
   </link>
   <joint name="arm_right_tool_joint" type="fixed">
     <parent link="arm_right_7_link"/><child link="arm_right_tool_link"/>
@@ -265,7 +265,7 @@
     <dynamics damping="0.5"/>
   </joint>
   <link name="gripper_left_finger_link">
-    <inertial><origin xyz="0.165 0.005 0"/><mass value="0.11"/><inertia ixx="2.383333e-05" ixy="0" ixz="0" iyy="0.0001338333" iyz="0" izz="0.0001118333"/></inertial>
+    <inertial><origin xyz="0.165 0.005 0"/><mass value="0.11"/><inertia ixx="2.383333333e-05" ixy="0" ixz="0" iyy="0.0001338333333" iyz="0" izz="0.0001118333333"/></inertial>
     <visual><origin xyz="0.165 0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.01 0.05"/></geometry><material name="c191919"><color rgba="0.1 0.1 0.1 1"/></material></visual>
     <collision><origin xyz="0.165 0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.01 0.05"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -278,7 +278,7 @@
     <dynamics damping="0.5"/>
   </joint>
   <link name="gripper_right_finger_link">
-    <inertial><origin xyz="0.165 -0.005 0"/><mass value="0.11"/><inertia ixx="2.383333e-05" ixy="0" ixz="0" iyy="0.0001338333" iyz="0" izz="0.0001118333"/></inertial>
+    <inertial><origin xyz="0.165 -0.005 0"/><mass value="0.11"/><inertia ixx="2.383333333e-05" ixy="0" ixz="0" iyy="0.0001338333333" iyz="0" izz="0.0001118333333"/></inertial>
     <visual><origin xyz="0.165 -0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.01 0.05"/></geometry><material name="c191919"><color rgba="0.1 0.1 0.1 1"/></material></visual>
     <collision><origin xyz="0.165 -0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.01 0.05"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -294,7 +294,7 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
   <link name="hand_link">
-    <inertial><origin xyz="0.06 -0.005 0"/><mass value="0.4"/><inertia ixx="0.0002708333" ixy="0" ixz="0" iyy="0.0006441667" iyz="0" izz="0.0004333333"/></inertial>
+    <inertial><origin xyz="0.06 -0.005 0"/><mass value="0.4"/><inertia ixx="0.0002708333333" ixy="0" ixz="0" iyy="0.0006441666667" iyz="0" izz="0.0004333333333"/></inertial>
     <visual><origin xyz="0.06 -0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.03 0.085"/></geometry><material name="c4c4c54"><color rgba="0.3 0.3 0.33 1"/></material></visual>
     <collision><origin xyz="0.06 -0.005 0" rpy="0 0 0"/><geometry><box size="0.11 0.03 0.085"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -303,7 +303,7 @@
     <parent link="hand_link"/><child link="hand_index_1_link"/>
     <origin xyz="0.1265 0 0.03" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_index_1_link">
@@ -316,7 +316,7 @@
     <parent link="hand_index_1_link"/><child link="hand_index_2_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_index_2_link">
@@ -329,11 +329,11 @@
     <parent link="hand_index_2_link"/><child link="hand_index_3_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_index_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766667e-07" ixy="0" ixz="0" iyy="8.666667e-07" iyz="0" izz="8.166667e-07"/></inertial>
+    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
     <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -342,7 +342,7 @@
     <parent link="hand_link"/><child link="hand_middle_1_link"/>
     <origin xyz="0.1335 0 0.01" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_middle_1_link">
@@ -355,7 +355,7 @@
     <parent link="hand_middle_1_link"/><child link="hand_middle_2_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_middle_2_link">
@@ -368,11 +368,11 @@
     <parent link="hand_middle_2_link"/><child link="hand_middle_3_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_middle_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766667e-07" ixy="0" ixz="0" iyy="8.666667e-07" iyz="0" izz="8.166667e-07"/></inertial>
+    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
     <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -381,7 +381,7 @@
     <parent link="hand_link"/><child link="hand_ring_1_link"/>
     <origin xyz="0.1265 0 -0.01" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_ring_1_link">
@@ -394,7 +394,7 @@
     <parent link="hand_ring_1_link"/><child link="hand_ring_2_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_ring_2_link">
@@ -407,11 +407,11 @@
     <parent link="hand_ring_2_link"/><child link="hand_ring_3_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_ring_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766667e-07" ixy="0" ixz="0" iyy="8.666667e-07" iyz="0" izz="8.166667e-07"/></inertial>
+    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
     <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -420,7 +420,7 @@
     <parent link="hand_link"/><child link="hand_little_1_link"/>
     <origin xyz="0.1165 0 -0.03" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_little_1_link">
@@ -433,7 +433,7 @@
     <parent link="hand_little_1_link"/><child link="hand_little_2_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_little_2_link">
@@ -446,24 +446,24 @@
     <parent link="hand_little_2_link"/><child link="hand_little_3_link"/>
     <origin xyz="0.022 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_little_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766667e-07" ixy="0" ixz="0" iyy="8.666667e-07" iyz="0" izz="8.166667e-07"/></inertial>
+    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
     <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
   </link>
   <joint name="hand_thumb_1_joint" type="revolute">
     <parent link="hand_link"/><child link="hand_thumb_1_link"/>
-    <origin xyz="0.0901 0.0134 -0.038" rpy="1.134464 0 0"/>
+    <origin xyz="0.0901 0.0134 -0.038" rpy="1.134464014 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_thumb_1_link">
-    <inertial><origin xyz="0.01435 0 0"/><mass value="0.014"/><inertia ixx="6.766667e-07" ixy="0" ixz="0" iyy="1.338972e-06" iyz="0" izz="1.259638e-06"/></inertial>
+    <inertial><origin xyz="0.01435 0 0"/><mass value="0.014"/><inertia ixx="6.766666667e-07" ixy="0" ixz="0" iyy="1.338971667e-06" iyz="0" izz="1.259638333e-06"/></inertial>
     <visual><origin xyz="0.01435 0 0" rpy="0 0 0"/><geometry><box size="0.0287 0.016 0.018"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.01435 0 0" rpy="0 0 0"/><geometry><box size="0.0287 0.016 0.018"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
@@ -472,11 +472,11 @@
     <parent link="hand_thumb_1_link"/><child link="hand_thumb_2_link"/>
     <origin xyz="0.0287 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.7853982" effort="2" velocity="6.8"/>
+    <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_thumb_2_link">
-    <inertial><origin xyz="0.01435 0 0"/><mass value="0.014"/><inertia ixx="6.766667e-07" ixy="0" ixz="0" iyy="1.338972e-06" iyz="0" izz="1.259638e-06"/></inertial>
+    <inertial><origin xyz="0.01435 0 0"/><mass value="0.014"/><inertia ixx="6.766666667e-07" ixy="0" ixz="0" iyy="1.338971667e-06" iyz="0" izz="1.259638333e-06"/></inertial>
     <visual><origin xyz="0.01435 0 0" rpy="0 0 0"/><geometry><box size="0.0287 0.016 0.018"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
     <collision><origin xyz="0.01435 0 0" rpy="0 0 0"/><geometry><box size="0.0287 0.016 0.018"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>

@@ -1,6 +1,9 @@
 add_library(orangesim_sim
   body.cc
   detail_multibody_builder.cc
+  gripper_controller.cc
+  hand_controller.cc
+  joint_controller.cc
   mesh.cc
   urdf_loader.cc
   world.cc

@@ -10,6 +10,7 @@
 #include "core/pose.h"
 
 class btMultiBody;
+class btMultiBodyJointMotor;
 class btMultiBodyLinkCollider;
 class btCollisionShape;
 
@@ -84,6 +85,10 @@ class Body {
   std::map<std::string, std::size_t> joint_index_;
   std::vector<Pose> com_in_link_;  // per link (root first): the inertial (COM) frame in the link frame
   std::vector<btMultiBodyLinkCollider*> colliders_;  // root first
+  // Joint damping as velocity motors towards 0 whose force is capped at damping * |velocity|:
+  // implicit, so light links with damping stay stable (an explicit -d*v torque on a 12 g
+  // phalanx diverges at 1 kHz).
+  std::vector<std::pair<const Joint*, btMultiBodyJointMotor*>> damping_;
 };
 
 }  // namespace orangesim::sim

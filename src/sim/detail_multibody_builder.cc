@@ -8,6 +8,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <Eigen/Eigenvalues>
 #include <limits>
@@ -150,6 +151,10 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
   mb->setBaseWorldTransform(toBt(base_pose * com[0]));
   mb->setLinearDamping(0);   // no artificial damping: losses come from contacts and joints
   mb->setAngularDamping(0);
+  // Links of one body do not collide with each other (Bullet's default is on; PyBullet's off):
+  // the URDFs' neighbouring phalanges and arm links touch by design. The planner checks the
+  // robot against itself with its own checker.
+  mb->setHasSelfCollision(false);
 
   for (int i = 1; i <= n; ++i) {
     const urdf::Link& link = *order[static_cast<std::size_t>(i)];
@@ -231,6 +236,12 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
   body.com_in_link_ = com;
 
   for (const Joint& j : body.joints_) {
+    if (j.moves() && j.damping > 0) {
+      auto* motor = new btMultiBodyJointMotor(mb, j.link, 0, 0);
+      storage.constraints.emplace_back(motor);
+      world.addMultiBodyConstraint(motor);
+      body.damping_.emplace_back(&j, motor);
+    }
     if (j.type != JointType::kRevolute && j.type != JointType::kPrismatic) continue;
     auto* limit = new btMultiBodyJointLimitConstraint(mb, j.link, btScalar(j.lower), btScalar(j.upper));
     storage.constraints.emplace_back(limit);

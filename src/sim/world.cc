@@ -8,7 +8,9 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -105,18 +107,27 @@ Body& World::body(const std::string& name) {
   throw Error("no body named '" + name + "' in the world");
 }
 
-void World::addPreStep(std::function<void(double)> callback) { pre_steps_.push_back(std::move(callback)); }
+int World::addPreStep(std::function<void(double)> callback) {
+  pre_steps_.emplace_back(next_pre_step_, std::move(callback));
+  return next_pre_step_++;
+}
+
+void World::removePreStep(int id) {
+  pre_steps_.erase(std::remove_if(pre_steps_.begin(), pre_steps_.end(), [id](const auto& p) { return p.first == id; }),
+                   pre_steps_.end());
+}
 
 void World::step() {
   const double dt = settings_.time_step / settings_.substeps;
   for (int k = 0; k < settings_.substeps; ++k) {
     for (auto& b : bodies_) {
-      btMultiBody* mb = b->multibody_;
-      for (const Joint& j : b->joints_) {
-        if (j.damping > 0) mb->addJointTorque(j.link, btScalar(-j.damping * mb->getJointVel(j.link)));
+      for (auto& [joint, motor] : b->damping_) {
+        const double v = b->multibody_->getJointVel(joint->link);
+        motor->setVelocityTarget(0, 1);
+        motor->setMaxAppliedImpulse(btScalar(joint->damping * std::abs(v) * dt));
       }
     }
-    for (auto& f : pre_steps_) f(dt);
+    for (auto& [id, f] : pre_steps_) f(dt);
     // maxSubSteps = 0: exactly one internal step of dt, no interpolation.
     impl_->world.stepSimulation(btScalar(dt), 0, btScalar(dt));
     time_ += dt;

@@ -55,8 +55,10 @@ class World {
   const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
 
   // Runs before every internal Bullet step with that step's dt: controllers apply torques and
-  // motor targets here (Bullet clears joint torques after each step).
-  void addPreStep(std::function<void(double dt)> callback);
+  // motor targets here (Bullet clears joint torques after each step). Returns an id for
+  // removePreStep (controllers remove theirs when destroyed).
+  int addPreStep(std::function<void(double dt)> callback);
+  void removePreStep(int id);
 
   // Advances one time step (settings().time_step); throws SimulationError on a blow-up.
   void step();
@@ -75,7 +77,8 @@ class World {
   WorldSettings settings_;
   std::unique_ptr<Impl> impl_;
   std::vector<std::unique_ptr<Body>> bodies_;
-  std::vector<std::function<void(double)>> pre_steps_;
+  std::vector<std::pair<int, std::function<void(double)>>> pre_steps_;
+  int next_pre_step_ = 0;
   double time_ = 0;
 };
 

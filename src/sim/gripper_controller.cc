@@ -1,0 +1,82 @@
+#include "sim/gripper_controller.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <algorithm>
+#include <cmath>
+
+namespace orangesim::sim {
+namespace {
+constexpr double kPositionGain = 20.0;  // 1/s, when opening to a position
+}
+
+ParallelGripperController::ParallelGripperController(World& world, Body& body, const std::string& left_joint,
+                                                     const std::string& right_joint)
+    : world_(world), body_(body), left_(&body.joint(left_joint)), right_(&body.joint(right_joint)) {
+  btMultiBody* mb = body.multibody();
+  const Joint* joints[2] = {left_, right_};
+  for (int k = 0; k < 2; ++k) {
+    if (joints[k]->type != JointType::kPrismatic) throw Error("gripper finger joint '" + joints[k]->name + "' is not prismatic");
+    motors_[k] = new btMultiBodyJointMotor(mb, joints[k]->link, 0, 0);
+    world.bullet().addMultiBodyConstraint(motors_[k]);
+  }
+  // Gear ratio -1 with both joints opening positively keeps q_left = q_right; erp 1, or the gear
+  // only acts on velocities and the fingers drift apart (PHYSICS.md).
+  gear_ = new btMultiBodyGearConstraint(mb, left_->link, mb, right_->link, btVector3(0, 0, 0), btVector3(0, 0, 0),
+                                        btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+  gear_->setGearRatio(-1);
+  gear_->setErp(1);
+  world.bullet().addMultiBodyConstraint(gear_);
+  target_ = fingerPosition();
+  pre_step_ = world.addPreStep([this](double dt) { update(dt); });
+}
+
+ParallelGripperController::~ParallelGripperController() {
+  world_.removePreStep(pre_step_);
+  world_.bullet().removeMultiBodyConstraint(gear_);
+  delete gear_;
+  for (auto* m : motors_) {
+    world_.bullet().removeMultiBodyConstraint(m);
+    delete m;
+  }
+}
+
+void ParallelGripperController::open(double per_finger) {
+  closing_ = false;
+  target_ = std::clamp(per_finger, left_->lower, left_->upper);
+}
+
+void ParallelGripperController::close() { closing_ = true; }
+
+double ParallelGripperController::fingerPosition() const {
+  const btMultiBody* mb = body_.multibody();
+  return 0.5 * (mb->getJointPos(left_->link) + mb->getJointPos(right_->link));
+}
+
+double ParallelGripperController::asymmetry() const {
+  const btMultiBody* mb = body_.multibody();
+  return std::abs(mb->getJointPos(left_->link) - mb->getJointPos(right_->link));
+}
+
+double ParallelGripperController::gripForce() const {
+  if (last_dt_ <= 0) return 0;
+  return -0.5 * (motors_[0]->getAppliedImpulse(0) + motors_[1]->getAppliedImpulse(0)) / last_dt_;
+}
+
+void ParallelGripperController::update(double dt) {
+  last_dt_ = dt;
+  const btMultiBody* mb = body_.multibody();
+  const Joint* joints[2] = {left_, right_};
+  for (int k = 0; k < 2; ++k) {
+    const double q = mb->getJointPos(joints[k]->link);
+    const double v = closing_ ? -joints[k]->velocity
+                              : std::clamp(kPositionGain * (target_ - q), -joints[k]->velocity, joints[k]->velocity);
+    motors_[k]->setPositionTarget(0, 0);
+    motors_[k]->setVelocityTarget(btScalar(v), 1);
+    motors_[k]->setMaxAppliedImpulse(btScalar(joints[k]->effort * dt));
+  }
+}
+
+}  // namespace orangesim::sim

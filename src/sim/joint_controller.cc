@@ -1,0 +1,68 @@
+#include "sim/joint_controller.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <algorithm>
+#include <cmath>
+
+namespace orangesim::sim {
+
+JointPositionController::JointPositionController(World& world, Body& body, const std::vector<std::string>& joints,
+                                                 double gain)
+    : body_(body), world_(world), gain_(gain) {
+  for (const std::string& name : joints) {
+    const Joint& j = body.joint(name);
+    if (!j.moves()) throw Error("joint '" + name + "' of '" + body.name() + "' is fixed and cannot be controlled");
+    auto* motor = new btMultiBodyJointMotor(body.multibody(), j.link, 0, 0);
+    world.bullet().addMultiBodyConstraint(motor);
+    channels_.push_back({&j, motor, body.jointPosition(name)});
+  }
+  pre_step_ = world.addPreStep([this](double dt) { update(dt); });
+}
+
+JointPositionController::~JointPositionController() {
+  world_.removePreStep(pre_step_);
+  for (auto& c : channels_) {
+    world_.bullet().removeMultiBodyConstraint(c.motor);
+    delete c.motor;
+  }
+}
+
+const JointPositionController::Channel& JointPositionController::channel(const std::string& joint) const {
+  for (const auto& c : channels_) {
+    if (c.joint->name == joint) return c;
+  }
+  throw Error("joint '" + joint + "' is not controlled by this controller");
+}
+
+void JointPositionController::setTarget(const std::string& joint, double position) {
+  auto& c = const_cast<Channel&>(channel(joint));
+  c.target = std::clamp(position, c.joint->lower, c.joint->upper);
+}
+
+double JointPositionController::target(const std::string& joint) const { return channel(joint).target; }
+
+double JointPositionController::maxError() const {
+  double e = 0;
+  for (const auto& c : channels_) e = std::max(e, std::abs(c.target - body_.multibody()->getJointPos(c.joint->link)));
+  return e;
+}
+
+double JointPositionController::appliedEffort(const std::string& joint) const {
+  const Channel& c = channel(joint);
+  return last_dt_ > 0 ? c.motor->getAppliedImpulse(0) / last_dt_ : 0.0;
+}
+
+void JointPositionController::update(double dt) {
+  last_dt_ = dt;
+  for (auto& c : channels_) {
+    const double q = body_.multibody()->getJointPos(c.joint->link);
+    const double v = std::clamp(gain_ * (c.target - q), -c.joint->velocity, c.joint->velocity);
+    c.motor->setPositionTarget(0, 0);
+    c.motor->setVelocityTarget(btScalar(v), 1);
+    c.motor->setMaxAppliedImpulse(btScalar(c.joint->effort * dt));
+  }
+}
+
+}  // namespace orangesim::sim

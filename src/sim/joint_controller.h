@@ -1,0 +1,48 @@
+// sim: joint position control within the URDF's effort and velocity limits, through Bullet joint
+// motors (a velocity servo: v = clamp(gain * error, +-velocity limit), impulse <= effort * dt).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/world.h"
+
+class btMultiBodyJointMotor;
+
+namespace orangesim::sim {
+
+class JointPositionController {
+ public:
+  // Controls `joints` of `body` (by name), holding their current positions until told otherwise.
+  // gain: 1/s from position error to velocity target. Registers itself as a pre-step of `world`
+  // and removes it when destroyed; the world must outlive the controller.
+  JointPositionController(World& world, Body& body, const std::vector<std::string>& joints, double gain = 20.0);
+  ~JointPositionController();
+  JointPositionController(const JointPositionController&) = delete;
+  JointPositionController& operator=(const JointPositionController&) = delete;
+
+  void setTarget(const std::string& joint, double position);
+  double target(const std::string& joint) const;
+  // Largest |target - position| over the controlled joints (rad or m).
+  double maxError() const;
+  // Force or torque the motor applied in the last step (N or N*m), signed along the joint axis.
+  double appliedEffort(const std::string& joint) const;
+
+ private:
+  struct Channel {
+    const Joint* joint;
+    btMultiBodyJointMotor* motor;
+    double target;
+  };
+  const Channel& channel(const std::string& joint) const;
+  void update(double dt);
+
+  Body& body_;
+  World& world_;
+  double gain_;
+  double last_dt_ = 0;
+  int pre_step_ = -1;
+  std::vector<Channel> channels_;
+};
+
+}  // namespace orangesim::sim
