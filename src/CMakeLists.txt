@@ -2,4 +2,5 @@
 add_subdirectory(core)
 add_subdirectory(grasp)
 add_subdirectory(sim)
+add_subdirectory(experiment)
 add_subdirectory(cli)

@@ -1,6 +1,8 @@
 #include "sim/body.h"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include "core/error.h"
@@ -76,7 +78,22 @@ void Body::resetBasePose(const Pose& link_pose) {
 
 Eigen::Vector3d Body::baseLinearVelocity() const { return toEigen(multibody_->getBaseVel()); }
 
+Eigen::AlignedBox3d Body::worldBounds() const {
+  Eigen::AlignedBox3d box;
+  for (const btMultiBodyLinkCollider* c : colliders_) {
+    // Links without geometry carry a tiny sphere that collides with nothing: not part of the body.
+    if (c->getBroadphaseHandle() && c->getBroadphaseHandle()->m_collisionFilterMask == 0) continue;
+    btVector3 lo, hi;
+    c->getCollisionShape()->getAabb(c->getWorldTransform(), lo, hi);
+    box.extend(toEigen(lo));
+    box.extend(toEigen(hi));
+  }
+  return box;
+}
+
 btMultiBodyLinkCollider* Body::collider(int link) const { return colliders_.at(static_cast<std::size_t>(link + 1)); }
+
+void Body::setLateralFriction(int link, double lateral) { collider(link)->setFriction(btScalar(lateral)); }
 
 void Body::setFriction(int link, double lateral, double rolling, double spinning) {
   btMultiBodyLinkCollider* c = collider(link);

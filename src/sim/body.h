@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "core/pose.h"
 
 class btMultiBody;
@@ -67,10 +69,13 @@ class Body {
   void resetBasePose(const Pose& link_pose);
 
   Eigen::Vector3d baseLinearVelocity() const;
+  // World-frame bounding box of all colliders (m), for judging heights above a table.
+  Eigen::AlignedBox3d worldBounds() const;
 
   // Friction coefficients of one link's collider (-1: root); Bullet multiplies the two bodies'
   // lateral coefficients in a contact.
   void setFriction(int link, double lateral, double rolling, double spinning);
+  void setLateralFriction(int link, double lateral);
   btMultiBodyLinkCollider* collider(int link) const;
 
  private:

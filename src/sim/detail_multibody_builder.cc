@@ -60,6 +60,8 @@ btCollisionShape* makeShape(const urdf::Geometry& g, const UrdfFile& urdf, const
       // Each part becomes a convex hull (collision meshes of moving bodies must be convex).
       for (const TriangleMesh& part : meshes) {
         auto* hull = new btConvexHullShape();
+        // The margin first: the AABB and polyhedral features below are computed with it.
+        hull->setMargin(btScalar(s.collision_margin));
         for (const auto& v : part.vertices) {
           hull->addPoint(btVector3(btScalar(v.x() * m.scale.x), btScalar(v.y() * m.scale.y), btScalar(v.z() * m.scale.z)),
                          false);
@@ -89,6 +91,7 @@ btCompoundShape* linkShape(const urdf::Link& link, const Pose& com_in_link, cons
     if (shape) parts.push_back(shape);
     for (btCollisionShape* p : parts) compound->addChildShape(link_to_com * toBt(c->origin), p);
   }
+  compound->recalculateLocalAabb();
   return compound;
 }
 

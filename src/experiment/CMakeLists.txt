@@ -1,0 +1,6 @@
+add_library(orangesim_experiment
+  hold.cc
+  judge.cc
+)
+add_library(orangesim::experiment ALIAS orangesim_experiment)
+target_link_libraries(orangesim_experiment PUBLIC orangesim::sim)

@@ -1,0 +1,165 @@
+#include "experiment/hold.h"
+
+#include <chrono>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "sim/gripper_controller.h"
+#include "sim/joint_controller.h"
+#include "sim/world.h"
+
+namespace orangesim::experiment {
+namespace {
+
+const char* kMountJoints[] = {"mount_x_joint", "mount_y_joint", "mount_z_joint",
+                              "mount_roll_joint", "mount_pitch_joint", "mount_yaw_joint"};
+
+struct EffectorModel {
+  std::string urdf, mount_link, tcp_link;
+  Eigen::Vector3d approach_axis;  // in the TCP frame
+};
+
+EffectorModel model(Effector e, const std::string& root) {
+  if (e == Effector::kGripper) {
+    return {root + "/robots/gripper/gripper_free.urdf", "gripper_link", "gripper_grasping_frame", Eigen::Vector3d::UnitX()};
+  }
+  return {root + "/robots/hand/hand_free.urdf", "hand_link", "hand_grasping_frame", Eigen::Vector3d::UnitY()};
+}
+
+// Drives the 6-DoF mount so that the end effector's TCP reaches `tcp` (world).
+class Mount {
+ public:
+  Mount(sim::World& world, sim::Body& body, const EffectorModel& m)
+      : body_(body),
+        controller_(world, body, std::vector<std::string>(std::begin(kMountJoints), std::end(kMountJoints)), 10.0),
+        mount_to_tcp_(body.linkPose(m.mount_link).inverse() * body.linkPose(m.tcp_link)) {}
+
+  // Joint values whose mount link pose puts the TCP at `tcp`: x, y, z, then roll, pitch, yaw
+  // as chained joint rotations (R = Rx Ry Rz).
+  std::array<double, 6> jointsFor(const Pose& tcp) const {
+    const Pose mount = tcp * mount_to_tcp_.inverse();
+    const Eigen::Vector3d angles = mount.rotation().eulerAngles(0, 1, 2);
+    const Eigen::Vector3d p = mount.translation();
+    return {p.x(), p.y(), p.z(), angles.x(), angles.y(), angles.z()};
+  }
+  void teleport(const Pose& tcp) {
+    const auto q = jointsFor(tcp);
+    for (int i = 0; i < 6; ++i) {
+      body_.resetJoint(kMountJoints[i], q[static_cast<std::size_t>(i)]);
+      controller_.setTarget(kMountJoints[i], q[static_cast<std::size_t>(i)]);
+    }
+  }
+  void moveTo(const Pose& tcp) {
+    const auto q = jointsFor(tcp);
+    for (int i = 0; i < 6; ++i) controller_.setTarget(kMountJoints[i], q[static_cast<std::size_t>(i)]);
+  }
+
+ private:
+  sim::Body& body_;
+  sim::JointPositionController controller_;
+  Pose mount_to_tcp_;
+};
+
+Pose shifted(const Pose& p, const Eigen::Vector3d& world_offset) {
+  Pose q = p;
+  q.translation() += world_offset;
+  return q;
+}
+
+// Moves the TCP in a straight line from `from` to `to` at `speed`, stepping the world.
+void straightLine(sim::World& world, Mount& mount, const Pose& from, const Pose& to, double speed,
+                  const std::function<void()>& each_step = {}) {
+  const double distance = (to.translation() - from.translation()).norm();
+  const long steps = std::max(1L, std::lround(distance / speed / world.settings().time_step));
+  for (long i = 1; i <= steps; ++i) {
+    const double s = double(i) / double(steps);
+    mount.moveTo(shifted(from, s * (to.translation() - from.translation())));
+    world.step();
+    if (each_step) each_step();
+  }
+  // Let the mount settle on the final target.
+  for (int i = 0; i < 24; ++i) world.step();
+}
+
+}  // namespace
+
+std::string toString(Effector e) { return e == Effector::kGripper ? "gripper" : "hand"; }
+
+Effector parseEffector(const std::string& name) {
+  if (name == "gripper") return Effector::kGripper;
+  if (name == "hand") return Effector::kHand;
+  throw Error("unknown end effector '" + name + "' (use gripper or hand)");
+}
+
+HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const EffectorModel em = model(sc.effector, project_root);
+  sim::World world(sc.physics);
+  HoldRecord record;
+  try {
+    Pose table = Pose::Identity();
+    table.translate(Eigen::Vector3d(sc.table_center.x(), sc.table_center.y(), sc.table_height - sc.table_size.z() / 2));
+    world.addStaticBox("table", sc.table_size, table, sc.table_friction);
+    sim::Body& object = world.addBody(sim::loadUrdf(sc.object_urdf), sc.object_pose, false, "object");
+    if (sc.object_friction >= 0) {
+      for (int link = -1; link < int(object.linkNames().size()) - 1; ++link) object.setLateralFriction(link, sc.object_friction);
+    }
+    sim::Body& effector = world.addBody(sim::loadUrdf(em.urdf), Pose::Identity(), true, "effector");
+    Mount mount(world, effector, em);
+
+    const Eigen::Vector3d approach = sc.grasp.rotation() * em.approach_axis;
+    const Pose pre = shifted(sc.grasp, -sc.pregrasp * approach);
+    mount.teleport(pre);
+    std::unique_ptr<sim::ParallelGripperController> gripper;
+    std::unique_ptr<sim::UnderactuatedHandController> hand;
+    if (sc.effector == Effector::kGripper) {
+      effector.resetJoint("gripper_left_finger_joint", sc.gripper_opening);
+      effector.resetJoint("gripper_right_finger_joint", sc.gripper_opening);
+      gripper = std::make_unique<sim::ParallelGripperController>(world, effector, "gripper_left_finger_joint",
+                                                                 "gripper_right_finger_joint");
+      gripper->open(sc.gripper_opening);
+    } else {
+      hand = std::make_unique<sim::UnderactuatedHandController>(world, effector,
+                                                                sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
+    }
+    world.stepFor(0.5);  // the object settles on the table
+
+    straightLine(world, mount, pre, sc.grasp, sc.approach_speed);
+    const Pose object_before_close = object.linkPose(-1);
+    if (gripper) gripper->close();
+    if (hand) hand->close();
+    world.stepFor(sc.close_time);
+    const double pushed = (object.linkPose(-1).translation() - object_before_close.translation()).norm();
+    if (world.contacts("object", "effector").empty()) {
+      record.reason = pushed > 0.02 ? "squeezed out" : "missed";
+      record.detail = fmt::format("no contact after closing; the object moved {:.1f} mm while closing", 1000 * pushed);
+    } else {
+      const Pose lifted = shifted(sc.grasp, Eigen::Vector3d(0, 0, sc.lift));
+      straightLine(world, mount, sc.grasp, lifted, sc.lift_speed);
+      HoldJudge judge(sc.judge, sc.table_height, "object", "effector");
+      auto tcp = [&] { return effector.linkPose(em.tcp_link); };
+      if (object.worldBounds().min().z() - sc.table_height < sc.judge.margin) {
+        record.reason = "missed";
+        record.detail = fmt::format("the object did not come up with the {} ({:.3f} m above the table after the lift)",
+                                    toString(sc.effector), object.worldBounds().min().z() - sc.table_height);
+      } else {
+        judge.start(world, object, tcp());
+        while (!judge.done()) {
+          world.step();
+          judge.observe(world, object, tcp(), gripper ? gripper->gripForce() : 0.0);
+        }
+        record = judge.record();
+      }
+    }
+  } catch (const sim::SimulationError& e) {
+    record = HoldRecord{};
+    record.reason = "sim error";
+    record.detail = e.what();
+  }
+  record.sim_time = world.time();
+  record.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return record;
+}
+
+}  // namespace orangesim::experiment
