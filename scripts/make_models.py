@@ -272,13 +272,15 @@ def five_finger_hand(p, parent, xyz=(0, 0, 0), rpy=(0, 0, 0), mirror=1):
                         shape("box", (length, 0.014, width), (length / 2, 0, 0), color=(0.15, 0.15, 0.15, 1)) +
                         contact(1.0))
             prev, origin = lk, (seg, 0, 0)
-    # Thumb: at (0.0901, 0.0134, -+0.038), turned 65 degrees to oppose the fingers.
+    # Thumb: at (0.0901, 0.0134, -+0.038). Open, it lies back along the palm towards the wrist
+    # (clear of an object held against the palm); its two joints (about -z) swing it through
+    # 90 degrees out of the palm, so that it presses the object towards the curling fingers.
     prev = p + "hand_link"
-    origin, rpy_t = (0.0901, 0.0134, -mirror * 0.038), (mirror * 65 * DEG, 0, 0)
+    origin, rpy_t = (0.0901, 0.0134, -mirror * 0.038), (0, 0, 171 * DEG)
     for k in range(1, 3):
         lk = p + "hand_thumb_%d_link" % k
         length = 0.0287
-        out += joint(p + "hand_thumb_%d_joint" % k, "revolute", prev, lk, xyz=origin, rpy=rpy_t, axis=(0, 0, 1),
+        out += joint(p + "hand_thumb_%d_joint" % k, "revolute", prev, lk, xyz=origin, rpy=rpy_t, axis=(0, 0, -1),
                      limit=(0, 45 * DEG, 2.0, 3.4 * 2), damping=0.002)
         out += link(lk, inertial(0.014, box_inertia(0.014, length, 0.016, 0.018), (length / 2, 0, 0)) +
                     shape("box", (length, 0.016, 0.018), (length / 2, 0, 0), color=(0.15, 0.15, 0.15, 1)) +

@@ -20,7 +20,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config
   # core/ and cli/
-  libeigen3-dev libfmt-dev libspdlog-dev libcli11-dev
+  libeigen3-dev libfmt-dev libspdlog-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   # grasp/
   libopencv-dev libtiff-dev
   # sim/

@@ -3,18 +3,22 @@ include(GoogleTest)
 
 # One test binary per library, mirroring src/ (tests/<lib>/<file>_test.cc).
 function(orangesim_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     ORANGESIM_BINARY="$<TARGET_FILE:orangesim>"
     ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(T_LABEL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 orangesim_test(core_test
-  SOURCES core/progress_test.cc core/table_test.cc core/rng_test.cc
+  SOURCES core/progress_test.cc core/table_test.cc core/rng_test.cc core/config_test.cc
   LIBS orangesim::core)
 
 orangesim_test(grasp_test
@@ -25,6 +29,11 @@ orangesim_test(grasp_test
 orangesim_test(sim_test
   SOURCES sim/urdf_loader_test.cc sim/world_test.cc sim/mesh_test.cc sim/models_test.cc sim/controllers_test.cc
   LIBS orangesim::sim)
+
+orangesim_test(experiment_test
+  SOURCES experiment/hold_test.cc
+  LIBS orangesim::experiment
+  LABEL slow)
 
 orangesim_test(cli_test
   SOURCES cli/cli_test.cc

@@ -171,8 +171,8 @@
   </link>
   <joint name="hand_thumb_1_joint" type="revolute">
     <parent link="hand_link"/><child link="hand_thumb_1_link"/>
-    <origin xyz="0.0901 0.0134 -0.038" rpy="1.134464014 0 0"/>
-    <axis xyz="0 0 1"/>
+    <origin xyz="0.0901 0.0134 -0.038" rpy="0 0 2.984513021"/>
+    <axis xyz="0 0 -1"/>
     <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>
@@ -185,7 +185,7 @@
   <joint name="hand_thumb_2_joint" type="revolute">
     <parent link="hand_thumb_1_link"/><child link="hand_thumb_2_link"/>
     <origin xyz="0.0287 0 0" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/>
+    <axis xyz="0 0 -1"/>
     <limit lower="0" upper="0.7853981634" effort="2" velocity="6.8"/>
     <dynamics damping="0.002"/>
   </joint>

@@ -2,8 +2,10 @@ add_executable(orangesim
   main.cc
   dataset_command.cc
   eval_command.cc
+  hold_command.cc
   maps_command.cc
   options.cc
 )
-target_link_libraries(orangesim PRIVATE orangesim::grasp CLI11::CLI11)
+target_link_libraries(orangesim PRIVATE orangesim::grasp orangesim::experiment CLI11::CLI11)
+target_compile_definitions(orangesim PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(orangesim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -9,5 +9,6 @@ namespace orangesim::cli {
 void addMapsCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 void addDatasetCommand(CLI::App& app);
+void addHoldCommand(CLI::App& app);
 
 }  // namespace orangesim::cli

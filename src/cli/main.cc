@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   orangesim::cli::addMapsCommand(app);
   orangesim::cli::addEvalCommand(app);
   orangesim::cli::addDatasetCommand(app);
+  orangesim::cli::addHoldCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

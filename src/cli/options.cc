@@ -1,6 +1,13 @@
 #include "cli/options.h"
 
+#include <cstdlib>
+
 namespace orangesim::cli {
+
+std::string defaultProjectRoot() {
+  const char* env = std::getenv("ORANGESIM_ROOT");
+  return env && *env ? env : ORANGESIM_SOURCE_DIR;
+}
 
 void DatasetFlags::add(CLI::App& sub) {
   sub.add_option("--dataset", folder, "dataset folder (Jacquard or Cornell layout)")

@@ -11,6 +11,10 @@
 
 namespace orangesim::cli {
 
+// Where robots/, objects/ and experiments/ are: $ORANGESIM_ROOT, else the source tree this
+// binary was built from.
+std::string defaultProjectRoot();
+
 // --dataset (required, an existing folder) and --format (auto-detected by default).
 struct DatasetFlags {
   std::string folder;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/log.h"
 #include "sim/gripper_controller.h"
 #include "sim/joint_controller.h"
 #include "sim/world.h"
@@ -12,7 +13,7 @@
 namespace orangesim::experiment {
 namespace {
 
-const char* kMountJoints[] = {"mount_x_joint", "mount_y_joint", "mount_z_joint",
+const char* kMountJoints[] = {"mount_x_joint",    "mount_y_joint",     "mount_z_joint",
                               "mount_roll_joint", "mount_pitch_joint", "mount_yaw_joint"};
 
 struct EffectorModel {
@@ -22,9 +23,11 @@ struct EffectorModel {
 
 EffectorModel model(Effector e, const std::string& root) {
   if (e == Effector::kGripper) {
-    return {root + "/robots/gripper/gripper_free.urdf", "gripper_link", "gripper_grasping_frame", Eigen::Vector3d::UnitX()};
+    return {root + "/robots/gripper/gripper_free.urdf", "gripper_link", "gripper_grasping_frame",
+            Eigen::Vector3d::UnitX()};
   }
-  return {root + "/robots/hand/hand_free.urdf", "hand_link", "hand_grasping_frame", Eigen::Vector3d::UnitY()};
+  return {root + "/robots/hand/hand_free.urdf", "hand_link", "hand_grasping_frame",
+          Eigen::Vector3d::UnitY()};
 }
 
 // Drives the 6-DoF mount so that the end effector's TCP reaches `tcp` (world).
@@ -32,7 +35,9 @@ class Mount {
  public:
   Mount(sim::World& world, sim::Body& body, const EffectorModel& m)
       : body_(body),
-        controller_(world, body, std::vector<std::string>(std::begin(kMountJoints), std::end(kMountJoints)), 10.0),
+        controller_(world, body,
+                    std::vector<std::string>(std::begin(kMountJoints), std::end(kMountJoints)),
+                    10.0),
         mount_to_tcp_(body.linkPose(m.mount_link).inverse() * body.linkPose(m.tcp_link)) {}
 
   // Joint values whose mount link pose puts the TCP at `tcp`: x, y, z, then roll, pitch, yaw
@@ -52,7 +57,8 @@ class Mount {
   }
   void moveTo(const Pose& tcp) {
     const auto q = jointsFor(tcp);
-    for (int i = 0; i < 6; ++i) controller_.setTarget(kMountJoints[i], q[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 6; ++i)
+      controller_.setTarget(kMountJoints[i], q[static_cast<std::size_t>(i)]);
   }
 
  private:
@@ -60,6 +66,21 @@ class Mount {
   sim::JointPositionController controller_;
   Pose mount_to_tcp_;
 };
+
+// One line per phase for --trace: where the object is and what touches it.
+void tracePhase(bool on, const std::string& phase, const sim::World& world, const sim::Body& object,
+                const Pose& start) {
+  if (!on) return;
+  std::string touching;
+  for (const auto& c : world.contacts("object")) {
+    const std::string other = c.body_b + "/" + c.link_b;
+    if (touching.find(other) == std::string::npos)
+      touching += (touching.empty() ? "" : ", ") + other;
+  }
+  const Eigen::Vector3d d = object.linkPose(-1).translation() - start.translation();
+  log().info("t = {:6.3f} s  after {:<8} object moved ({:+.3f}, {:+.3f}, {:+.3f}) m; touching: {}",
+             world.time(), phase, d.x(), d.y(), d.z(), touching.empty() ? "nothing" : touching);
+}
 
 Pose shifted(const Pose& p, const Eigen::Vector3d& world_offset) {
   Pose q = p;
@@ -99,11 +120,14 @@ HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
   HoldRecord record;
   try {
     Pose table = Pose::Identity();
-    table.translate(Eigen::Vector3d(sc.table_center.x(), sc.table_center.y(), sc.table_height - sc.table_size.z() / 2));
+    table.translate(Eigen::Vector3d(sc.table_center.x(), sc.table_center.y(),
+                                    sc.table_height - sc.table_size.z() / 2));
     world.addStaticBox("table", sc.table_size, table, sc.table_friction);
-    sim::Body& object = world.addBody(sim::loadUrdf(sc.object_urdf), sc.object_pose, false, "object");
+    sim::Body& object =
+        world.addBody(sim::loadUrdf(sc.object_urdf), sc.object_pose, false, "object");
     if (sc.object_friction >= 0) {
-      for (int link = -1; link < int(object.linkNames().size()) - 1; ++link) object.setLateralFriction(link, sc.object_friction);
+      for (int link = -1; link < int(object.linkNames().size()) - 1; ++link)
+        object.setLateralFriction(link, sc.object_friction);
     }
     sim::Body& effector = world.addBody(sim::loadUrdf(em.urdf), Pose::Identity(), true, "effector");
     Mount mount(world, effector, em);
@@ -116,33 +140,42 @@ HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
     if (sc.effector == Effector::kGripper) {
       effector.resetJoint("gripper_left_finger_joint", sc.gripper_opening);
       effector.resetJoint("gripper_right_finger_joint", sc.gripper_opening);
-      gripper = std::make_unique<sim::ParallelGripperController>(world, effector, "gripper_left_finger_joint",
-                                                                 "gripper_right_finger_joint");
+      gripper = std::make_unique<sim::ParallelGripperController>(
+          world, effector, "gripper_left_finger_joint", "gripper_right_finger_joint");
       gripper->open(sc.gripper_opening);
     } else {
-      hand = std::make_unique<sim::UnderactuatedHandController>(world, effector,
-                                                                sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
+      hand = std::make_unique<sim::UnderactuatedHandController>(
+          world, effector, sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
     }
     world.stepFor(0.5);  // the object settles on the table
+    const Pose object_start = object.linkPose(-1);
+    tracePhase(sc.trace, "settle", world, object, object_start);
 
     straightLine(world, mount, pre, sc.grasp, sc.approach_speed);
+    tracePhase(sc.trace, "approach", world, object, object_start);
     const Pose object_before_close = object.linkPose(-1);
     if (gripper) gripper->close();
     if (hand) hand->close();
     world.stepFor(sc.close_time);
-    const double pushed = (object.linkPose(-1).translation() - object_before_close.translation()).norm();
+    tracePhase(sc.trace, "close", world, object, object_start);
+    const double pushed =
+        (object.linkPose(-1).translation() - object_before_close.translation()).norm();
     if (world.contacts("object", "effector").empty()) {
       record.reason = pushed > 0.02 ? "squeezed out" : "missed";
-      record.detail = fmt::format("no contact after closing; the object moved {:.1f} mm while closing", 1000 * pushed);
+      record.detail = fmt::format(
+          "no contact after closing; the object moved {:.1f} mm while closing", 1000 * pushed);
     } else {
       const Pose lifted = shifted(sc.grasp, Eigen::Vector3d(0, 0, sc.lift));
       straightLine(world, mount, sc.grasp, lifted, sc.lift_speed);
+      tracePhase(sc.trace, "lift", world, object, object_start);
       HoldJudge judge(sc.judge, sc.table_height, "object", "effector");
       auto tcp = [&] { return effector.linkPose(em.tcp_link); };
       if (object.worldBounds().min().z() - sc.table_height < sc.judge.margin) {
-        record.reason = "missed";
-        record.detail = fmt::format("the object did not come up with the {} ({:.3f} m above the table after the lift)",
-                                    toString(sc.effector), object.worldBounds().min().z() - sc.table_height);
+        // It was touched after closing but stayed down: it slid out of the grasp while lifting.
+        record.reason = "slipped";
+        record.detail = fmt::format(
+            "the object slid out while lifting ({:.3f} m above the table after the lift)",
+            object.worldBounds().min().z() - sc.table_height);
       } else {
         judge.start(world, object, tcp());
         while (!judge.done()) {
@@ -158,7 +191,8 @@ HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
     record.detail = e.what();
   }
   record.sim_time = world.time();
-  record.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  record.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return record;
 }
 

@@ -19,26 +19,28 @@ Effector parseEffector(const std::string& name);  // "gripper" or "hand"; throws
 
 struct HoldScenario {
   std::string name;
-  std::string object_urdf;         // path to the object's URDF
-  Pose object_pose = Pose::Identity();  // object's root link frame, world (z up; table top at table_height)
+  std::string object_urdf;  // path to the object's URDF
+  Pose object_pose =
+      Pose::Identity();  // object's root link frame, world (z up; table top at table_height)
   Effector effector = Effector::kGripper;
   // The end effector's grasp frame (TCP) at the grasp, world. Gripper: x = approach direction,
   // y = closing direction. Hand: y = approach (out of the palm), x = along the fingers.
   Pose grasp = Pose::Identity();
-  double table_height = 0.72;      // m, top surface
+  double table_height = 0.72;                  // m, top surface
   Eigen::Vector2d table_center{0.8, 0.0};      // m, world x and y of the top's centre
   Eigen::Vector3d table_size{1.2, 0.8, 0.04};  // m
   double table_friction = 1.0;
-  double object_friction = -1;     // lateral, overrides the URDF's when >= 0
-  double pregrasp = 0.15;          // m back along the approach axis
-  double approach_speed = 0.08;    // m/s
-  double gripper_opening = 0.04;   // m per finger before closing
-  double close_time = 1.5;         // s allowed for closing
-  double lift = 0.2;               // m
-  double lift_speed = 0.1;         // m/s
+  double object_friction = -1;    // lateral, overrides the URDF's when >= 0
+  double pregrasp = 0.15;         // m back along the approach axis
+  double approach_speed = 0.08;   // m/s
+  double gripper_opening = 0.04;  // m per finger before closing
+  double close_time = 1.5;        // s allowed for closing
+  double lift = 0.2;              // m
+  double lift_speed = 0.1;        // m/s
   sim::WorldSettings physics;
   sim::HandSettings hand;
   JudgeSettings judge;
+  bool trace = false;  // log each phase: object displacement and which links touch it
 };
 
 // Runs one hold; never throws for physics: a blow-up is a record with reason "sim error".

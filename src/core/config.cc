@@ -1,0 +1,138 @@
+#include "core/config.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace orangesim {
+
+Config::Config(YAML::Node node, std::string origin, std::string prefix)
+    : node_(std::move(node)), origin_(std::move(origin)), prefix_(std::move(prefix)) {}
+
+Config Config::parse(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw fileError(origin, e.mark.line + 1, "not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw fileError(origin, 1, "expected a mapping of keys to values at the top");
+  return Config(root, origin, "");
+}
+
+Config Config::load(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw fileError(path, 0, "cannot open");
+  } catch (const YAML::Exception& e) {
+    throw fileError(path, e.mark.line + 1, "not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw fileError(path, 1, "expected a mapping of keys to values at the top");
+  return Config(root, path, "");
+}
+
+std::string Config::where(const std::string& key) const {
+  const YAML::Node n = node_[key];
+  const int line =
+      n.IsDefined() ? n.Mark().line + 1 : (node_.Mark().line >= 0 ? node_.Mark().line + 1 : 0);
+  return origin_ + ":" + std::to_string(line) + ": key '" + prefix_ + key + "'";
+}
+
+bool Config::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+
+YAML::Node Config::value(const std::string& key) const {
+  if (!has(key)) throw Error(where(key) + " is required");
+  return node_[key];
+}
+
+Config Config::section(const std::string& key) const {
+  if (!has(key)) return Config(YAML::Node(YAML::NodeType::Map), origin_, prefix_ + key + ".");
+  const YAML::Node n = node_[key];
+  if (!n.IsMap()) throw Error(where(key) + ": expected a mapping");
+  return Config(n, origin_, prefix_ + key + ".");
+}
+
+double Config::number(const std::string& key) const {
+  const YAML::Node n = value(key);
+  double v;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+    throw Error(where(key) + ": expected a finite number");
+  }
+  return v;
+}
+
+double Config::number(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+int Config::integer(const std::string& key, int fallback) const {
+  if (!has(key)) return fallback;
+  int v;
+  if (!node_[key].IsScalar() || !YAML::convert<int>::decode(node_[key], v)) {
+    throw Error(where(key) + ": expected a whole number");
+  }
+  return v;
+}
+
+bool Config::flag(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  bool v;
+  if (!node_[key].IsScalar() || !YAML::convert<bool>::decode(node_[key], v)) {
+    throw Error(where(key) + ": expected true or false");
+  }
+  return v;
+}
+
+std::string Config::text(const std::string& key) const {
+  const YAML::Node n = value(key);
+  if (!n.IsScalar()) throw Error(where(key) + ": expected a string");
+  return n.as<std::string>();
+}
+
+std::string Config::text(const std::string& key, const std::string& fallback) const {
+  return has(key) ? text(key) : fallback;
+}
+
+std::vector<double> Config::numbers(const std::string& key, std::size_t count) const {
+  const YAML::Node n = value(key);
+  if (!n.IsSequence() || n.size() != count) {
+    throw Error(where(key) + ": expected a list of " + std::to_string(count) + " numbers");
+  }
+  std::vector<double> out;
+  for (const auto& item : n) {
+    double v;
+    if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v)) {
+      throw Error(where(key) + ": expected a list of " + std::to_string(count) + " finite numbers");
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+Eigen::Vector3d Config::vector3(const std::string& key) const {
+  const auto v = numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+Eigen::Vector3d Config::vector3(const std::string& key, const Eigen::Vector3d& fallback) const {
+  return has(key) ? vector3(key) : fallback;
+}
+
+void Config::allowOnly(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    bool ok = false;
+    for (const char* a : allowed) ok |= key == a;
+    if (!ok) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      throw Error(origin_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": unknown key '" +
+                  prefix_ + key + "' (known: " + list + ")");
+    }
+  }
+}
+
+}  // namespace orangesim

@@ -1,0 +1,143 @@
+#include "experiment/scenario_io.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+
+namespace orangesim::experiment {
+namespace fs = std::filesystem;
+
+sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
+  c.allowOnly({"time_step", "substeps", "solver_iterations", "contact_erp", "friction_erp",
+               "global_cfm", "linear_slop", "warm_start", "split_impulse", "friction_anchors",
+               "multipoint_iterations", "collision_margin", "max_linear_speed", "max_angular_speed",
+               "max_penetration", "gravity"});
+  s.gravity = c.vector3("gravity", s.gravity);
+  s.time_step = c.number("time_step", s.time_step);
+  s.substeps = c.integer("substeps", s.substeps);
+  s.solver_iterations = c.integer("solver_iterations", s.solver_iterations);
+  s.contact_erp = c.number("contact_erp", s.contact_erp);
+  s.friction_erp = c.number("friction_erp", s.friction_erp);
+  s.global_cfm = c.number("global_cfm", s.global_cfm);
+  s.linear_slop = c.number("linear_slop", s.linear_slop);
+  s.warm_start = c.number("warm_start", s.warm_start);
+  s.split_impulse = c.flag("split_impulse", s.split_impulse);
+  s.friction_anchors = c.flag("friction_anchors", s.friction_anchors);
+  s.multipoint_iterations = c.integer("multipoint_iterations", s.multipoint_iterations);
+  s.collision_margin = c.number("collision_margin", s.collision_margin);
+  s.max_linear_speed = c.number("max_linear_speed", s.max_linear_speed);
+  s.max_angular_speed = c.number("max_angular_speed", s.max_angular_speed);
+  s.max_penetration = c.number("max_penetration", s.max_penetration);
+  if (!(s.time_step > 0 && s.time_step <= 0.1))
+    throw Error(c.where("time_step") + ": must be in (0, 0.1] s");
+  if (s.substeps < 1) throw Error(c.where("substeps") + ": must be at least 1");
+  if (s.solver_iterations < 1) throw Error(c.where("solver_iterations") + ": must be at least 1");
+  return s;
+}
+
+Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& a, int primary, const Eigen::Vector3d& b,
+                              int secondary, const std::string& what) {
+  if (a.norm() < 1e-9) throw Error(what + ": the approach direction is zero");
+  const Eigen::Vector3d p = a.normalized();
+  const Eigen::Vector3d q0 = b - b.dot(p) * p;
+  if (q0.norm() < 1e-6) throw Error(what + ": the two directions are parallel");
+  const Eigen::Vector3d q = q0.normalized();
+  Eigen::Matrix3d r;
+  r.col(primary) = p;
+  r.col(secondary) = q;
+  const int third = 3 - primary - secondary;
+  // Right-handed: col(third) follows from the cyclic order of the other two.
+  r.col(third) = ((primary + 1) % 3 == secondary) ? p.cross(q) : q.cross(p);
+  return r;
+}
+
+HoldScenario parseHoldScenario(const Config& c, const std::string& project_root) {
+  c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction", "effector",
+               "grasp", "table", "motion", "physics", "judge", "hand"});
+  HoldScenario s;
+  s.name = c.text("name", fs::path(c.origin()).stem().string());
+  s.effector = parseEffector(c.text("effector"));
+
+  const std::string object = c.text("object");
+  const fs::path as_path = fs::path(c.origin()).parent_path() / object;
+  s.object_urdf = object.size() > 5 && object.substr(object.size() - 5) == ".urdf"
+                      ? as_path.lexically_normal().string()
+                      : (fs::path(project_root) / "objects" / object / (object + ".urdf")).string();
+  if (!fs::exists(s.object_urdf)) throw Error(c.where("object") + ": no URDF at " + s.object_urdf);
+
+  const Config table = c.section("table");
+  table.allowOnly({"height", "center", "size", "friction"});
+  s.table_height = table.number("height", s.table_height);
+  if (table.has("center")) {
+    const auto v = table.numbers("center", 2);
+    s.table_center = {v[0], v[1]};
+  }
+  s.table_size = table.vector3("size", s.table_size);
+  s.table_friction = table.number("friction", s.table_friction);
+
+  const auto xy = c.numbers("object_position", 2);
+  s.object_pose = Pose::Identity();
+  s.object_pose.translate(Eigen::Vector3d(xy[0], xy[1], s.table_height + 0.001));
+  s.object_pose.rotate(Eigen::AngleAxisd(c.number("object_yaw", 0.0), Eigen::Vector3d::UnitZ()));
+  s.object_friction = c.number("object_friction", -1.0);
+
+  const Config grasp = c.section("grasp");
+  grasp.allowOnly({"position", "approach", "axis"});
+  s.grasp = Pose::Identity();
+  s.grasp.translate(grasp.vector3("position"));
+  // Gripper TCP: x = approach, y = closing. Hand TCP: y = approach, x = along the fingers.
+  const bool gripper = s.effector == Effector::kGripper;
+  s.grasp.rotate(frameFromAxes(grasp.vector3("approach"), gripper ? 0 : 1, grasp.vector3("axis"),
+                               gripper ? 1 : 0, grasp.where("axis")));
+
+  const Config motion = c.section("motion");
+  motion.allowOnly({"pregrasp", "approach_speed", "opening", "close_time", "lift", "lift_speed"});
+  s.pregrasp = motion.number("pregrasp", gripper ? 0.15 : 0.10);
+  s.approach_speed = motion.number("approach_speed", s.approach_speed);
+  s.gripper_opening = motion.number("opening", s.gripper_opening);
+  s.close_time = motion.number("close_time", s.close_time);
+  s.lift = motion.number("lift", s.lift);
+  s.lift_speed = motion.number("lift_speed", s.lift_speed);
+  if (s.approach_speed <= 0 || s.lift_speed <= 0)
+    throw Error(motion.where("approach_speed") + ": speeds must be positive");
+
+  // The hand's 10-20 g phalanges need a finer step than the gripper (PHYSICS.md).
+  sim::WorldSettings physics;
+  if (!gripper) physics.time_step = 1.0 / 1000;
+  s.physics = readPhysics(c.section("physics"), physics);
+
+  const Config judge = c.section("judge");
+  judge.allowOnly({"hold_time", "margin", "slip_tolerance", "contact_grace"});
+  s.judge.hold_time = judge.number("hold_time", s.judge.hold_time);
+  s.judge.margin = judge.number("margin", s.judge.margin);
+  s.judge.slip_tolerance = judge.number("slip_tolerance", s.judge.slip_tolerance);
+  s.judge.contact_grace = judge.number("contact_grace", s.judge.contact_grace);
+
+  const Config hand = c.section("hand");
+  hand.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring"});
+  s.hand.max_tension = hand.number("max_tension", s.hand.max_tension);
+  s.hand.tendon_speed = hand.number("tendon_speed", s.hand.tendon_speed);
+  s.hand.tendon_stiffness = hand.number("tendon_stiffness", s.hand.tendon_stiffness);
+  s.hand.spring = hand.number("spring", s.hand.spring);
+  return s;
+}
+
+HoldScenario loadHoldScenario(const std::string& path, const std::string& project_root) {
+  return parseHoldScenario(Config::load(path), project_root);
+}
+
+nlohmann::json toJson(const HoldRecord& r) {
+  return {{"held", r.held},
+          {"reason", r.reason},
+          {"detail", r.detail},
+          {"held_for_s", r.held_for},
+          {"slip_m", r.slip},
+          {"mean_contacts", r.mean_contacts},
+          {"grip_force_n", r.grip_force},
+          {"commanded_force_n", r.commanded_force},
+          {"lift_height_m", r.lift_height},
+          {"sim_time_s", r.sim_time},
+          {"wall_time_s", r.wall_time}};
+}
+
+}  // namespace orangesim::experiment

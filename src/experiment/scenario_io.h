@@ -1,0 +1,31 @@
+// experiment: scenario files (YAML) to scenario structs, and trial records to JSON; the one place
+// where file formats meet the experiment types.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/config.h"
+#include "experiment/hold.h"
+
+namespace orangesim::experiment {
+
+// physics: {time_step, substeps, solver_iterations, contact_erp, friction_erp, global_cfm,
+// linear_slop, warm_start, split_impulse, friction_anchors, multipoint_iterations,
+// collision_margin, max_linear_speed, max_angular_speed, max_penetration}
+sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings defaults = {});
+
+// A hold scenario (experiments/hold/*.yaml); objects are ids under project_root/objects/ or
+// paths to URDFs (relative to the scenario file). Throws Error naming file, line and key.
+HoldScenario loadHoldScenario(const std::string& path, const std::string& project_root);
+HoldScenario parseHoldScenario(const Config& c, const std::string& project_root);
+
+nlohmann::json toJson(const HoldRecord& r);
+
+// The rotation whose `primary` column is `a` and whose `secondary` column is `b` made
+// orthogonal to it (right-handed); throws Error naming `what` when they are parallel or zero.
+Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& a, int primary, const Eigen::Vector3d& b,
+                              int secondary, const std::string& what);
+
+}  // namespace orangesim::experiment

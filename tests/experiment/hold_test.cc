@@ -1,0 +1,92 @@
+// Scripted holds with the real contact physics: what must hold holds, what Coulomb says must slip
+// slips, and broken scenario files say what is wrong.
+#include "experiment/hold.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "experiment/scenario_io.h"
+#include "testutil/temp_dir.h"
+
+namespace orangesim::experiment {
+namespace {
+
+const std::string kRoot = ORANGESIM_SOURCE_DIR;
+
+HoldScenario scenario(const std::string& name) {
+  return loadHoldScenario(kRoot + "/experiments/hold/" + name + ".yaml", kRoot);
+}
+
+class GripperHold : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GripperHold, HoldsForTenSeconds) {
+  const HoldRecord r = runHold(scenario(GetParam()), kRoot);
+  EXPECT_TRUE(r.held) << r.reason << ": " << r.detail;
+  EXPECT_EQ(r.reason, "held");
+  EXPECT_NEAR(r.held_for, 10.0, 0.01);
+  EXPECT_LT(r.slip, 0.005);
+  EXPECT_GT(r.lift_height, 0.15);
+  EXPECT_GT(r.grip_force, 5.0);
+  EXPECT_LE(r.commanded_force, 16.0 + 1e-3);  // never more than the finger motors' limit
+}
+
+INSTANTIATE_TEST_SUITE_P(YcbObjects, GripperHold,
+                         ::testing::Values("chips_can_gripper", "cracker_box_gripper",
+                                           "pear_gripper", "mug_gripper", "foam_brick_gripper"));
+
+// 2 mu F >= m g: the 205 g can needs mu >= 0.063 with 16 N per finger; at mu = 0.02 it must slip.
+TEST(HoldPhysics, NearZeroFrictionLetsTheCanSlip) {
+  HoldScenario s = scenario("chips_can_gripper");
+  s.object_friction = 0.02;
+  const HoldRecord r = runHold(s, kRoot);
+  EXPECT_FALSE(r.held);
+  EXPECT_EQ(r.reason, "slipped") << r.detail;
+}
+
+// Just above the Coulomb limit the same grasp holds.
+TEST(HoldPhysics, FrictionAboveTheCoulombLimitHolds) {
+  HoldScenario s = scenario("chips_can_gripper");
+  s.object_friction = 0.08;  // 2 * 0.08 * 16 N = 2.56 N > 2.01 N
+  const HoldRecord r = runHold(s, kRoot);
+  EXPECT_TRUE(r.held) << r.reason << ": " << r.detail;
+}
+
+TEST(HoldPhysics, SameScenarioSameRecord) {
+  const HoldRecord a = runHold(scenario("pear_gripper"), kRoot);
+  const HoldRecord b = runHold(scenario("pear_gripper"), kRoot);
+  EXPECT_EQ(a.held, b.held);
+  EXPECT_DOUBLE_EQ(a.slip, b.slip);
+  EXPECT_DOUBLE_EQ(a.grip_force, b.grip_force);
+  EXPECT_DOUBLE_EQ(a.lift_height, b.lift_height);
+}
+
+TEST(HoldScenarioFile, ErrorsNameTheKey) {
+  testing::TempDir dir;
+  testing::writeFile(dir / "bad.yaml",
+                     "object: 001_chips_can\nobject_position: [0.6, 0]\neffector: claw\n");
+  try {
+    loadHoldScenario(dir / "bad.yaml", kRoot);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("unknown end effector 'claw'"));
+  }
+  testing::writeFile(dir / "bad2.yaml",
+                     "object: 999_nothing\nobject_position: [0.6, 0]\neffector: gripper\ngrasp: "
+                     "{position: [0, 0, 1], "
+                     "approach: [0, 0, -1], axis: [0, 1, 0]}\n");
+  EXPECT_THROW(loadHoldScenario(dir / "bad2.yaml", kRoot), Error);
+  testing::writeFile(dir / "bad3.yaml",
+                     "object: 001_chips_can\nobject_position: [0.6, 0]\neffector: gripper\ngrasp: "
+                     "{position: [0, 0, 1], "
+                     "approach: [0, 0, -1], axis: [0, 0, 1]}\n");
+  try {
+    loadHoldScenario(dir / "bad3.yaml", kRoot);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("parallel"));
+  }
+}
+
+}  // namespace
+}  // namespace orangesim::experiment
