@@ -264,7 +264,7 @@ def five_finger_hand(p, parent, xyz=(0, 0, 0), rpy=(0, 0, 0), mirror=1):
         origin = (x, 0.0, mirror * z)
         for k in range(1, 4):
             lk = p + "hand_%s_%d_link" % (name, k)
-            length = seg if k < 3 else seg + 0.006  # the distal phalanx carries the tip
+            length = seg if k < 3 else seg + 0.015  # the distal phalanx carries the 15 mm tip
             m = 0.012 if k < 3 else 0.010
             out += joint(p + "hand_%s_%d_joint" % (name, k), "revolute", prev, lk, xyz=origin, axis=(0, 0, 1),
                          limit=(0, 45 * DEG, 2.0, 3.4 * 2), damping=0.002)

@@ -101,9 +101,9 @@
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_index_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
-    <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
-    <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
+    <inertial><origin xyz="0.0185 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="1.354166667e-06" iyz="0" izz="1.304166667e-06"/></inertial>
+    <visual><origin xyz="0.0185 0 0" rpy="0 0 0"/><geometry><box size="0.037 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
+    <collision><origin xyz="0.0185 0 0" rpy="0 0 0"/><geometry><box size="0.037 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
   </link>
   <joint name="hand_middle_1_joint" type="revolute">
@@ -140,9 +140,9 @@
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_middle_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
-    <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
-    <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
+    <inertial><origin xyz="0.0185 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="1.354166667e-06" iyz="0" izz="1.304166667e-06"/></inertial>
+    <visual><origin xyz="0.0185 0 0" rpy="0 0 0"/><geometry><box size="0.037 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
+    <collision><origin xyz="0.0185 0 0" rpy="0 0 0"/><geometry><box size="0.037 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
   </link>
   <joint name="hand_ring_1_joint" type="revolute">
@@ -179,9 +179,9 @@
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_ring_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
-    <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
-    <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
+    <inertial><origin xyz="0.0185 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="1.354166667e-06" iyz="0" izz="1.304166667e-06"/></inertial>
+    <visual><origin xyz="0.0185 0 0" rpy="0 0 0"/><geometry><box size="0.037 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
+    <collision><origin xyz="0.0185 0 0" rpy="0 0 0"/><geometry><box size="0.037 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
   </link>
   <joint name="hand_little_1_joint" type="revolute">
@@ -218,9 +218,9 @@
     <dynamics damping="0.002"/>
   </joint>
   <link name="hand_little_3_link">
-    <inertial><origin xyz="0.014 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="8.666666667e-07" iyz="0" izz="8.166666667e-07"/></inertial>
-    <visual><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
-    <collision><origin xyz="0.014 0 0" rpy="0 0 0"/><geometry><box size="0.028 0.014 0.016"/></geometry></collision>
+    <inertial><origin xyz="0.0185 0 0"/><mass value="0.01"/><inertia ixx="3.766666667e-07" ixy="0" ixz="0" iyy="1.354166667e-06" iyz="0" izz="1.304166667e-06"/></inertial>
+    <visual><origin xyz="0.0185 0 0" rpy="0 0 0"/><geometry><box size="0.037 0.014 0.016"/></geometry><material name="c262626"><color rgba="0.15 0.15 0.15 1"/></material></visual>
+    <collision><origin xyz="0.0185 0 0" rpy="0 0 0"/><geometry><box size="0.037 0.014 0.016"/></geometry></collision>
     <contact><lateral_friction value="1"/><rolling_friction value="0"/><spinning_friction value="0"/></contact>
   </link>
   <joint name="hand_thumb_1_joint" type="revolute">

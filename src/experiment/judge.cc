@@ -4,8 +4,12 @@
 
 namespace orangesim::experiment {
 
-HoldJudge::HoldJudge(const JudgeSettings& settings, double table_height, std::string object, std::string effector)
-    : settings_(settings), table_height_(table_height), object_(std::move(object)), effector_(std::move(effector)) {}
+HoldJudge::HoldJudge(const JudgeSettings& settings, double table_height, std::string object,
+                     std::string effector)
+    : settings_(settings),
+      table_height_(table_height),
+      object_(std::move(object)),
+      effector_(std::move(effector)) {}
 
 double HoldJudge::lowestAboveTable(const sim::Body& object) const {
   return object.worldBounds().min().z() - table_height_;
@@ -17,7 +21,8 @@ void HoldJudge::start(const sim::World& world, const sim::Body& object, const Po
   record_.lift_height = lowestAboveTable(object);
 }
 
-void HoldJudge::observe(const sim::World& world, const sim::Body& object, const Pose& tcp, double commanded_force) {
+void HoldJudge::observe(const sim::World& world, const sim::Body& object, const Pose& tcp,
+                        double commanded_force) {
   if (done_) return;
   const auto contacts = world.contacts(object_, effector_);
   double force = 0;
@@ -28,7 +33,8 @@ void HoldJudge::observe(const sim::World& world, const sim::Body& object, const 
   force_sum_ += force;
   commanded_sum_ += commanded_force;
   const Pose relative = tcp.inverse() * object.linkPose(-1);
-  record_.slip = std::max(record_.slip, (relative.translation() - start_relative_.translation()).norm());
+  record_.slip =
+      std::max(record_.slip, (relative.translation() - start_relative_.translation()).norm());
   if (slip_onset_ < 0 && record_.slip > settings_.slip_tolerance) slip_onset_ = world.time();
   record_.held_for = world.time() - start_time_;
   record_.mean_contacts = contacts_sum_ / double(samples_);
@@ -37,16 +43,18 @@ void HoldJudge::observe(const sim::World& world, const sim::Body& object, const 
 
   const double height = lowestAboveTable(object);
   if (height < settings_.margin) {
-    fail(world, fmt::format("the object's lowest point fell to {:.3f} m above the table after {:.2f} s", height,
-                     record_.held_for));
+    fail(world,
+         fmt::format("the object's lowest point fell to {:.3f} m above the table after {:.2f} s",
+                     height, record_.held_for));
   } else if (world.time() - last_contact_ > settings_.contact_grace) {
-    fail(world, fmt::format("no contact with the {} for {:.2f} s, after {:.2f} s of hold", effector_,
-                     world.time() - last_contact_, record_.held_for));
+    fail(world, fmt::format("no contact with the {} for {:.2f} s, after {:.2f} s of hold",
+                            effector_, world.time() - last_contact_, record_.held_for));
   } else if (record_.held_for >= settings_.hold_time - 1e-9) {
     done_ = true;
     record_.held = true;
     record_.reason = "held";
-    record_.detail = fmt::format("held {:.1f} s, slip {:.1f} mm", record_.held_for, 1000 * record_.slip);
+    record_.detail =
+        fmt::format("held {:.1f} s, slip {:.1f} mm", record_.held_for, 1000 * record_.slip);
   }
 }
 
@@ -57,7 +65,8 @@ void HoldJudge::fail(const sim::World& world, const std::string& what) {
   // was lost; a drop loses it at once.
   const bool slid = slip_onset_ >= 0 && world.time() - slip_onset_ > 0.1;
   record_.reason = slid ? "slipped" : "dropped";
-  record_.detail = what + (slid ? fmt::format(" (sliding since t = {:.2f} s)", slip_onset_ - start_time_) : "");
+  record_.detail =
+      what + (slid ? fmt::format(" (sliding since t = {:.2f} s)", slip_onset_ - start_time_) : "");
 }
 
 }  // namespace orangesim::experiment

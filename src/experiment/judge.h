@@ -11,10 +11,11 @@
 namespace orangesim::experiment {
 
 struct JudgeSettings {
-  double hold_time = 10.0;       // s
-  double margin = 0.05;          // m: lowest point of the object above the table top
-  double slip_tolerance = 0.01;  // m: object displacement relative to the end effector counted as slip
-  double contact_grace = 0.1;    // s without contact tolerated (a contact flickering off)
+  double hold_time = 10.0;  // s
+  double margin = 0.05;     // m: lowest point of the object above the table top
+  double slip_tolerance =
+      0.01;  // m: object displacement relative to the end effector counted as slip
+  double contact_grace = 0.1;  // s without contact tolerated (a contact flickering off)
 };
 
 // What one hold trial measured. reason: "held", "missed", "squeezed out", "slipped",
@@ -22,26 +23,28 @@ struct JudgeSettings {
 struct HoldRecord {
   bool held = false;
   std::string reason;
-  std::string detail;           // the simulation error's message, or what the judge saw
-  double held_for = 0;          // s the object stayed up during the hold phase
-  double slip = 0;              // m, largest displacement relative to the end effector
-  double mean_contacts = 0;     // contact points between object and end effector, mean over the hold
-  double grip_force = 0;        // N, mean of the summed contact normal forces over the hold
-  double commanded_force = 0;   // N, the gripper motors' mean force (0 for the hand)
-  double lift_height = 0;       // m, lowest point of the object above the table when the hold began
-  double sim_time = 0;          // s simulated
-  double wall_time = 0;         // s of computation
+  std::string detail;          // the simulation error's message, or what the judge saw
+  double held_for = 0;         // s the object stayed up during the hold phase
+  double slip = 0;             // m, largest displacement relative to the end effector
+  double mean_contacts = 0;    // contact points between object and end effector, mean over the hold
+  double grip_force = 0;       // N, mean of the summed contact normal forces over the hold
+  double commanded_force = 0;  // N, the gripper motors' mean force (0 for the hand)
+  double lift_height = 0;      // m, lowest point of the object above the table when the hold began
+  double sim_time = 0;         // s simulated
+  double wall_time = 0;        // s of computation
 };
 
 // Judges the hold phase. Call start() once the lift is done, then observe() after every step
 // until done().
 class HoldJudge {
  public:
-  HoldJudge(const JudgeSettings& settings, double table_height, std::string object, std::string effector);
+  HoldJudge(const JudgeSettings& settings, double table_height, std::string object,
+            std::string effector);
 
   // Begins the hold: `tcp` is the end effector's grasp frame in the world now.
   void start(const sim::World& world, const sim::Body& object, const Pose& tcp);
-  void observe(const sim::World& world, const sim::Body& object, const Pose& tcp, double commanded_force);
+  void observe(const sim::World& world, const sim::Body& object, const Pose& tcp,
+               double commanded_force);
   bool done() const { return done_; }
   HoldRecord record() const { return record_; }
 

@@ -8,14 +8,15 @@ namespace orangesim::experiment {
 namespace fs = std::filesystem;
 
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
-  c.allowOnly({"time_step", "substeps", "solver_iterations", "contact_erp", "friction_erp",
-               "global_cfm", "linear_slop", "warm_start", "split_impulse", "friction_anchors",
-               "multipoint_iterations", "collision_margin", "max_linear_speed", "max_angular_speed",
-               "max_penetration", "gravity"});
+  c.allowOnly({"time_step", "substeps", "solver_iterations", "solver_residual", "contact_erp",
+               "friction_erp", "global_cfm", "linear_slop", "warm_start", "split_impulse",
+               "friction_anchors", "multipoint_iterations", "collision_margin", "max_linear_speed",
+               "max_angular_speed", "max_penetration", "gravity"});
   s.gravity = c.vector3("gravity", s.gravity);
   s.time_step = c.number("time_step", s.time_step);
   s.substeps = c.integer("substeps", s.substeps);
   s.solver_iterations = c.integer("solver_iterations", s.solver_iterations);
+  s.solver_residual = c.number("solver_residual", s.solver_residual);
   s.contact_erp = c.number("contact_erp", s.contact_erp);
   s.friction_erp = c.number("friction_erp", s.friction_erp);
   s.global_cfm = c.number("global_cfm", s.global_cfm);

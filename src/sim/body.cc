@@ -1,8 +1,8 @@
 #include "sim/body.h"
 
-#include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include "core/error.h"
@@ -28,7 +28,8 @@ const Joint& Body::joint(const std::string& name) const {
 }
 
 Pose Body::linkPose(int index) const {
-  const btTransform com_world = colliders_.at(static_cast<std::size_t>(index + 1))->getWorldTransform();
+  const btTransform com_world =
+      colliders_.at(static_cast<std::size_t>(index + 1))->getWorldTransform();
   return toEigen(com_world) * com_in_link_[static_cast<std::size_t>(index + 1)].inverse();
 }
 
@@ -43,7 +44,8 @@ double Body::mass() const {
 Eigen::Vector3d Body::centerOfMass() const {
   Eigen::Vector3d sum = multibody_->getBaseMass() * toEigen(multibody_->getBasePos());
   for (int i = 0; i < multibody_->getNumLinks(); ++i) {
-    sum += multibody_->getLinkMass(i) * toEigen(colliders_[static_cast<std::size_t>(i + 1)]->getWorldTransform().getOrigin());
+    sum += multibody_->getLinkMass(i) *
+           toEigen(colliders_[static_cast<std::size_t>(i + 1)]->getWorldTransform().getOrigin());
   }
   return sum / mass();
 }
@@ -91,9 +93,13 @@ Eigen::AlignedBox3d Body::worldBounds() const {
   return box;
 }
 
-btMultiBodyLinkCollider* Body::collider(int link) const { return colliders_.at(static_cast<std::size_t>(link + 1)); }
+btMultiBodyLinkCollider* Body::collider(int link) const {
+  return colliders_.at(static_cast<std::size_t>(link + 1));
+}
 
-void Body::setLateralFriction(int link, double lateral) { collider(link)->setFriction(btScalar(lateral)); }
+void Body::setLateralFriction(int link, double lateral) {
+  collider(link)->setFriction(btScalar(lateral));
+}
 
 void Body::setFriction(int link, double lateral, double rolling, double spinning) {
   btMultiBodyLinkCollider* c = collider(link);

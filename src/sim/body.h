@@ -25,8 +25,9 @@ struct WorldSettings;
 class Body;
 namespace internal {
 struct BulletStorage;
-void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base, const WorldSettings& settings,
-                    btMultiBodyDynamicsWorld& world, BulletStorage& storage, Body& body);
+void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
+                    const WorldSettings& settings, btMultiBodyDynamicsWorld& world,
+                    BulletStorage& storage, Body& body);
 }  // namespace internal
 
 enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
@@ -88,7 +89,8 @@ class Body {
   std::map<std::string, int> link_index_;
   std::vector<Joint> joints_;
   std::map<std::string, std::size_t> joint_index_;
-  std::vector<Pose> com_in_link_;  // per link (root first): the inertial (COM) frame in the link frame
+  std::vector<Pose>
+      com_in_link_;  // per link (root first): the inertial (COM) frame in the link frame
   std::vector<btMultiBodyLinkCollider*> colliders_;  // root first
   // Joint damping as velocity motors towards 0 whose force is capped at damping * |velocity|:
   // implicit, so light links with damping stay stable (an explicit -d*v torque on a 12 g

@@ -8,13 +8,16 @@
 
 namespace orangesim::sim::internal {
 
-inline btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
+inline btVector3 toBt(const Eigen::Vector3d& v) {
+  return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
+}
 inline Eigen::Vector3d toEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 inline btTransform toBt(const Pose& p) {
   const Eigen::Quaterniond q(p.rotation());
-  return btTransform(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())),
-                     toBt(Eigen::Vector3d(p.translation())));
+  return btTransform(
+      btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())),
+      toBt(Eigen::Vector3d(p.translation())));
 }
 
 inline Pose toEigen(const btTransform& t) {
@@ -26,11 +29,14 @@ inline Pose toEigen(const btTransform& t) {
 }
 
 inline btTransform toBt(const urdf::Pose& p) {
-  return btTransform(btQuaternion(btScalar(p.rotation.x), btScalar(p.rotation.y), btScalar(p.rotation.z),
-                                  btScalar(p.rotation.w)),
-                     btVector3(btScalar(p.position.x), btScalar(p.position.y), btScalar(p.position.z)));
+  return btTransform(
+      btQuaternion(btScalar(p.rotation.x), btScalar(p.rotation.y), btScalar(p.rotation.z),
+                   btScalar(p.rotation.w)),
+      btVector3(btScalar(p.position.x), btScalar(p.position.y), btScalar(p.position.z)));
 }
 
-inline btVector3 toBt(const urdf::Vector3& v) { return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z)); }
+inline btVector3 toBt(const urdf::Vector3& v) {
+  return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
+}
 
 }  // namespace orangesim::sim::internal

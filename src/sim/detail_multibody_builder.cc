@@ -22,16 +22,18 @@ namespace {
 
 // Links on fixed joints may have no mass (frames such as a camera's optical frame); Bullet's
 // Featherstone solver wants a positive one, so they get a negligible mass that changes nothing.
-constexpr double kFrameMass = 1e-6;       // kg
-constexpr double kFrameInertia = 1e-10;   // kg m^2
+constexpr double kFrameMass = 1e-6;      // kg
+constexpr double kFrameInertia = 1e-10;  // kg m^2
 
-void depthFirst(const urdf::LinkConstSharedPtr& link, std::vector<urdf::LinkConstSharedPtr>& order) {
+void depthFirst(const urdf::LinkConstSharedPtr& link,
+                std::vector<urdf::LinkConstSharedPtr>& order) {
   order.push_back(link);
   for (const auto& child : link->child_links) depthFirst(child, order);
 }
 
 btCollisionShape* makeShape(const urdf::Geometry& g, const UrdfFile& urdf, const std::string& link,
-                            const WorldSettings& s, BulletStorage& storage, std::vector<btCollisionShape*>& parts) {
+                            const WorldSettings& s, BulletStorage& storage,
+                            std::vector<btCollisionShape*>& parts) {
   auto keep = [&](btCollisionShape* shape) {
     shape->setMargin(btScalar(s.collision_margin));
     storage.shapes.emplace_back(shape);
@@ -40,11 +42,13 @@ btCollisionShape* makeShape(const urdf::Geometry& g, const UrdfFile& urdf, const
   switch (g.type) {
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(g);
-      return keep(new btBoxShape(btVector3(btScalar(b.dim.x / 2), btScalar(b.dim.y / 2), btScalar(b.dim.z / 2))));
+      return keep(new btBoxShape(
+          btVector3(btScalar(b.dim.x / 2), btScalar(b.dim.y / 2), btScalar(b.dim.z / 2))));
     }
     case urdf::Geometry::CYLINDER: {  // URDF cylinders lie along z
       const auto& c = static_cast<const urdf::Cylinder&>(g);
-      return keep(new btCylinderShapeZ(btVector3(btScalar(c.radius), btScalar(c.radius), btScalar(c.length / 2))));
+      return keep(new btCylinderShapeZ(
+          btVector3(btScalar(c.radius), btScalar(c.radius), btScalar(c.length / 2))));
     }
     case urdf::Geometry::SPHERE:
       return keep(new btSphereShape(btScalar(static_cast<const urdf::Sphere&>(g).radius)));
@@ -63,7 +67,8 @@ btCollisionShape* makeShape(const urdf::Geometry& g, const UrdfFile& urdf, const
         // The margin first: the AABB and polyhedral features below are computed with it.
         hull->setMargin(btScalar(s.collision_margin));
         for (const auto& v : part.vertices) {
-          hull->addPoint(btVector3(btScalar(v.x() * m.scale.x), btScalar(v.y() * m.scale.y), btScalar(v.z() * m.scale.z)),
+          hull->addPoint(btVector3(btScalar(v.x() * m.scale.x), btScalar(v.y() * m.scale.y),
+                                   btScalar(v.z() * m.scale.z)),
                          false);
         }
         hull->recalcLocalAabb();
@@ -97,18 +102,25 @@ btCompoundShape* linkShape(const urdf::Link& link, const Pose& com_in_link, cons
 
 JointType jointType(const urdf::Joint& j, const std::string& origin) {
   switch (j.type) {
-    case urdf::Joint::FIXED: return JointType::kFixed;
-    case urdf::Joint::REVOLUTE: return JointType::kRevolute;
-    case urdf::Joint::CONTINUOUS: return JointType::kContinuous;
-    case urdf::Joint::PRISMATIC: return JointType::kPrismatic;
-    default: throw fileError(origin, 0, "joint '" + j.name + "': only fixed, revolute, continuous and prismatic joints are supported");
+    case urdf::Joint::FIXED:
+      return JointType::kFixed;
+    case urdf::Joint::REVOLUTE:
+      return JointType::kRevolute;
+    case urdf::Joint::CONTINUOUS:
+      return JointType::kContinuous;
+    case urdf::Joint::PRISMATIC:
+      return JointType::kPrismatic;
+    default:
+      throw fileError(origin, 0,
+                      "joint '" + j.name +
+                          "': only fixed, revolute, continuous and prismatic joints are supported");
   }
 }
 
 }  // namespace
 
-void principalInertia(const urdf::Link& link, const std::string& origin, Pose& com_in_link, Eigen::Vector3d& moments,
-                      double& mass) {
+void principalInertia(const urdf::Link& link, const std::string& origin, Pose& com_in_link,
+                      Eigen::Vector3d& moments, double& mass) {
   com_in_link = Pose::Identity();
   if (!link.inertial || link.inertial->mass <= 0) {
     mass = kFrameMass;
@@ -128,11 +140,13 @@ void principalInertia(const urdf::Link& link, const std::string& origin, Pose& c
   if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
   const auto& p = in.origin;
   com_in_link.translate(Eigen::Vector3d(p.position.x, p.position.y, p.position.z));
-  com_in_link.rotate(Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z) * Eigen::Quaterniond(axes));
+  com_in_link.rotate(Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z) *
+                     Eigen::Quaterniond(axes));
 }
 
-void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base, const WorldSettings& s,
-                    btMultiBodyDynamicsWorld& world, BulletStorage& storage, Body& body) {
+void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
+                    const WorldSettings& s, btMultiBodyDynamicsWorld& world, BulletStorage& storage,
+                    Body& body) {
   std::vector<urdf::LinkConstSharedPtr> order;
   depthFirst(urdf.model->getRoot(), order);
   const int n = static_cast<int>(order.size()) - 1;
@@ -146,13 +160,14 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
     body.link_names_.push_back(order[i]->name);
   }
   if (!fixed_base && !(order[0]->inertial && order[0]->inertial->mass > 0)) {
-    throw fileError(urdf.path, 0, "link '" + order[0]->name + "' is the free base but has no positive mass");
+    throw fileError(urdf.path, 0,
+                    "link '" + order[0]->name + "' is the free base but has no positive mass");
   }
 
   auto* mb = new btMultiBody(n, btScalar(masses[0]), toBt(moments[0]), fixed_base, false);
   storage.multibodies.emplace_back(mb);
   mb->setBaseWorldTransform(toBt(base_pose * com[0]));
-  mb->setLinearDamping(0);   // no artificial damping: losses come from contacts and joints
+  mb->setLinearDamping(0);  // no artificial damping: losses come from contacts and joints
   mb->setAngularDamping(0);
   // Links of one body do not collide with each other (Bullet's default is on; PyBullet's off):
   // the URDFs' neighbouring phalanges and arm links touch by design. The planner checks the
@@ -163,7 +178,8 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
     const urdf::Link& link = *order[static_cast<std::size_t>(i)];
     const urdf::Joint& j = *link.parent_joint;
     const int parent = body.link_index_.at(j.parent_link_name);
-    const btTransform offset_a = toBt(com[static_cast<std::size_t>(parent + 1)]).inverse() * toBt(j.parent_to_joint_origin_transform);
+    const btTransform offset_a = toBt(com[static_cast<std::size_t>(parent + 1)]).inverse() *
+                                 toBt(j.parent_to_joint_origin_transform);
     const btTransform offset_b = toBt(com[static_cast<std::size_t>(i)]).inverse();
     const btQuaternion parent_to_this = offset_b.getRotation() * offset_a.inverse().getRotation();
     const btVector3 axis = quatRotate(offset_b.getRotation(), toBt(j.axis));
@@ -176,14 +192,17 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
     info.link = i - 1;
     switch (info.type) {
       case JointType::kFixed:
-        mb->setupFixed(i - 1, m, inertia, parent, parent_to_this, offset_a.getOrigin(), -offset_b.getOrigin());
+        mb->setupFixed(i - 1, m, inertia, parent, parent_to_this, offset_a.getOrigin(),
+                       -offset_b.getOrigin());
         break;
       case JointType::kRevolute:
       case JointType::kContinuous:
-        mb->setupRevolute(i - 1, m, inertia, parent, parent_to_this, axis, offset_a.getOrigin(), -offset_b.getOrigin(), true);
+        mb->setupRevolute(i - 1, m, inertia, parent, parent_to_this, axis, offset_a.getOrigin(),
+                          -offset_b.getOrigin(), true);
         break;
       case JointType::kPrismatic:
-        mb->setupPrismatic(i - 1, m, inertia, parent, parent_to_this, axis, offset_a.getOrigin(), -offset_b.getOrigin(), true);
+        mb->setupPrismatic(i - 1, m, inertia, parent, parent_to_this, axis, offset_a.getOrigin(),
+                           -offset_b.getOrigin(), true);
         break;
     }
     const double inf = std::numeric_limits<double>::infinity();
@@ -192,8 +211,10 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
     info.effort = j.limits ? j.limits->effort : 0.0;
     info.velocity = j.limits ? j.limits->velocity : 0.0;
     info.damping = j.dynamics ? j.dynamics->damping : 0.0;
-    if (info.moves() && (info.effort <= 0 || info.velocity <= 0) ) {
-      throw fileError(urdf.path, 0, "joint '" + j.name + "': a moving joint needs <limit effort> and <limit velocity> above 0");
+    if (info.moves() && (info.effort <= 0 || info.velocity <= 0)) {
+      throw fileError(urdf.path, 0,
+                      "joint '" + j.name +
+                          "': a moving joint needs <limit effort> and <limit velocity> above 0");
     }
     body.joint_index_[info.name] = body.joints_.size();
     body.joints_.push_back(info);
@@ -203,7 +224,8 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
   // Colliders for every link; links without geometry get a sphere that collides with nothing,
   // because Bullet ignores motors on links without a collider.
   for (int i = 0; i <= n; ++i) {
-    btCollisionShape* shape = linkShape(*order[static_cast<std::size_t>(i)], com[static_cast<std::size_t>(i)], urdf, s, storage);
+    btCollisionShape* shape = linkShape(*order[static_cast<std::size_t>(i)],
+                                        com[static_cast<std::size_t>(i)], urdf, s, storage);
     const bool real = shape != nullptr;
     if (!real) {
       shape = new btSphereShape(btScalar(0.001));
@@ -223,7 +245,9 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
       if (c.rolling >= 0) collider->setRollingFriction(btScalar(c.rolling));
       if (c.spinning >= 0) collider->setSpinningFriction(btScalar(c.spinning));
     }
-    if (s.friction_anchors) collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    if (s.friction_anchors)
+      collider->setCollisionFlags(collider->getCollisionFlags() |
+                                  btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     const int group = real ? int(btBroadphaseProxy::DefaultFilter) : 0;
     const int mask = real ? int(btBroadphaseProxy::AllFilter) : 0;
     world.addCollisionObject(collider, group, mask);
@@ -246,7 +270,8 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
       body.damping_.emplace_back(&j, motor);
     }
     if (j.type != JointType::kRevolute && j.type != JointType::kPrismatic) continue;
-    auto* limit = new btMultiBodyJointLimitConstraint(mb, j.link, btScalar(j.lower), btScalar(j.upper));
+    auto* limit =
+        new btMultiBodyJointLimitConstraint(mb, j.link, btScalar(j.lower), btScalar(j.upper));
     storage.constraints.emplace_back(limit);
     world.addMultiBodyConstraint(limit);
   }

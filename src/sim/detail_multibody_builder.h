@@ -26,12 +26,13 @@ struct BulletStorage {
 };
 
 // Builds `urdf` into `world` with the root link frame at `base_pose`; fills `body`.
-void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base, const WorldSettings& settings,
-                    btMultiBodyDynamicsWorld& world, BulletStorage& storage, Body& body);
+void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
+                    const WorldSettings& settings, btMultiBodyDynamicsWorld& world,
+                    BulletStorage& storage, Body& body);
 
 // Inertial frame of a link (COM, principal axes) in its link frame, and the principal moments.
 // Throws Error naming the link when the tensor is not positive.
-void principalInertia(const urdf::Link& link, const std::string& origin, Pose& com_in_link, Eigen::Vector3d& moments,
-                      double& mass);
+void principalInertia(const urdf::Link& link, const std::string& origin, Pose& com_in_link,
+                      Eigen::Vector3d& moments, double& mass);
 
 }  // namespace orangesim::sim::internal

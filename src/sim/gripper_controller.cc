@@ -12,20 +12,23 @@ namespace {
 constexpr double kPositionGain = 20.0;  // 1/s, when opening to a position
 }
 
-ParallelGripperController::ParallelGripperController(World& world, Body& body, const std::string& left_joint,
+ParallelGripperController::ParallelGripperController(World& world, Body& body,
+                                                     const std::string& left_joint,
                                                      const std::string& right_joint)
     : world_(world), body_(body), left_(&body.joint(left_joint)), right_(&body.joint(right_joint)) {
   btMultiBody* mb = body.multibody();
   const Joint* joints[2] = {left_, right_};
   for (int k = 0; k < 2; ++k) {
-    if (joints[k]->type != JointType::kPrismatic) throw Error("gripper finger joint '" + joints[k]->name + "' is not prismatic");
+    if (joints[k]->type != JointType::kPrismatic)
+      throw Error("gripper finger joint '" + joints[k]->name + "' is not prismatic");
     motors_[k] = new btMultiBodyJointMotor(mb, joints[k]->link, 0, 0);
     world.bullet().addMultiBodyConstraint(motors_[k]);
   }
   // Gear ratio -1 with both joints opening positively keeps q_left = q_right; erp 1, or the gear
   // only acts on velocities and the fingers drift apart (PHYSICS.md).
-  gear_ = new btMultiBodyGearConstraint(mb, left_->link, mb, right_->link, btVector3(0, 0, 0), btVector3(0, 0, 0),
-                                        btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+  gear_ = new btMultiBodyGearConstraint(mb, left_->link, mb, right_->link, btVector3(0, 0, 0),
+                                        btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
+                                        btMatrix3x3::getIdentity());
   gear_->setGearRatio(-1);
   gear_->setErp(1);
   world.bullet().addMultiBodyConstraint(gear_);
@@ -72,7 +75,8 @@ void ParallelGripperController::update(double dt) {
   for (int k = 0; k < 2; ++k) {
     const double q = mb->getJointPos(joints[k]->link);
     const double v = closing_ ? -joints[k]->velocity
-                              : std::clamp(kPositionGain * (target_ - q), -joints[k]->velocity, joints[k]->velocity);
+                              : std::clamp(kPositionGain * (target_ - q), -joints[k]->velocity,
+                                           joints[k]->velocity);
     motors_[k]->setPositionTarget(0, 0);
     motors_[k]->setVelocityTarget(btScalar(v), 1);
     motors_[k]->setMaxAppliedImpulse(btScalar(joints[k]->effort * dt));

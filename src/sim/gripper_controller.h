@@ -14,7 +14,8 @@ namespace orangesim::sim {
 class ParallelGripperController {
  public:
   // Finger joints open with positive values (0 = closed). Holds the current opening at first.
-  ParallelGripperController(World& world, Body& body, const std::string& left_joint, const std::string& right_joint);
+  ParallelGripperController(World& world, Body& body, const std::string& left_joint,
+                            const std::string& right_joint);
   ~ParallelGripperController();
   ParallelGripperController(const ParallelGripperController&) = delete;
   ParallelGripperController& operator=(const ParallelGripperController&) = delete;
@@ -25,8 +26,8 @@ class ParallelGripperController {
   // most its effort limit (N): the grip force.
   void close();
 
-  double fingerPosition() const;   // mean of the two joints, m
-  double asymmetry() const;        // |left - right|, m
+  double fingerPosition() const;  // mean of the two joints, m
+  double asymmetry() const;       // |left - right|, m
   // Mean closing force the two finger motors applied in the last step (N; positive squeezes).
   double gripForce() const;
 

@@ -5,7 +5,8 @@
 
 namespace orangesim::sim {
 
-UnderactuatedHandController::UnderactuatedHandController(World& world, Body& body, std::vector<HandActuator> actuators,
+UnderactuatedHandController::UnderactuatedHandController(World& world, Body& body,
+                                                         std::vector<HandActuator> actuators,
                                                          HandSettings settings)
     : world_(world), body_(body), settings_(std::move(settings)) {
   for (auto& a : actuators) {
@@ -29,7 +30,8 @@ UnderactuatedHandController::~UnderactuatedHandController() { world_.removePreSt
 std::vector<HandActuator> UnderactuatedHandController::hey5Actuators(const std::string& p) {
   auto finger = [&](const std::string& name, int joints) {
     std::vector<std::string> out;
-    for (int k = 1; k <= joints; ++k) out.push_back(p + "hand_" + name + "_" + std::to_string(k) + "_joint");
+    for (int k = 1; k <= joints; ++k)
+      out.push_back(p + "hand_" + name + "_" + std::to_string(k) + "_joint");
     return out;
   };
   return {{"thumb", {finger("thumb", 2)}},
@@ -58,19 +60,23 @@ void UnderactuatedHandController::update(double dt) {
   for (Channel& c : channels_) {
     // The motor winds at full speed while every tendon it drives is below the tension limit,
     // stalls at the limit, and unwinds to zero when opening.
+    // The whiffletree shares the motor's tension limit equally among its tendons.
+    const double limit = settings_.max_tension / double(c.fingers.size());
     if (closing_) {
       bool below = true;
-      for (const Finger& f : c.fingers) below &= settings_.tendon_stiffness * stretch(f, c.wound) < settings_.max_tension;
+      for (const Finger& f : c.fingers)
+        below &= settings_.tendon_stiffness * stretch(f, c.wound) < limit;
       if (below) c.wound += settings_.tendon_speed * dt;
     } else {
       c.wound = std::max(0.0, c.wound - settings_.tendon_speed * dt);
     }
     for (Finger& f : c.fingers) {
-      // A tendon pulls, never pushes; the whiffletree caps each tendon at the motor's limit.
-      f.tension = std::clamp(settings_.tendon_stiffness * stretch(f, c.wound), 0.0, settings_.max_tension);
+      // A tendon pulls, never pushes, and never beyond its share of the motor's limit.
+      f.tension = std::clamp(settings_.tendon_stiffness * stretch(f, c.wound), 0.0, limit);
       for (std::size_t i = 0; i < f.joints.size(); ++i) {
         const int link = f.joints[i]->link;
-        const double torque = f.tension * settings_.pulley_radii[i] - settings_.spring * mb->getJointPos(link);
+        const double torque =
+            f.tension * settings_.pulley_radii[i] - settings_.spring * mb->getJointPos(link);
         mb->addJointTorque(link, btScalar(torque));
       }
     }

@@ -11,15 +11,16 @@
 
 namespace orangesim::sim {
 
-// Chosen after the measured prototype in shared/PHYSICS.md (pulleys 8/6/4 mm, springs
-// 0.02 N*m/rad, about 15 N of tension); ROBOT.md's 2.0 N*m motors drive the spools through a
-// transmission the published data does not give, so the tendon tension is the set quantity.
+// Pulleys and springs follow the measured prototype in shared/PHYSICS.md (8/6/4 mm,
+// 0.02 N*m/rad). The motors are ROBOT.md's: 2.0 N*m on a spool of 5 cm radius (the one number
+// the published data does not give) is 40 N of tendon tension, shared equally by the tendons
+// of a motor; the tendon speed makes the joints flex at about ROBOT.md's 3.4 rad/s.
 struct HandSettings {
   std::vector<double> pulley_radii{0.008, 0.006, 0.004};  // m, proximal to distal
-  double spring = 0.02;             // N*m/rad per joint, returns the finger open
-  double max_tension = 15.0;        // N per finger tendon (the motor's torque limit)
-  double tendon_speed = 0.03;       // m/s of tendon the motor winds at full speed
-  double tendon_stiffness = 2000.0; // N/m: tension per metre of stretch
+  double spring = 0.02;              // N*m/rad per joint, returns the finger open
+  double max_tension = 40.0;         // N per motor, split equally among its tendons
+  double tendon_speed = 0.06;        // m/s of tendon the motor winds at full speed
+  double tendon_stiffness = 3000.0;  // N/m: tension per metre of stretch
 };
 
 // One actuator: a motor winding one tendon per finger it drives (the middle, ring and little

@@ -8,12 +8,15 @@
 
 namespace orangesim::sim {
 
-JointPositionController::JointPositionController(World& world, Body& body, const std::vector<std::string>& joints,
+JointPositionController::JointPositionController(World& world, Body& body,
+                                                 const std::vector<std::string>& joints,
                                                  double gain)
     : body_(body), world_(world), gain_(gain) {
   for (const std::string& name : joints) {
     const Joint& j = body.joint(name);
-    if (!j.moves()) throw Error("joint '" + name + "' of '" + body.name() + "' is fixed and cannot be controlled");
+    if (!j.moves())
+      throw Error("joint '" + name + "' of '" + body.name() +
+                  "' is fixed and cannot be controlled");
     auto* motor = new btMultiBodyJointMotor(body.multibody(), j.link, 0, 0);
     world.bullet().addMultiBodyConstraint(motor);
     channels_.push_back({&j, motor, body.jointPosition(name)});
@@ -29,7 +32,8 @@ JointPositionController::~JointPositionController() {
   }
 }
 
-const JointPositionController::Channel& JointPositionController::channel(const std::string& joint) const {
+const JointPositionController::Channel& JointPositionController::channel(
+    const std::string& joint) const {
   for (const auto& c : channels_) {
     if (c.joint->name == joint) return c;
   }
@@ -41,11 +45,14 @@ void JointPositionController::setTarget(const std::string& joint, double positio
   c.target = std::clamp(position, c.joint->lower, c.joint->upper);
 }
 
-double JointPositionController::target(const std::string& joint) const { return channel(joint).target; }
+double JointPositionController::target(const std::string& joint) const {
+  return channel(joint).target;
+}
 
 double JointPositionController::maxError() const {
   double e = 0;
-  for (const auto& c : channels_) e = std::max(e, std::abs(c.target - body_.multibody()->getJointPos(c.joint->link)));
+  for (const auto& c : channels_)
+    e = std::max(e, std::abs(c.target - body_.multibody()->getJointPos(c.joint->link)));
   return e;
 }
 

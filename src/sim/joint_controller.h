@@ -16,7 +16,8 @@ class JointPositionController {
   // Controls `joints` of `body` (by name), holding their current positions until told otherwise.
   // gain: 1/s from position error to velocity target. Registers itself as a pre-step of `world`
   // and removes it when destroyed; the world must outlive the controller.
-  JointPositionController(World& world, Body& body, const std::vector<std::string>& joints, double gain = 20.0);
+  JointPositionController(World& world, Body& body, const std::vector<std::string>& joints,
+                          double gain = 20.0);
   ~JointPositionController();
   JointPositionController(const JointPositionController&) = delete;
   JointPositionController& operator=(const JointPositionController&) = delete;

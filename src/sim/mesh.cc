@@ -25,7 +25,8 @@ int objIndex(const std::string& token, int vertex_count, const std::string& path
   const std::string first = token.substr(0, token.find('/'));
   char* end = nullptr;
   const long v = std::strtol(first.c_str(), &end, 10);
-  if (first.empty() || *end != '\0' || v == 0) throw fileError(path, line, "bad face index '" + token + "'");
+  if (first.empty() || *end != '\0' || v == 0)
+    throw fileError(path, line, "bad face index '" + token + "'");
   const long index = v > 0 ? v - 1 : vertex_count + v;
   if (index < 0 || index >= vertex_count) {
     throw fileError(path, line, "face index " + std::to_string(v) + " refers to a missing vertex");
@@ -49,9 +50,11 @@ std::vector<TriangleMesh> readObj(const std::string& path) {
       all.push_back(v);
     } else if (tag == "f") {
       std::vector<int> idx;
-      for (std::string t; s >> t;) idx.push_back(objIndex(t, static_cast<int>(all.size()), path, n));
+      for (std::string t; s >> t;)
+        idx.push_back(objIndex(t, static_cast<int>(all.size()), path, n));
       if (idx.size() < 3) throw fileError(path, n, "a face needs at least 3 vertices");
-      for (std::size_t k = 1; k + 1 < idx.size(); ++k) groups.back().push_back({idx[0], idx[k], idx[k + 1]});
+      for (std::size_t k = 1; k + 1 < idx.size(); ++k)
+        groups.back().push_back({idx[0], idx[k], idx[k + 1]});
     } else if ((tag == "o" || tag == "g") && !groups.back().empty()) {
       groups.emplace_back();
     }
@@ -134,7 +137,8 @@ TriangleMesh loadMesh(const std::string& path) {
   for (const TriangleMesh& part : loadMeshParts(path)) {
     const int offset = static_cast<int>(all.vertices.size());
     all.vertices.insert(all.vertices.end(), part.vertices.begin(), part.vertices.end());
-    for (const auto& t : part.triangles) all.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    for (const auto& t : part.triangles)
+      all.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   }
   return all;
 }
@@ -145,7 +149,8 @@ void writeObj(const std::string& path, const std::vector<TriangleMesh>& parts) {
   int offset = 1;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     out << "o part" << p << "\n";
-    for (const auto& v : parts[p].vertices) out << fmt::format("v {:.6f} {:.6f} {:.6f}\n", v.x(), v.y(), v.z());
+    for (const auto& v : parts[p].vertices)
+      out << fmt::format("v {:.6f} {:.6f} {:.6f}\n", v.x(), v.y(), v.z());
     for (const auto& t : parts[p].triangles) {
       out << "f " << t[0] + offset << " " << t[1] + offset << " " << t[2] + offset << "\n";
     }

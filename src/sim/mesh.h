@@ -11,8 +11,8 @@
 namespace orangesim::sim {
 
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;       // metres
-  std::vector<std::array<int, 3>> triangles;   // indices into vertices, counter-clockwise
+  std::vector<Eigen::Vector3d> vertices;      // metres
+  std::vector<std::array<int, 3>> triangles;  // indices into vertices, counter-clockwise
 };
 
 // .obj (v / f lines; polygons fan-triangulated; "o"/"g" groups split into parts) or .stl

@@ -81,18 +81,22 @@ void readContacts(const std::string& xml, const std::string& origin, UrdfFile& o
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str()) != tinyxml2::XML_SUCCESS) return;  // urdfdom already accepted it
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
-  for (auto* link = robot ? robot->FirstChildElement("link") : nullptr; link; link = link->NextSiblingElement("link")) {
+  for (auto* link = robot ? robot->FirstChildElement("link") : nullptr; link;
+       link = link->NextSiblingElement("link")) {
     const tinyxml2::XMLElement* c = link->FirstChildElement("contact");
     if (!c) continue;
     const std::string name = link->Attribute("name") ? link->Attribute("name") : "";
     LinkContact lc;
-    const std::pair<const char*, double*> fields[] = {
-        {"lateral_friction", &lc.lateral}, {"rolling_friction", &lc.rolling}, {"spinning_friction", &lc.spinning}};
+    const std::pair<const char*, double*> fields[] = {{"lateral_friction", &lc.lateral},
+                                                      {"rolling_friction", &lc.rolling},
+                                                      {"spinning_friction", &lc.spinning}};
     for (const auto& [tag, value] : fields) {
       const tinyxml2::XMLElement* e = c->FirstChildElement(tag);
       if (!e) continue;
-      if (e->QueryDoubleAttribute("value", value) != tinyxml2::XML_SUCCESS || !std::isfinite(*value) || *value < 0) {
-        throw fileError(origin, e->GetLineNum(), "link '" + name + "': <" + tag + "> needs a non-negative value");
+      if (e->QueryDoubleAttribute("value", value) != tinyxml2::XML_SUCCESS ||
+          !std::isfinite(*value) || *value < 0) {
+        throw fileError(origin, e->GetLineNum(),
+                        "link '" + name + "': <" + tag + "> needs a non-negative value");
       }
     }
     out.contacts[name] = lc;

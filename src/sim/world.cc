@@ -1,8 +1,8 @@
 #include "sim/world.h"
 
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
-#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -49,15 +49,18 @@ struct World::Impl {
 
 World::World(const WorldSettings& s) : settings_(s), impl_(std::make_unique<Impl>()) {
   if (!(s.time_step > 0) || s.substeps < 1 || s.solver_iterations < 1) {
-    throw Error("world settings: time_step must be positive, substeps and solver_iterations at least 1");
+    throw Error(
+        "world settings: time_step must be positive, substeps and solver_iterations at least 1");
   }
   if (s.multipoint_iterations > 0) {
-    impl_->configuration.setConvexConvexMultipointIterations(s.multipoint_iterations, s.multipoint_iterations);
+    impl_->configuration.setConvexConvexMultipointIterations(s.multipoint_iterations,
+                                                             s.multipoint_iterations);
   }
   btMultiBodyDynamicsWorld& w = impl_->world;
   w.setGravity(toBt(s.gravity));
   btContactSolverInfo& info = w.getSolverInfo();
   info.m_numIterations = s.solver_iterations;
+  info.m_leastSquaresResidualThreshold = btScalar(s.solver_residual);
   info.m_erp2 = btScalar(s.contact_erp);
   info.m_frictionERP = btScalar(s.friction_erp);
   info.m_globalCfm = btScalar(s.global_cfm);
@@ -72,7 +75,8 @@ World::~World() = default;
 
 btMultiBodyDynamicsWorld& World::bullet() { return impl_->world; }
 
-void World::addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Pose& pose, double friction) {
+void World::addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Pose& pose,
+                         double friction) {
   auto* shape = new btBoxShape(toBt(Eigen::Vector3d(size / 2)));
   shape->setMargin(btScalar(settings_.collision_margin));
   impl_->storage.shapes.emplace_back(shape);
@@ -80,19 +84,22 @@ void World::addStaticBox(const std::string& name, const Eigen::Vector3d& size, c
   auto* body = new btRigidBody(ci);
   body->setWorldTransform(toBt(pose));
   body->setFriction(btScalar(friction));
-  if (settings_.friction_anchors) body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+  if (settings_.friction_anchors)
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
   impl_->storage.objects.emplace_back(body);
   impl_->world.addRigidBody(body);
   impl_->owners[body] = {name, ""};
 }
 
-Body& World::addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base, const std::string& name) {
+Body& World::addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
+                     const std::string& name) {
   for (const auto& b : bodies_) {
     if (b->name() == name) throw Error("a body named '" + name + "' is already in the world");
   }
   auto body = std::make_unique<Body>();
   body->name_ = name;
-  internal::buildMultiBody(urdf, base_pose, fixed_base, settings_, impl_->world, impl_->storage, *body);
+  internal::buildMultiBody(urdf, base_pose, fixed_base, settings_, impl_->world, impl_->storage,
+                           *body);
   for (std::size_t i = 0; i < body->colliders_.size(); ++i) {
     impl_->owners[body->colliders_[i]] = {name, body->link_names_[i]};
   }
@@ -113,7 +120,8 @@ int World::addPreStep(std::function<void(double)> callback) {
 }
 
 void World::removePreStep(int id) {
-  pre_steps_.erase(std::remove_if(pre_steps_.begin(), pre_steps_.end(), [id](const auto& p) { return p.first == id; }),
+  pre_steps_.erase(std::remove_if(pre_steps_.begin(), pre_steps_.end(),
+                                  [id](const auto& p) { return p.first == id; }),
                    pre_steps_.end());
 }
 
@@ -143,23 +151,28 @@ void World::stepFor(double seconds) {
 void World::checkHealth() const {
   for (const auto& b : bodies_) {
     const btMultiBody* mb = b->multibody_;
-    const Eigen::Vector3d p = toEigen(mb->getBasePos()), v = toEigen(mb->getBaseVel()), w = toEigen(mb->getBaseOmega());
+    const Eigen::Vector3d p = toEigen(mb->getBasePos()), v = toEigen(mb->getBaseVel()),
+                          w = toEigen(mb->getBaseOmega());
     if (!p.allFinite() || !v.allFinite() || !w.allFinite()) {
-      throw SimulationError(fmt::format("t = {:.4f} s: body '{}' has a non-finite base state", time_, b->name()));
+      throw SimulationError(
+          fmt::format("t = {:.4f} s: body '{}' has a non-finite base state", time_, b->name()));
     }
     if (v.norm() > settings_.max_linear_speed) {
-      throw SimulationError(fmt::format("t = {:.4f} s: body '{}' moves at {:.1f} m/s (limit {:.1f})", time_, b->name(),
-                                        v.norm(), settings_.max_linear_speed));
+      throw SimulationError(
+          fmt::format("t = {:.4f} s: body '{}' moves at {:.1f} m/s (limit {:.1f})", time_,
+                      b->name(), v.norm(), settings_.max_linear_speed));
     }
     if (w.norm() > settings_.max_angular_speed) {
-      throw SimulationError(fmt::format("t = {:.4f} s: body '{}' spins at {:.1f} rad/s (limit {:.1f})", time_,
-                                        b->name(), w.norm(), settings_.max_angular_speed));
+      throw SimulationError(
+          fmt::format("t = {:.4f} s: body '{}' spins at {:.1f} rad/s (limit {:.1f})", time_,
+                      b->name(), w.norm(), settings_.max_angular_speed));
     }
     for (const Joint& j : b->joints_) {
       if (!j.moves()) continue;
       const double q = mb->getJointPos(j.link), qd = mb->getJointVel(j.link);
       if (!std::isfinite(q) || !std::isfinite(qd)) {
-        throw SimulationError(fmt::format("t = {:.4f} s: joint '{}' of '{}' is not finite", time_, j.name, b->name()));
+        throw SimulationError(fmt::format("t = {:.4f} s: joint '{}' of '{}' is not finite", time_,
+                                          j.name, b->name()));
       }
     }
   }
@@ -171,15 +184,16 @@ void World::checkHealth() const {
       if (depth > settings_.max_penetration) {
         const auto& a = impl_->owners.at(manifold->getBody0());
         const auto& b = impl_->owners.at(manifold->getBody1());
-        throw SimulationError(fmt::format("t = {:.4f} s: '{}/{}' penetrates '{}/{}' by {:.1f} mm (limit {:.1f} mm)", time_,
-                                          a.first, a.second, b.first, b.second, 1000 * depth,
-                                          1000 * settings_.max_penetration));
+        throw SimulationError(fmt::format(
+            "t = {:.4f} s: '{}/{}' penetrates '{}/{}' by {:.1f} mm (limit {:.1f} mm)", time_,
+            a.first, a.second, b.first, b.second, 1000 * depth, 1000 * settings_.max_penetration));
       }
     }
   }
 }
 
-std::vector<ContactPoint> World::contacts(const std::string& body_a, const std::string& body_b) const {
+std::vector<ContactPoint> World::contacts(const std::string& body_a,
+                                          const std::string& body_b) const {
   std::vector<ContactPoint> out;
   const btCollisionDispatcher& d = impl_->dispatcher;
   const double dt = settings_.time_step / settings_.substeps;
@@ -188,7 +202,9 @@ std::vector<ContactPoint> World::contacts(const std::string& body_a, const std::
     auto a = impl_->owners.at(manifold->getBody0());
     auto b = impl_->owners.at(manifold->getBody1());
     bool swap = false;
-    auto matches = [](const std::string& want, const std::string& have) { return want.empty() || want == have; };
+    auto matches = [](const std::string& want, const std::string& have) {
+      return want.empty() || want == have;
+    };
     if (!(matches(body_a, a.first) && matches(body_b, b.first))) {
       if (!(matches(body_a, b.first) && matches(body_b, a.first))) continue;
       swap = true;

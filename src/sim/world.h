@@ -28,10 +28,10 @@ class SimulationError : public Error {
 // One contact point between two colliders, world frame.
 struct ContactPoint {
   std::string body_a, link_a, body_b, link_b;
-  Eigen::Vector3d position;   // m, on body b
-  Eigen::Vector3d normal;     // on body b, pointing towards a
-  double distance = 0;        // m, negative when penetrating
-  double normal_force = 0;    // N, from the last step's impulse
+  Eigen::Vector3d position;  // m, on body b
+  Eigen::Vector3d normal;    // on body b, pointing towards a
+  double distance = 0;       // m, negative when penetrating
+  double normal_force = 0;   // N, from the last step's impulse
 };
 
 class World {
@@ -50,7 +50,8 @@ class World {
 
   // Builds a multibody from a checked URDF with its root link frame at `base_pose`. Names must
   // be unique in the world; throws Error naming the URDF and the link or joint at fault.
-  Body& addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base, const std::string& name);
+  Body& addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
+                const std::string& name);
   Body& body(const std::string& name);
   const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
 
@@ -66,7 +67,8 @@ class World {
   void stepFor(double seconds);
 
   // Current contacts, optionally only those between two bodies (by name; "" = any).
-  std::vector<ContactPoint> contacts(const std::string& body_a = "", const std::string& body_b = "") const;
+  std::vector<ContactPoint> contacts(const std::string& body_a = "",
+                                     const std::string& body_b = "") const;
 
   btMultiBodyDynamicsWorld& bullet();
 

@@ -8,18 +8,19 @@ namespace orangesim::sim {
 
 struct WorldSettings {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, world frame (z up)
-  double time_step = 1.0 / 240.0;  // s, one World::step()
-  int substeps = 1;                // internal Bullet steps per time step
-  int solver_iterations = 50;      // Bullet's default 10 caps grip forces (PHYSICS.md)
-  double contact_erp = 0.08;       // m_erp2: contact error reduction
-  double friction_erp = 0.08;      // m_frictionERP
-  double global_cfm = 0.0;         // constraint force mixing
-  double linear_slop = 1e-5;       // m
-  double warm_start = 0.1;         // warm-starting factor
-  bool split_impulse = false;      // on, joint-limit overshoots are never corrected
-  bool friction_anchors = true;    // CF_HAS_FRICTION_ANCHOR on every collider
-  int multipoint_iterations = 3;   // convex-convex perturbation; 0 = one contact point per pair
-  double collision_margin = 0.001; // m, on every convex shape
+  double time_step = 1.0 / 240.0;            // s, one World::step()
+  int substeps = 1;                          // internal Bullet steps per time step
+  int solver_iterations = 50;                // Bullet's default 10 caps grip forces (PHYSICS.md)
+  double solver_residual = 0.0;     // stop iterating below this squared residual (0: always all)
+  double contact_erp = 0.08;        // m_erp2: contact error reduction
+  double friction_erp = 0.08;       // m_frictionERP
+  double global_cfm = 0.0;          // constraint force mixing
+  double linear_slop = 1e-5;        // m
+  double warm_start = 0.1;          // warm-starting factor
+  bool split_impulse = false;       // on, joint-limit overshoots are never corrected
+  bool friction_anchors = true;     // CF_HAS_FRICTION_ANCHOR on every collider
+  int multipoint_iterations = 3;    // convex-convex perturbation; 0 = one contact point per pair
+  double collision_margin = 0.001;  // m, on every convex shape
   // Health limits: beyond them a step throws SimulationError.
   double max_linear_speed = 20.0;    // m/s
   double max_angular_speed = 200.0;  // rad/s

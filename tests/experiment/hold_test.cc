@@ -35,6 +35,22 @@ INSTANTIATE_TEST_SUITE_P(YcbObjects, GripperHold,
                          ::testing::Values("chips_can_gripper", "cracker_box_gripper",
                                            "pear_gripper", "mug_gripper", "foam_brick_gripper"));
 
+// The underactuated hand: no motor per joint, the tendons close the fingers around the object.
+class HandHold : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HandHold, HoldsForTenSeconds) {
+  const HoldRecord r = runHold(scenario(GetParam()), kRoot);
+  EXPECT_TRUE(r.held) << r.reason << ": " << r.detail;
+  EXPECT_NEAR(r.held_for, 10.0, 0.01);
+  EXPECT_LT(r.slip, 0.01);
+  EXPECT_GT(r.lift_height, 0.15);
+  EXPECT_GT(r.mean_contacts, 2.0);  // several phalanges touch
+}
+
+INSTANTIATE_TEST_SUITE_P(YcbObjects, HandHold,
+                         ::testing::Values("chips_can_hand", "cracker_box_hand", "pear_hand",
+                                           "mug_hand", "foam_brick_hand"));
+
 // 2 mu F >= m g: the 205 g can needs mu >= 0.063 with 16 N per finger; at mu = 0.02 it must slip.
 TEST(HoldPhysics, NearZeroFrictionLetsTheCanSlip) {
   HoldScenario s = scenario("chips_can_gripper");
