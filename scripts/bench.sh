@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # Runs the Google Benchmark binaries pinned to one core and prints their tables; the figures in
-# docs/RESULTS.md come from here. Usage: scripts/bench.sh [extra benchmark flags]
+# docs/RESULTS.md come from here. Usage: scripts/bench.sh [maps|sim] [extra benchmark flags]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+which="${1:-all}"
+[ $# -gt 0 ] && shift
 [ -x "$here/build/tests/maps_benchmark" ] || "$here/scripts/setup.sh" --no-install
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores"
-taskset -c 0 "$here/build/tests/maps_benchmark" --benchmark_repetitions=5 \
-  --benchmark_report_aggregates_only=true "$@"
+if [ "$which" = all ] || [ "$which" = maps ]; then
+  taskset -c 0 "$here/build/tests/maps_benchmark" --benchmark_repetitions=5 \
+    --benchmark_report_aggregates_only=true "$@"
+fi
+if [ "$which" = all ] || [ "$which" = sim ]; then
+  taskset -c 0 "$here/build/tests/sim_benchmark" "$@"
+fi
