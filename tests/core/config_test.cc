@@ -4,20 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "testutil/error_of.h"
 
 namespace orangesim {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using orangesim::testing::errorOf;
 
 TEST(Config, ReadsValuesWithDefaults) {
   const Config c =

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "testutil/error_of.h"
 #include "grasp/cornell.h"
 #include "grasp/dataset.h"
 #include "grasp/image_io.h"
@@ -17,17 +18,9 @@ namespace {
 using orangesim::testing::TempDir;
 using orangesim::testing::writeFile;
 using ::testing::HasSubstr;
+using orangesim::testing::errorOf;
 
 constexpr double kDeg = kPi / 180.0;
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(JacquardFile, WrittenReadBackAndScored) {
   TempDir dir;

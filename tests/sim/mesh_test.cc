@@ -4,23 +4,16 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "testutil/error_of.h"
 #include "testutil/temp_dir.h"
 
 namespace orangesim::sim {
 namespace {
 
 using ::testing::HasSubstr;
+using orangesim::testing::errorOf;
 using orangesim::testing::TempDir;
 using orangesim::testing::writeFile;
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(Mesh, ObjGroupsBecomePartsAndQuadsAreSplit) {
   TempDir dir;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "testutil/error_of.h"
 #include "testutil/temp_dir.h"
 
 namespace orangesim::sim {
@@ -12,6 +13,7 @@ namespace {
 using orangesim::testing::TempDir;
 using orangesim::testing::writeFile;
 using ::testing::HasSubstr;
+using orangesim::testing::errorOf;
 
 // A base and one revolute link; MASS and MESH are substituted per test.
 std::string twoLinks(const std::string& mass, const std::string& geometry) {
@@ -28,15 +30,6 @@ std::string twoLinks(const std::string& mass, const std::string& geometry) {
     <limit lower="-1" upper="1" effort="10" velocity="2"/>
   </joint>
 </robot>)";
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(UrdfLoader, ReadsAValidRobotAndResolvesMeshes) {
