@@ -5,6 +5,6 @@ object: 003_cracker_box
 object_position: [0.6, 0.0]   # m on the table (world x, y)
 effector: hand
 grasp:
-  position: [0.65, 0.0, 0.945]   # the hand's grasp frame (TCP), world (m); table top at 0.72
+  position: [0.62, 0.0, 0.945]   # the hand's grasp frame (TCP), world (m); table top at 0.72
   approach: [0, 0, -1]        # out of the palm, towards the object
   axis: [1, 0, 0]           # along the fingers

@@ -1,10 +1,10 @@
-# Scripted hold: the free-floating underactuated hand wraps from the side the 061_foam_brick, lifts it 0.2 m and holds
+# Scripted hold: the free-floating underactuated hand grasps from above the 061_foam_brick, lifts it 0.2 m and holds
 # it for 10 s. Run: build/orangesim hold experiments/hold/foam_brick_hand.yaml
 name: foam_brick_hand
 object: 061_foam_brick
 object_position: [0.6, 0.0]   # m on the table (world x, y)
 effector: hand
 grasp:
-  position: [0.59, -0.035, 0.765]   # the hand's grasp frame (TCP), world (m); table top at 0.72
-  approach: [1, 0, 0]        # out of the palm, towards the object
-  axis: [0, -1, 0]           # along the fingers
+  position: [0.62, 0.0, 0.785]   # the hand's grasp frame (TCP), world (m); table top at 0.72
+  approach: [0, 0, -1]        # out of the palm, towards the object
+  axis: [1, 0, 0]           # along the fingers

@@ -15,6 +15,7 @@ struct HoldArgs {
   std::vector<std::string> scenarios;
   std::string root = defaultProjectRoot();
   double friction = -1;
+  double perturb = 0;
   bool trace = false;
 };
 
@@ -23,11 +24,23 @@ void runHoldCommand(const HoldArgs& a) {
     experiment::HoldScenario s = experiment::loadHoldScenario(path, a.root);
     if (a.friction >= 0) s.object_friction = a.friction;
     s.trace = a.trace;
-    const experiment::HoldRecord r = experiment::runHold(s, a.root);
-    nlohmann::json j = experiment::toJson(r);
-    j["scenario"] = s.name;
-    j["effector"] = experiment::toString(s.effector);
-    std::cout << j.dump() << std::endl;
+    const std::vector<Pose> grasps = a.perturb > 0 ? experiment::perturbedGrasps(s.grasp, a.perturb)
+                                                   : std::vector<Pose>{s.grasp};
+    int held = 0;
+    for (const Pose& grasp : grasps) {
+      experiment::HoldScenario variant = s;
+      variant.grasp = grasp;
+      const experiment::HoldRecord r = experiment::runHold(variant, a.root);
+      held += r.held;
+      nlohmann::json j = experiment::toJson(r);
+      j["scenario"] = s.name;
+      j["effector"] = experiment::toString(s.effector);
+      const Eigen::Vector3d offset = grasp.translation() - s.grasp.translation();
+      if (a.perturb > 0) j["grasp_offset_m"] = {offset.x(), offset.y(), offset.z()};
+      std::cout << j.dump() << std::endl;
+    }
+    if (a.perturb > 0)
+      log().info("{}: held {} of {} grasps within {} m", s.name, held, grasps.size(), a.perturb);
   }
 }
 
@@ -48,6 +61,9 @@ void addHoldCommand(CLI::App& app) {
   sub->add_option("--friction", args->friction,
                   "override the object's lateral friction coefficient")
       ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--perturb", args->perturb,
+                  "also run the grasp moved this far (m) along +-x, +-y, +-z: 7 holds, robustness")
+      ->check(CLI::Range(0.0, 0.05));
   sub->add_flag("--trace", args->trace, "log each phase: object displacement and what touches it");
   sub->callback([args] { runHoldCommand(*args); });
 }

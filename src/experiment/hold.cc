@@ -30,39 +30,31 @@ EffectorModel model(Effector e, const std::string& root) {
           Eigen::Vector3d::UnitY()};
 }
 
-// Drives the 6-DoF mount so that the end effector's TCP reaches `tcp` (world).
+// Mount joint values that put the TCP at `tcp` (world): x, y, z, then roll, pitch, yaw as chained
+// joint rotations (R = Rx Ry Rz) of the mount link.
+std::array<double, 6> mountJoints(const Pose& tcp, const Pose& mount_to_tcp) {
+  const Pose mount = tcp * mount_to_tcp.inverse();
+  const Eigen::Vector3d angles = mount.rotation().eulerAngles(0, 1, 2);
+  const Eigen::Vector3d p = mount.translation();
+  return {p.x(), p.y(), p.z(), angles.x(), angles.y(), angles.z()};
+}
+
+// Drives the 6-DoF mount so that the end effector's TCP follows targets (world).
 class Mount {
  public:
-  Mount(sim::World& world, sim::Body& body, const EffectorModel& m)
-      : body_(body),
-        controller_(world, body,
+  Mount(sim::World& world, sim::Body& body, const Pose& mount_to_tcp)
+      : controller_(world, body,
                     std::vector<std::string>(std::begin(kMountJoints), std::end(kMountJoints)),
                     10.0),
-        mount_to_tcp_(body.linkPose(m.mount_link).inverse() * body.linkPose(m.tcp_link)) {}
+        mount_to_tcp_(mount_to_tcp) {}
 
-  // Joint values whose mount link pose puts the TCP at `tcp`: x, y, z, then roll, pitch, yaw
-  // as chained joint rotations (R = Rx Ry Rz).
-  std::array<double, 6> jointsFor(const Pose& tcp) const {
-    const Pose mount = tcp * mount_to_tcp_.inverse();
-    const Eigen::Vector3d angles = mount.rotation().eulerAngles(0, 1, 2);
-    const Eigen::Vector3d p = mount.translation();
-    return {p.x(), p.y(), p.z(), angles.x(), angles.y(), angles.z()};
-  }
-  void teleport(const Pose& tcp) {
-    const auto q = jointsFor(tcp);
-    for (int i = 0; i < 6; ++i) {
-      body_.resetJoint(kMountJoints[i], q[static_cast<std::size_t>(i)]);
-      controller_.setTarget(kMountJoints[i], q[static_cast<std::size_t>(i)]);
-    }
-  }
   void moveTo(const Pose& tcp) {
-    const auto q = jointsFor(tcp);
+    const auto q = mountJoints(tcp, mount_to_tcp_);
     for (int i = 0; i < 6; ++i)
       controller_.setTarget(kMountJoints[i], q[static_cast<std::size_t>(i)]);
   }
 
  private:
-  sim::Body& body_;
   sim::JointPositionController controller_;
   Pose mount_to_tcp_;
 };
@@ -103,6 +95,10 @@ void straightLine(sim::World& world, Mount& mount, const Pose& from, const Pose&
   for (int i = 0; i < 24; ++i) world.step();
 }
 
+Pose pregraspPose(const HoldScenario& sc, const EffectorModel& em) {
+  return shifted(sc.grasp, -sc.pregrasp * (sc.grasp.rotation() * em.approach_axis));
+}
+
 }  // namespace
 
 std::string toString(Effector e) { return e == Effector::kGripper ? "gripper" : "hand"; }
@@ -113,33 +109,55 @@ Effector parseEffector(const std::string& name) {
   throw Error("unknown end effector '" + name + "' (use gripper or hand)");
 }
 
+std::vector<Pose> perturbedGrasps(const Pose& grasp, double d) {
+  std::vector<Pose> out{grasp};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {1.0, -1.0}) {
+      Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+      offset[axis] = sign * d;
+      out.push_back(shifted(grasp, offset));
+    }
+  }
+  return out;
+}
+
+sim::SceneDescription holdScene(const HoldScenario& sc, const std::string& project_root) {
+  const EffectorModel em = model(sc.effector, project_root);
+  sim::SceneDescription d;
+  d.physics = sc.physics;
+  sim::SceneBox table{"table", sc.table_size, Pose::Identity(), sc.table_friction};
+  table.pose.translate(Eigen::Vector3d(sc.table_center.x(), sc.table_center.y(),
+                                       sc.table_height - sc.table_size.z() / 2));
+  d.boxes.push_back(table);
+  d.bodies.push_back({"object", sc.object_urdf, sc.object_pose, false, sc.object_friction, {}});
+  sim::SceneBody effector{"effector", em.urdf, Pose::Identity(), true, -1, {}};
+  const auto q = mountJoints(pregraspPose(sc, em), sim::fixedTransform(sim::loadUrdf(em.urdf),
+                                                                       em.mount_link, em.tcp_link));
+  for (int i = 0; i < 6; ++i) effector.joints[kMountJoints[i]] = q[static_cast<std::size_t>(i)];
+  if (sc.effector == Effector::kGripper) {
+    effector.joints["gripper_left_finger_joint"] = sc.gripper_opening;
+    effector.joints["gripper_right_finger_joint"] = sc.gripper_opening;
+  }
+  d.bodies.push_back(effector);
+  return d;
+}
+
 HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
   const auto wall_start = std::chrono::steady_clock::now();
   const EffectorModel em = model(sc.effector, project_root);
-  sim::World world(sc.physics);
+  const sim::SceneModel scene(holdScene(sc, project_root));
+  const std::unique_ptr<sim::World> world_ptr = scene.build();
+  sim::World& world = *world_ptr;
   HoldRecord record;
   try {
-    Pose table = Pose::Identity();
-    table.translate(Eigen::Vector3d(sc.table_center.x(), sc.table_center.y(),
-                                    sc.table_height - sc.table_size.z() / 2));
-    world.addStaticBox("table", sc.table_size, table, sc.table_friction);
-    sim::Body& object =
-        world.addBody(sim::loadUrdf(sc.object_urdf), sc.object_pose, false, "object");
-    if (sc.object_friction >= 0) {
-      for (int link = -1; link < int(object.linkNames().size()) - 1; ++link)
-        object.setLateralFriction(link, sc.object_friction);
-    }
-    sim::Body& effector = world.addBody(sim::loadUrdf(em.urdf), Pose::Identity(), true, "effector");
-    Mount mount(world, effector, em);
-
-    const Eigen::Vector3d approach = sc.grasp.rotation() * em.approach_axis;
-    const Pose pre = shifted(sc.grasp, -sc.pregrasp * approach);
-    mount.teleport(pre);
+    sim::Body& object = world.body("object");
+    sim::Body& effector = world.body("effector");
+    Mount mount(world, effector,
+                sim::fixedTransform(scene.urdf("effector"), em.mount_link, em.tcp_link));
+    const Pose pre = pregraspPose(sc, em);
     std::unique_ptr<sim::ParallelGripperController> gripper;
     std::unique_ptr<sim::UnderactuatedHandController> hand;
     if (sc.effector == Effector::kGripper) {
-      effector.resetJoint("gripper_left_finger_joint", sc.gripper_opening);
-      effector.resetJoint("gripper_right_finger_joint", sc.gripper_opening);
       gripper = std::make_unique<sim::ParallelGripperController>(
           world, effector, "gripper_left_finger_joint", "gripper_right_finger_joint");
       gripper->open(sc.gripper_opening);

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/pose.h"
 #include "experiment/judge.h"
 #include "sim/hand_controller.h"
+#include "sim/scene.h"
 #include "sim/world_settings.h"
 
 namespace orangesim::experiment {
@@ -42,6 +44,14 @@ struct HoldScenario {
   JudgeSettings judge;
   bool trace = false;  // log each phase: object displacement and which links touch it
 };
+
+// The scene of a hold at its start: the table, the object, and the end effector on its mount at
+// the pre-grasp pose with the gripper open. The camera and the planner can build the same one.
+sim::SceneDescription holdScene(const HoldScenario& scenario, const std::string& project_root);
+
+// The scenario's grasp and its six neighbours `distance` metres away along world x, y and z:
+// how robust a hold is to small errors in the grasp pose.
+std::vector<Pose> perturbedGrasps(const Pose& grasp, double distance);
 
 // Runs one hold; never throws for physics: a blow-up is a record with reason "sim error".
 // `project_root` locates robots/ for the end-effector URDFs.

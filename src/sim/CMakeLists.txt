@@ -5,6 +5,7 @@ add_library(orangesim_sim
   hand_controller.cc
   joint_controller.cc
   mesh.cc
+  scene.cc
   urdf_loader.cc
   world.cc
 )

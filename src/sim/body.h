@@ -79,11 +79,15 @@ class Body {
   void setLateralFriction(int link, double lateral);
   btMultiBodyLinkCollider* collider(int link) const;
 
+  // The URDF the body was built from: visual shapes, colours and meshes for the renderer.
+  const UrdfFile& urdf() const { return *urdf_; }
+
  private:
   friend class World;
   friend void internal::buildMultiBody(const UrdfFile&, const Pose&, bool, const WorldSettings&,
                                        btMultiBodyDynamicsWorld&, internal::BulletStorage&, Body&);
   std::string name_;
+  std::shared_ptr<const UrdfFile> urdf_;
   btMultiBody* multibody_ = nullptr;
   std::vector<std::string> link_names_;
   std::map<std::string, int> link_index_;

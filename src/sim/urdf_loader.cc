@@ -128,6 +128,29 @@ UrdfFile parseUrdf(const std::string& xml, const std::string& origin) {
   return out;
 }
 
+Pose fixedTransform(const UrdfFile& urdf, const std::string& from, const std::string& to) {
+  Pose t = Pose::Identity();
+  urdf::LinkConstSharedPtr link = urdf.model->getLink(to);
+  if (!link) throw fileError(urdf.path, 0, "no link '" + to + "'");
+  while (link->name != from) {
+    const auto& joint = link->parent_joint;
+    if (!joint)
+      throw fileError(urdf.path, 0, "link '" + to + "' does not hang below '" + from + "'");
+    if (joint->type != urdf::Joint::FIXED) {
+      throw fileError(
+          urdf.path, 0,
+          "joint '" + joint->name + "' between '" + from + "' and '" + to + "' is not fixed");
+    }
+    const urdf::Pose& o = joint->parent_to_joint_origin_transform;
+    Pose step = Pose::Identity();
+    step.translate(Eigen::Vector3d(o.position.x, o.position.y, o.position.z));
+    step.rotate(Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z));
+    t = step * t;
+    link = urdf.model->getLink(joint->parent_link_name);
+  }
+  return t;
+}
+
 UrdfFile loadUrdf(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw fileError(path, 0, "cannot open URDF");

@@ -8,6 +8,8 @@
 #include <urdf_model/model.h>
 #include <urdf_world/types.h>
 
+#include "core/pose.h"
+
 namespace orangesim::sim {
 
 // A parsed, checked URDF. `mesh_paths` maps each mesh filename as written in the URDF to the
@@ -30,6 +32,10 @@ struct UrdfFile {
 // Throws orangesim::Error "PATH: MESSAGE" for unreadable files, XML or URDF errors (with
 // urdfdom's own message), missing meshes and moving links without a positive mass.
 UrdfFile loadUrdf(const std::string& path);
+
+// The pose of link `to` in the frame of link `from` when `to` hangs below `from` on fixed joints
+// only (a tool frame on a hand, say); throws Error when it does not.
+Pose fixedTransform(const UrdfFile& urdf, const std::string& from, const std::string& to);
 
 // The same for a URDF held in a string; `origin` names it in messages and its folder resolves
 // relative mesh paths.

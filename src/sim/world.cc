@@ -98,6 +98,7 @@ Body& World::addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_bas
   }
   auto body = std::make_unique<Body>();
   body->name_ = name;
+  body->urdf_ = std::make_shared<const UrdfFile>(urdf);
   internal::buildMultiBody(urdf, base_pose, fixed_base, settings_, impl_->world, impl_->storage,
                            *body);
   for (std::size_t i = 0; i < body->colliders_.size(); ++i) {

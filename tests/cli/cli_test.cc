@@ -125,4 +125,25 @@ TEST(Cli, MalformedAnnotationIsOneLineErrorNamingFileAndLine) {
   EXPECT_THAT(r.out, HasSubstr("'oops'"));
 }
 
+TEST(Cli, HoldPrintsTheJudgesRecordAsJson) {
+  const CommandResult r = run(std::string("hold ") + ORANGESIM_SOURCE_DIR +
+                              "/experiments/hold/foam_brick_gripper.yaml");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("\"held\":true"));
+  EXPECT_THAT(r.out, HasSubstr("\"reason\":\"held\""));
+  EXPECT_THAT(r.out, HasSubstr("\"scenario\":\"foam_brick_gripper\""));
+}
+
+TEST(Cli, BrokenHoldScenarioIsOneLineErrorNamingTheKey) {
+  TempDir dir;
+  orangesim::testing::writeFile(
+      dir / "s.yaml",
+      "object: 061_foam_brick\nobject_position: [0.6, 0]\neffector: gripper\n"
+      "grasp: {position: [0.6, 0, 0.8], approach: [0, 0, -1]}\n");
+  const CommandResult r = run("hold " + (dir / "s.yaml"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("s.yaml:4: key 'grasp.axis' is required"));
+}
+
 }  // namespace

@@ -9,8 +9,8 @@
 namespace orangesim {
 namespace {
 
-using ::testing::HasSubstr;
 using orangesim::testing::errorOf;
+using ::testing::HasSubstr;
 
 TEST(Config, ReadsValuesWithDefaults) {
   const Config c =

@@ -4,21 +4,21 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "testutil/error_of.h"
 #include "grasp/cornell.h"
 #include "grasp/dataset.h"
 #include "grasp/image_io.h"
 #include "grasp/jacquard.h"
 #include "grasp/metric.h"
+#include "testutil/error_of.h"
 #include "testutil/temp_dir.h"
 
 namespace orangesim::grasp {
 namespace {
 
+using orangesim::testing::errorOf;
 using orangesim::testing::TempDir;
 using orangesim::testing::writeFile;
 using ::testing::HasSubstr;
-using orangesim::testing::errorOf;
 
 constexpr double kDeg = kPi / 180.0;
 

@@ -74,10 +74,12 @@ TEST(Reconstruction, CornellFolderEndToEnd) {
     const std::string stem = dir / ("pcd010" + std::to_string(i));
     writeCornellPointCloud(stem + ".txt", depth);
     std::vector<GraspRect> rects;
-    for (int k = -2; k <= 2; ++k) rects.push_back({{240.0, 320.0 + 8 * k}, kPi / 2 - 0.05 * i, 60, 20});
+    for (int k = -2; k <= 2; ++k)
+      rects.push_back({{240.0, 320.0 + 8 * k}, kPi / 2 - 0.05 * i, 60, 20});
     writeCornellGrasps(stem + "cpos.txt", rects);
   }
-  testing::writeFile(dir / "pcd0100cpos.txt", "300 240\n300 200\n320 200\n320 240\nNaN 1\n2 3\n4 5\n6 7\n");
+  testing::writeFile(dir / "pcd0100cpos.txt",
+                     "300 240\n300 200\n320 200\n320 240\nNaN 1\n2 3\n4 5\n6 7\n");
   const Dataset d = Dataset::open(dir.path().string());
   ASSERT_EQ(d.format(), DatasetFormat::kCornell);
   ReconstructionOptions o;

@@ -10,15 +10,16 @@
 namespace orangesim::sim {
 namespace {
 
-using ::testing::HasSubstr;
 using orangesim::testing::errorOf;
 using orangesim::testing::TempDir;
 using orangesim::testing::writeFile;
+using ::testing::HasSubstr;
 
 TEST(Mesh, ObjGroupsBecomePartsAndQuadsAreSplit) {
   TempDir dir;
   writeFile(dir / "m.obj",
-            "# two parts\no a\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\no b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 5/1/1 6//2 -1\n");
+            "# two parts\no a\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\no b\nv 0 0 1\nv 1 0 "
+            "1\nv 0 1 1\nf 5/1/1 6//2 -1\n");
   const auto parts = loadMeshParts(dir / "m.obj");
   ASSERT_EQ(parts.size(), 2u);
   EXPECT_EQ(parts[0].triangles.size(), 2u);
@@ -37,8 +38,11 @@ TEST(Mesh, WriteObjRoundTrip) {
   ASSERT_EQ(parts.size(), 2u);
   // Same triangle, same winding (vertices may be renumbered within a part).
   for (int k = 0; k < 3; ++k) {
-    const auto& got = parts[1].vertices[static_cast<std::size_t>(parts[1].triangles[0][static_cast<std::size_t>(k)])];
-    const auto& want = b.vertices[static_cast<std::size_t>(b.triangles[0][static_cast<std::size_t>(k)])];
+    const auto& got =
+        parts[1]
+            .vertices[static_cast<std::size_t>(parts[1].triangles[0][static_cast<std::size_t>(k)])];
+    const auto& want =
+        b.vertices[static_cast<std::size_t>(b.triangles[0][static_cast<std::size_t>(k)])];
     EXPECT_NEAR((got - want).norm(), 0.0, 1e-6);
   }
 }
@@ -46,7 +50,8 @@ TEST(Mesh, WriteObjRoundTrip) {
 TEST(Mesh, AsciiAndBinaryStl) {
   TempDir dir;
   writeFile(dir / "a.stl",
-            "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+            "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 "
+            "0\nendloop\nendfacet\nendsolid t\n");
   EXPECT_EQ(loadMesh(dir / "a.stl").triangles.size(), 1u);
   std::string bin(80, '\0');
   const std::uint32_t n = 1;

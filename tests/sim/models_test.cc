@@ -36,7 +36,8 @@ TEST(Models, EveryUrdfPassesCheckUrdf) {
 TEST(Models, EveryUrdfLoadsIntoAWorldAndSteps) {
   for (const auto& path : projectUrdfs()) {
     World world;
-    const bool is_object = path.find("/objects/") != std::string::npos && path.find("table") == std::string::npos;
+    const bool is_object =
+        path.find("/objects/") != std::string::npos && path.find("table") == std::string::npos;
     Pose pose = Pose::Identity();
     pose.translate(Eigen::Vector3d(0, 0, is_object ? 0.5 : 0.0));
     Body& body = world.addBody(loadUrdf(path), pose, !is_object, fs::path(path).stem().string());
@@ -46,10 +47,14 @@ TEST(Models, EveryUrdfLoadsIntoAWorldAndSteps) {
 }
 
 TEST(Models, YcbObjectsHaveThePublishedMassesAndFriction) {
-  const std::pair<const char*, double> masses[] = {
-      {"001_chips_can", 0.205}, {"003_cracker_box", 0.411}, {"016_pear", 0.049}, {"025_mug", 0.118}, {"061_foam_brick", 0.028}};
+  const std::pair<const char*, double> masses[] = {{"001_chips_can", 0.205},
+                                                   {"003_cracker_box", 0.411},
+                                                   {"016_pear", 0.049},
+                                                   {"025_mug", 0.118},
+                                                   {"061_foam_brick", 0.028}};
   for (const auto& [id, mass] : masses) {
-    const UrdfFile u = loadUrdf(std::string(ORANGESIM_SOURCE_DIR) + "/objects/" + id + "/" + id + ".urdf");
+    const UrdfFile u =
+        loadUrdf(std::string(ORANGESIM_SOURCE_DIR) + "/objects/" + id + "/" + id + ".urdf");
     ASSERT_TRUE(u.model->getRoot()->inertial) << id;
     EXPECT_NEAR(u.model->getRoot()->inertial->mass, mass, 1e-9) << id;
     const LinkContact& c = u.contacts.at(id);
@@ -61,13 +66,15 @@ TEST(Models, YcbObjectsHaveThePublishedMassesAndFriction) {
 
 TEST(Models, RobotHasTheJointsOfRobotMd) {
   World world;
-  Body& robot = world.addBody(loadUrdf(std::string(ORANGESIM_SOURCE_DIR) + "/robots/tiago_dual/tiago_dual.urdf"),
-                              Pose::Identity(), true, "tiago");
+  Body& robot = world.addBody(
+      loadUrdf(std::string(ORANGESIM_SOURCE_DIR) + "/robots/tiago_dual/tiago_dual.urdf"),
+      Pose::Identity(), true, "tiago");
   EXPECT_EQ(robot.joint("torso_lift_joint").type, JointType::kPrismatic);
   EXPECT_DOUBLE_EQ(robot.joint("torso_lift_joint").upper, 0.35);
   for (const char* side : {"left", "right"}) {
     for (int k = 1; k <= 7; ++k) {
-      EXPECT_EQ(robot.joint(std::string("arm_") + side + "_" + std::to_string(k) + "_joint").type, JointType::kRevolute);
+      EXPECT_EQ(robot.joint(std::string("arm_") + side + "_" + std::to_string(k) + "_joint").type,
+                JointType::kRevolute);
     }
   }
   EXPECT_DOUBLE_EQ(robot.joint("gripper_left_finger_joint").effort, 16.0);

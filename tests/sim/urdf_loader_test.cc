@@ -10,10 +10,10 @@
 namespace orangesim::sim {
 namespace {
 
+using orangesim::testing::errorOf;
 using orangesim::testing::TempDir;
 using orangesim::testing::writeFile;
 using ::testing::HasSubstr;
-using orangesim::testing::errorOf;
 
 // A base and one revolute link; MASS and MESH are substituted per test.
 std::string twoLinks(const std::string& mass, const std::string& geometry) {

@@ -12,10 +12,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 // A free box of size (x, y, z) metres and `mass` kg with a uniform-density inertia.
 UrdfFile boxUrdf(double x, double y, double z, double mass) {
-  const double ixx = mass * (y * y + z * z) / 12, iyy = mass * (x * x + z * z) / 12, izz = mass * (x * x + y * y) / 12;
-  const std::string xml = "<robot name='box'><link name='box'><inertial><mass value='" + std::to_string(mass) +
-                          "'/><inertia ixx='" + std::to_string(ixx) + "' ixy='0' ixz='0' iyy='" + std::to_string(iyy) +
-                          "' iyz='0' izz='" + std::to_string(izz) + "'/></inertial><collision><geometry><box size='" +
+  const double ixx = mass * (y * y + z * z) / 12, iyy = mass * (x * x + z * z) / 12,
+               izz = mass * (x * x + y * y) / 12;
+  const std::string xml = "<robot name='box'><link name='box'><inertial><mass value='" +
+                          std::to_string(mass) + "'/><inertia ixx='" + std::to_string(ixx) +
+                          "' ixy='0' ixz='0' iyy='" + std::to_string(iyy) + "' iyz='0' izz='" +
+                          std::to_string(izz) + "'/></inertial><collision><geometry><box size='" +
                           std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) +
                           "'/></geometry></collision></link></robot>";
   return parseUrdf(xml, "box.urdf");

@@ -1,0 +1,57 @@
+// sim: a scene description (static boxes, URDF bodies with poses, joint positions and friction
+// overrides, physics settings) and the SceneModel that parses its URDFs once and builds as many
+// identical Worlds from it as asked — so a trial, the camera and the planner see the same scene.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/pose.h"
+#include "sim/urdf_loader.h"
+#include "sim/world.h"
+#include "sim/world_settings.h"
+
+namespace orangesim::sim {
+
+struct SceneBox {
+  std::string name;
+  Eigen::Vector3d size{1, 1, 1};  // m, full extents
+  Pose pose = Pose::Identity();   // centre, world
+  double friction = 1.0;
+};
+
+struct SceneBody {
+  std::string name;
+  std::string urdf;              // path
+  Pose pose = Pose::Identity();  // root link frame, world
+  bool fixed_base = false;
+  double lateral_friction = -1;          // overrides every link's when >= 0
+  std::map<std::string, double> joints;  // initial joint positions (rad or m)
+};
+
+struct SceneDescription {
+  WorldSettings physics;
+  std::vector<SceneBox> boxes;
+  std::vector<SceneBody> bodies;
+};
+
+// Immutable once built; build() may be called from several threads.
+class SceneModel {
+ public:
+  // Parses and checks every URDF now; throws Error naming the file at fault.
+  explicit SceneModel(SceneDescription description);
+
+  const SceneDescription& description() const { return description_; }
+  const UrdfFile& urdf(const std::string& body) const;
+
+  // A fresh world in the described initial state.
+  std::unique_ptr<World> build() const;
+
+ private:
+  SceneDescription description_;
+  std::vector<UrdfFile> urdfs_;  // parallel to description_.bodies
+};
+
+}  // namespace orangesim::sim
