@@ -8,3 +8,5 @@ grasp:
   position: [0.6, 0.0, 0.91]   # TCP, world (m); the table top is at 0.72
   approach: [0, 0, -1]        # straight down
   axis: [0, 1, 0]          # the fingers close along this direction
+motion:
+  opening: 0.045              # m per finger: fully open, 7.5 mm clear of the 75 mm can on each side
