@@ -8,3 +8,5 @@ grasp:
   position: [0.6, 0.0, 0.782]   # TCP, world (m); the table top is at 0.72
   approach: [0, 0, -1]        # straight down
   axis: [0, 1, 0]          # the fingers close along this direction
+motion:
+  opening: 0.045              # m per finger: fully open, 5 mm clear of the 80 mm mug on each side
