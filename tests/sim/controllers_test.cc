@@ -16,12 +16,6 @@ UrdfFile project(const std::string& path) {
   return loadUrdf(std::string(ORANGESIM_SOURCE_DIR) + "/" + path);
 }
 
-Pose at(double x, double y, double z) {
-  Pose p = Pose::Identity();
-  p.translate(Eigen::Vector3d(x, y, z));
-  return p;
-}
-
 // A fixed post to close on: a box or a z-axis cylinder.
 UrdfFile post(const std::string& geometry) {
   return parseUrdf(
@@ -64,7 +58,7 @@ TEST(ParallelGripper, ClosesCentredAndSqueezesWithItsForceLimit) {
   world.stepFor(1.5);
   EXPECT_NEAR(drive.fingerPosition(), 0.04, 0.001);
   // A 44 mm block between the pads: the fingers stop at 22 mm each (ROBOT.md's example).
-  world.addBody(post("<box size='0.06 0.044 0.04'/>"), at(0.165, 0.0, 0.0), true, "block");
+  world.addBody(post("<box size='0.06 0.044 0.04'/>"), poseAt(0.165, 0.0, 0.0), true, "block");
   drive.close();
   world.stepFor(1.5);
   EXPECT_NEAR(drive.fingerPosition(), 0.022, 0.0015);
@@ -98,7 +92,7 @@ TEST(UnderactuatedHand, DistalPhalangesWrapAfterTheProximalOneStops) {
   World world(s);
   Body& hand = world.addBody(project("robots/hand/hand.urdf"), Pose::Identity(), true, "hand");
   // A vertical bar across all fingers, just above the proximal phalanges.
-  world.addBody(post("<cylinder radius='0.012' length='0.2'/>"), at(0.145, 0.024, 0.0), true,
+  world.addBody(post("<cylinder radius='0.012' length='0.2'/>"), poseAt(0.145, 0.024, 0.0), true,
                 "bar");
   UnderactuatedHandController drive(world, hand, UnderactuatedHandController::hey5Actuators());
   drive.close();

@@ -23,16 +23,10 @@ UrdfFile boxUrdf(double x, double y, double z, double mass) {
   return parseUrdf(xml, "box.urdf");
 }
 
-Pose at(double x, double y, double z) {
-  Pose p = Pose::Identity();
-  p.translate(Eigen::Vector3d(x, y, z));
-  return p;
-}
-
 TEST(World, BoxSettlesOnTheTable) {
   World world;
-  world.addStaticBox("table", {1.0, 1.0, 0.1}, at(0, 0, -0.05));
-  Body& box = world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), at(0, 0, 0.2), false, "box");
+  world.addStaticBox("table", {1.0, 1.0, 0.1}, poseAt(0, 0, -0.05));
+  Body& box = world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), poseAt(0, 0, 0.2), false, "box");
   world.stepFor(1.5);
   EXPECT_NEAR(box.linkPose("box").translation().z(), 0.05, 0.002);
   EXPECT_LT(box.baseLinearVelocity().norm(), 1e-3);
@@ -50,8 +44,9 @@ double slideAfterOneSecond(double deg) {
   const double a = deg * kPi / 180;
   Pose plane = Pose::Identity();
   plane.rotate(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()));
-  world.addStaticBox("plane", {2.0, 1.0, 0.1}, plane * at(0, 0, -0.05), 1.0);
-  Body& box = world.addBody(boxUrdf(0.1, 0.1, 0.05, 0.3), plane * at(0, 0, 0.0251), false, "box");
+  world.addStaticBox("plane", {2.0, 1.0, 0.1}, plane * poseAt(0, 0, -0.05), 1.0);
+  Body& box =
+      world.addBody(boxUrdf(0.1, 0.1, 0.05, 0.3), plane * poseAt(0, 0, 0.0251), false, "box");
   box.setFriction(-1, 0.5, 0.0, 0.0);
   world.stepFor(0.2);  // settle the contact
   const Eigen::Vector3d start = box.linkPose("box").translation();
@@ -116,7 +111,7 @@ TEST(World, BlowUpIsASimulationErrorNamingTheBody) {
   WorldSettings settings;
   settings.max_linear_speed = 2.0;
   World world(settings);
-  world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), at(0, 0, 5), false, "falling_box");
+  world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), poseAt(0, 0, 5), false, "falling_box");
   try {
     world.stepFor(2.0);  // free fall passes 2 m/s after 0.2 s
     FAIL() << "expected a simulation error";
@@ -127,11 +122,11 @@ TEST(World, BlowUpIsASimulationErrorNamingTheBody) {
 
 TEST(World, UnknownNamesAreErrors) {
   World world;
-  Body& b = world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), at(0, 0, 1), false, "b");
+  Body& b = world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), poseAt(0, 0, 1), false, "b");
   EXPECT_THROW(b.linkIndex("nope"), Error);
   EXPECT_THROW(b.joint("nope"), Error);
   EXPECT_THROW(world.body("nope"), Error);
-  EXPECT_THROW(world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), at(0, 0, 1), false, "b"), Error);
+  EXPECT_THROW(world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), poseAt(0, 0, 1), false, "b"), Error);
 }
 
 }  // namespace
