@@ -8,6 +8,7 @@ add_library(orangesim_sim
   scene.cc
   urdf_loader.cc
   world.cc
+  ycb_object.cc
 )
 add_library(orangesim::sim ALIAS orangesim_sim)
 target_link_libraries(orangesim_sim PUBLIC orangesim::core urdfdom::urdfdom_model ${BULLET_LIBRARIES} PRIVATE tinyxml2::tinyxml2)

@@ -143,6 +143,34 @@ TriangleMesh loadMesh(const std::string& path) {
   return all;
 }
 
+MassProperties massProperties(const TriangleMesh& mesh, double mass) {
+  // Each triangle and the origin span a tetrahedron; its signed volume and second moments
+  // (canonical tetrahedron integrals) add up to the solid's.
+  double volume = 0;
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // integral of r r^T dV
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d& b = mesh.vertices[static_cast<std::size_t>(t[1])];
+    const Eigen::Vector3d& c = mesh.vertices[static_cast<std::size_t>(t[2])];
+    const double v = a.dot(b.cross(c)) / 6.0;
+    volume += v;
+    first += v * (a + b + c) / 4.0;
+    const Eigen::Vector3d sum = a + b + c;
+    second += v / 20.0 *
+              (a * a.transpose() + b * b.transpose() + c * c.transpose() + sum * sum.transpose());
+  }
+  if (!(volume > 0)) throw Error("mesh encloses no positive volume (open or inside out)");
+  MassProperties p;
+  p.volume = volume;
+  p.center = first / volume;
+  const double density = mass / volume;
+  // About the centre of mass: subtract the parallel-axis part, then I = tr(S) 1 - S.
+  const Eigen::Matrix3d s = density * (second - volume * p.center * p.center.transpose());
+  p.inertia = s.trace() * Eigen::Matrix3d::Identity() - s;
+  return p;
+}
+
 void writeObj(const std::string& path, const std::vector<TriangleMesh>& parts) {
   std::ofstream out(path, std::ios::trunc);
   if (!out) throw fileError(path, 0, "cannot write mesh");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace orangesim::sim {
 
@@ -22,6 +23,16 @@ TriangleMesh loadMesh(const std::string& path);
 // The parts of an OBJ file, one per "o" or "g" group (a mesh without groups is one part):
 // several convex parts of one link, as concave objects are modelled.
 std::vector<TriangleMesh> loadMeshParts(const std::string& path);
+
+// Mass properties of a closed triangle mesh of uniform density (signed tetrahedra from the
+// origin): volume (m^3), centre of mass (m) and inertia tensor about it for `mass` kg. Throws
+// Error when the volume is not positive (an open or inside-out mesh).
+struct MassProperties {
+  double volume = 0;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+};
+MassProperties massProperties(const TriangleMesh& mesh, double mass);
 
 // Writes an OBJ with one "o" group per part (used by the scripts that make the project's meshes
 // and by tests).

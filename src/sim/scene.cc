@@ -1,9 +1,11 @@
 #include "sim/scene.h"
 
+#include "sim/ycb_object.h"
+
 namespace orangesim::sim {
 
 SceneModel::SceneModel(SceneDescription description) : description_(std::move(description)) {
-  for (const SceneBody& b : description_.bodies) urdfs_.push_back(loadUrdf(b.urdf));
+  for (const SceneBody& b : description_.bodies) urdfs_.push_back(loadObjectUrdf(b.urdf));
 }
 
 const UrdfFile& SceneModel::urdf(const std::string& body) const {

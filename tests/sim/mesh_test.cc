@@ -65,6 +65,26 @@ TEST(Mesh, AsciiAndBinaryStl) {
   EXPECT_FLOAT_EQ(float(m.vertices[1].x()), 2.0f);
 }
 
+// A 0.1 x 0.2 x 0.3 m box of 1.2 kg: the box formulas.
+TEST(Mesh, MassPropertiesOfABox) {
+  const double x = 0.1, y = 0.2, z = 0.3;
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.push_back({(i & 1) ? x : 0.0, (i & 2) ? y : 0.0, (i & 4) ? z : 0.0});
+  // Outward-facing triangles of the six faces.
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  const MassProperties p = massProperties(m, 1.2);
+  EXPECT_NEAR(p.volume, x * y * z, 1e-12);
+  EXPECT_NEAR((p.center - Eigen::Vector3d(x / 2, y / 2, z / 2)).norm(), 0, 1e-12);
+  EXPECT_NEAR(p.inertia(0, 0), 1.2 * (y * y + z * z) / 12, 1e-12);
+  EXPECT_NEAR(p.inertia(1, 1), 1.2 * (x * x + z * z) / 12, 1e-12);
+  EXPECT_NEAR(p.inertia(2, 2), 1.2 * (x * x + y * y) / 12, 1e-12);
+  EXPECT_NEAR(p.inertia(0, 1), 0, 1e-12);
+  for (auto& t : m.triangles) std::swap(t[1], t[2]);  // inside out
+  EXPECT_THAT(errorOf([&] { massProperties(m, 1.0); }), HasSubstr("no positive volume"));
+}
+
 TEST(Mesh, BadFilesNameFileAndLine) {
   TempDir dir;
   writeFile(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
