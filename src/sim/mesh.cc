@@ -143,6 +143,18 @@ TriangleMesh loadMesh(const std::string& path) {
   return all;
 }
 
+TriangleMesh boxMesh(const Eigen::Vector3d& size) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i) {
+    m.vertices.push_back(0.5 * Eigen::Vector3d((i & 1) ? size.x() : -size.x(),
+                                               (i & 2) ? size.y() : -size.y(),
+                                               (i & 4) ? size.z() : -size.z()));
+  }
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
 MassProperties massProperties(const TriangleMesh& mesh, double mass) {
   // Each triangle and the origin span a tetrahedron; its signed volume and second moments
   // (canonical tetrahedron integrals) add up to the solid's.

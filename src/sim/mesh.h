@@ -24,6 +24,9 @@ TriangleMesh loadMesh(const std::string& path);
 // several convex parts of one link, as concave objects are modelled.
 std::vector<TriangleMesh> loadMeshParts(const std::string& path);
 
+// A closed box of `size` (m) centred on the origin, triangles facing outwards.
+TriangleMesh boxMesh(const Eigen::Vector3d& size);
+
 // Mass properties of a closed triangle mesh of uniform density (signed tetrahedra from the
 // origin): volume (m^3), centre of mass (m) and inertia tensor about it for `mass` kg. Throws
 // Error when the volume is not positive (an open or inside-out mesh).

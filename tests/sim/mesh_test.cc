@@ -68,12 +68,8 @@ TEST(Mesh, AsciiAndBinaryStl) {
 // A 0.1 x 0.2 x 0.3 m box of 1.2 kg: the box formulas.
 TEST(Mesh, MassPropertiesOfABox) {
   const double x = 0.1, y = 0.2, z = 0.3;
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.push_back({(i & 1) ? x : 0.0, (i & 2) ? y : 0.0, (i & 4) ? z : 0.0});
-  // Outward-facing triangles of the six faces.
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  TriangleMesh m = boxMesh({x, y, z});
+  for (auto& v : m.vertices) v += Eigen::Vector3d(x / 2, y / 2, z / 2);  // a corner at the origin
   const MassProperties p = massProperties(m, 1.2);
   EXPECT_NEAR(p.volume, x * y * z, 1e-12);
   EXPECT_NEAR((p.center - Eigen::Vector3d(x / 2, y / 2, z / 2)).norm(), 0, 1e-12);

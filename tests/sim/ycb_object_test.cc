@@ -15,17 +15,6 @@ using orangesim::testing::errorOf;
 using orangesim::testing::TempDir;
 using orangesim::testing::writeFile;
 
-// A closed box mesh of x * y * z metres centred on the origin (as scans often are).
-TriangleMesh centredBox(double x, double y, double z) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.push_back(
-        {(i & 1 ? 0.5 : -0.5) * x, (i & 2 ? 0.5 : -0.5) * y, (i & 4 ? 0.5 : -0.5) * z});
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
-
 TEST(YcbObject, UsesTheScannedMeshWithTheModelsMassAndFriction) {
   TempDir dir;
   writeFile(dir / "objects/brick/brick.urdf",
@@ -35,7 +24,8 @@ TEST(YcbObject, UsesTheScannedMeshWithTheModelsMassAndFriction) {
             "0.01'/></geometry>"
             "</collision><contact><lateral_friction value='0.7'/></contact></link></robot>");
   std::filesystem::create_directories(dir.path() / "scans/brick/google_16k");
-  writeObj(dir / "scans/brick/google_16k/textured.obj", {centredBox(0.05, 0.08, 0.06)});
+  writeObj(dir / "scans/brick/google_16k/textured.obj",
+           {boxMesh({0.05, 0.08, 0.06})});  // centred, as scans often are
   writeFile(dir / "objects/brick/ycb.yaml", "mesh_dir: ../../scans/brick\n");
 
   const UrdfFile u = loadObjectUrdf(dir / "objects/brick/brick.urdf");
