@@ -15,14 +15,4 @@ inline Pose poseAt(double x, double y, double z) {
   return p;
 }
 
-// From a translation (m) and roll-pitch-yaw (rad, fixed axes x then y then z, as URDF's rpy).
-inline Pose poseFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
-  Pose p = Pose::Identity();
-  p.translate(xyz);
-  p.rotate(Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-           Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-           Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()));
-  return p;
-}
-
 }  // namespace orangesim

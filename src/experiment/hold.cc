@@ -81,15 +81,13 @@ Pose shifted(const Pose& p, const Eigen::Vector3d& world_offset) {
 }
 
 // Moves the TCP in a straight line from `from` to `to` at `speed`, stepping the world.
-void straightLine(sim::World& world, Mount& mount, const Pose& from, const Pose& to, double speed,
-                  const std::function<void()>& each_step = {}) {
+void straightLine(sim::World& world, Mount& mount, const Pose& from, const Pose& to, double speed) {
   const double distance = (to.translation() - from.translation()).norm();
   const long steps = std::max(1L, std::lround(distance / speed / world.settings().time_step));
   for (long i = 1; i <= steps; ++i) {
     const double s = double(i) / double(steps);
     mount.moveTo(shifted(from, s * (to.translation() - from.translation())));
     world.step();
-    if (each_step) each_step();
   }
   // Let the mount settle on the final target.
   for (int i = 0; i < 24; ++i) world.step();

@@ -41,15 +41,6 @@ double Body::mass() const {
   return m;
 }
 
-Eigen::Vector3d Body::centerOfMass() const {
-  Eigen::Vector3d sum = multibody_->getBaseMass() * toEigen(multibody_->getBasePos());
-  for (int i = 0; i < multibody_->getNumLinks(); ++i) {
-    sum += multibody_->getLinkMass(i) *
-           toEigen(colliders_[static_cast<std::size_t>(i + 1)]->getWorldTransform().getOrigin());
-  }
-  return sum / mass();
-}
-
 double Body::jointPosition(const std::string& name) const {
   return multibody_->getJointPos(joint(name).link);
 }
@@ -62,16 +53,6 @@ void Body::resetJoint(const std::string& name, double position, double velocity)
   const Joint& j = joint(name);
   multibody_->setJointPos(j.link, btScalar(position));
   multibody_->setJointVel(j.link, btScalar(velocity));
-  btAlignedObjectArray<btQuaternion> r;
-  btAlignedObjectArray<btVector3> o;
-  multibody_->forwardKinematics(r, o);
-  multibody_->updateCollisionObjectWorldTransforms(r, o);
-}
-
-void Body::resetBasePose(const Pose& link_pose) {
-  multibody_->setBaseWorldTransform(toBt(link_pose * com_in_link_[0]));
-  multibody_->setBaseVel(btVector3(0, 0, 0));
-  multibody_->setBaseOmega(btVector3(0, 0, 0));
   btAlignedObjectArray<btQuaternion> r;
   btAlignedObjectArray<btVector3> o;
   multibody_->forwardKinematics(r, o);

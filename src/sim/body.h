@@ -58,16 +58,13 @@ class Body {
   // The link's URDF frame in the world (not its centre of mass).
   Pose linkPose(const std::string& link) const;
   Pose linkPose(int index) const;
-  // Centre of mass of the whole body, world frame (m), and its total mass (kg).
-  Eigen::Vector3d centerOfMass() const;
+  // Total mass (kg).
   double mass() const;
 
   double jointPosition(const std::string& joint) const;
   double jointVelocity(const std::string& joint) const;
   // Teleports a joint (before a trial starts; not during one).
   void resetJoint(const std::string& joint, double position, double velocity = 0);
-  // Teleports the root link's URDF frame (and zeroes the base velocity).
-  void resetBasePose(const Pose& link_pose);
 
   Eigen::Vector3d baseLinearVelocity() const;
   // World-frame bounding box of all colliders (m), for judging heights above a table.

@@ -46,7 +46,6 @@ class UnderactuatedHandController {
 
   // Tendon tension of finger f of actuator a in the last step (N).
   double tension(std::size_t actuator, std::size_t finger) const;
-  std::size_t actuatorCount() const { return channels_.size(); }
 
  private:
   struct Finger {

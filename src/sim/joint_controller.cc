@@ -56,13 +56,7 @@ double JointPositionController::maxError() const {
   return e;
 }
 
-double JointPositionController::appliedEffort(const std::string& joint) const {
-  const Channel& c = channel(joint);
-  return last_dt_ > 0 ? c.motor->getAppliedImpulse(0) / last_dt_ : 0.0;
-}
-
 void JointPositionController::update(double dt) {
-  last_dt_ = dt;
   for (auto& c : channels_) {
     const double q = body_.multibody()->getJointPos(c.joint->link);
     const double v = std::clamp(gain_ * (c.target - q), -c.joint->velocity, c.joint->velocity);

@@ -26,8 +26,6 @@ class JointPositionController {
   double target(const std::string& joint) const;
   // Largest |target - position| over the controlled joints (rad or m).
   double maxError() const;
-  // Force or torque the motor applied in the last step (N or N*m), signed along the joint axis.
-  double appliedEffort(const std::string& joint) const;
 
  private:
   struct Channel {
@@ -41,7 +39,6 @@ class JointPositionController {
   Body& body_;
   World& world_;
   double gain_;
-  double last_dt_ = 0;
   int pre_step_ = -1;
   std::vector<Channel> channels_;
 };
