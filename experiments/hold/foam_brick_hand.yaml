@@ -5,6 +5,6 @@ object: 061_foam_brick
 object_position: [0.6, 0.0]   # m on the table (world x, y)
 effector: hand
 grasp:
-  position: [0.62, 0.0, 0.785]   # the hand's grasp frame (TCP), world (m); table top at 0.72
+  position: [0.61, 0.0, 0.7675]   # the hand's grasp frame (TCP), world (m); table top at 0.72
   approach: [0, 0, -1]        # out of the palm, towards the object
   axis: [1, 0, 0]           # along the fingers

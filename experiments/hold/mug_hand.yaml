@@ -5,6 +5,6 @@ object: 025_mug
 object_position: [0.6, 0.0]   # m on the table (world x, y)
 effector: hand
 grasp:
-  position: [0.565, -0.035, 0.765]   # the hand's grasp frame (TCP), world (m); table top at 0.72
+  position: [0.575, -0.035, 0.7725]   # the hand's grasp frame (TCP), world (m); table top at 0.72
   approach: [1, 0, 0]        # out of the palm, towards the object
   axis: [0, -1, 0]           # along the fingers

@@ -9,9 +9,10 @@ namespace fs = std::filesystem;
 
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   c.allowOnly({"time_step", "substeps", "solver_iterations", "solver_residual", "contact_erp",
-               "friction_erp", "global_cfm", "linear_slop", "warm_start", "split_impulse",
-               "friction_anchors", "multipoint_iterations", "collision_margin", "max_linear_speed",
-               "max_angular_speed", "max_penetration", "gravity"});
+               "friction_erp", "global_cfm", "linear_slop", "warm_start", "articulated_warm_start",
+               "split_impulse", "friction_anchors", "multipoint_iterations", "collision_margin",
+               "damping_rest_speed", "max_linear_speed", "max_angular_speed", "max_penetration",
+               "gravity"});
   s.gravity = c.vector3("gravity", s.gravity);
   s.time_step = c.number("time_step", s.time_step);
   s.substeps = c.integer("substeps", s.substeps);
@@ -22,10 +23,12 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   s.global_cfm = c.number("global_cfm", s.global_cfm);
   s.linear_slop = c.number("linear_slop", s.linear_slop);
   s.warm_start = c.number("warm_start", s.warm_start);
+  s.articulated_warm_start = c.number("articulated_warm_start", s.articulated_warm_start);
   s.split_impulse = c.flag("split_impulse", s.split_impulse);
   s.friction_anchors = c.flag("friction_anchors", s.friction_anchors);
   s.multipoint_iterations = c.integer("multipoint_iterations", s.multipoint_iterations);
   s.collision_margin = c.number("collision_margin", s.collision_margin);
+  s.damping_rest_speed = c.number("damping_rest_speed", s.damping_rest_speed);
   s.max_linear_speed = c.number("max_linear_speed", s.max_linear_speed);
   s.max_angular_speed = c.number("max_angular_speed", s.max_angular_speed);
   s.max_penetration = c.number("max_penetration", s.max_penetration);
@@ -33,6 +36,10 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
     throw Error(c.where("time_step") + ": must be in (0, 0.1] s");
   if (s.substeps < 1) throw Error(c.where("substeps") + ": must be at least 1");
   if (s.solver_iterations < 1) throw Error(c.where("solver_iterations") + ": must be at least 1");
+  if (!(s.solver_residual >= 0)) throw Error(c.where("solver_residual") + ": must be >= 0");
+  if (!(s.articulated_warm_start >= 0 && s.articulated_warm_start <= 1))
+    throw Error(c.where("articulated_warm_start") + ": must be in [0, 1]");
+  if (!(s.damping_rest_speed >= 0)) throw Error(c.where("damping_rest_speed") + ": must be >= 0");
   return s;
 }
 

@@ -1,5 +1,6 @@
 add_library(orangesim_sim
   body.cc
+  detail_joint_rows.cc
   detail_multibody_builder.cc
   gripper_controller.cc
   hand_controller.cc

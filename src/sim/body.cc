@@ -1,5 +1,7 @@
 #include "sim/body.h"
 
+#include <cmath>
+
 #include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -7,6 +9,7 @@
 
 #include "core/error.h"
 #include "sim/bullet_convert.h"
+#include "sim/detail_joint_rows.h"
 
 namespace orangesim::sim {
 
@@ -25,6 +28,20 @@ const Joint& Body::joint(const std::string& name) const {
   const auto it = joint_index_.find(name);
   if (it == joint_index_.end()) throw Error("body '" + name_ + "' has no joint '" + name + "'");
   return joints_[it->second];
+}
+
+void Body::setServoed(const Joint& joint, bool servoed) {
+  for (DampingRow& d : damping_) {
+    if (d.joint == &joint) d.servoed = servoed;
+  }
+}
+
+void Body::updateDamping(double dt, double rest_speed) {
+  for (DampingRow& d : damping_) {
+    const double v = std::abs(multibody_->getJointVel(d.joint->link));
+    const bool active = !d.servoed && v >= rest_speed;
+    d.motor->setTarget(0, active ? d.joint->damping * v * dt : 0.0);
+  }
 }
 
 Pose Body::linkPose(int index) const {

@@ -12,7 +12,6 @@
 #include "core/pose.h"
 
 class btMultiBody;
-class btMultiBodyJointMotor;
 class btMultiBodyLinkCollider;
 class btCollisionShape;
 
@@ -25,6 +24,7 @@ struct WorldSettings;
 class Body;
 namespace internal {
 struct BulletStorage;
+class JointVelocityMotor;
 void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
                     const WorldSettings& settings, btMultiBodyDynamicsWorld& world,
                     BulletStorage& storage, Body& body);
@@ -53,6 +53,10 @@ class Body {
   int linkIndex(const std::string& link) const;
   const std::vector<std::string>& linkNames() const { return link_names_; }  // root first
   const Joint& joint(const std::string& name) const;
+  // While a controller's velocity servo drives a joint, the servo's own velocity loop damps it,
+  // so the joint's URDF damping row is left out of the solver: on the 39-DoF robot each such row
+  // costs as much as the servo. Controllers set this when they take a joint and clear it after.
+  void setServoed(const Joint& joint, bool servoed);
   const std::vector<Joint>& joints() const { return joints_; }
 
   // The link's URDF frame in the world (not its centre of mass).
@@ -96,7 +100,15 @@ class Body {
   // Joint damping as velocity motors towards 0 whose force is capped at damping * |velocity|:
   // implicit, so light links with damping stay stable (an explicit -d*v torque on a 12 g
   // phalanx diverges at 1 kHz).
-  std::vector<std::pair<const Joint*, btMultiBodyJointMotor*>> damping_;
+  struct DampingRow {
+    const Joint* joint;
+    internal::JointVelocityMotor* motor;
+    bool servoed = false;  // a controller's servo drives the joint and damps it instead
+  };
+  std::vector<DampingRow> damping_;
+  // Sets each damping row's bound for the coming step of dt: damping * |velocity| * dt, or no
+  // row for a servoed joint or one slower than rest_speed.
+  void updateDamping(double dt, double rest_speed);
 };
 
 }  // namespace orangesim::sim

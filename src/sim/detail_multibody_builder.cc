@@ -7,14 +7,13 @@
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <Eigen/Eigenvalues>
 #include <limits>
 
 #include "core/error.h"
 #include "sim/bullet_convert.h"
+#include "sim/detail_joint_rows.h"
 #include "sim/mesh.h"
 
 namespace orangesim::sim::internal {
@@ -264,14 +263,13 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
 
   for (const Joint& j : body.joints_) {
     if (j.moves() && j.damping > 0) {
-      auto* motor = new btMultiBodyJointMotor(mb, j.link, 0, 0);
+      auto* motor = new JointVelocityMotor(mb, j.link);
       storage.constraints.emplace_back(motor);
       world.addMultiBodyConstraint(motor);
-      body.damping_.emplace_back(&j, motor);
+      body.damping_.push_back({&j, motor});
     }
     if (j.type != JointType::kRevolute && j.type != JointType::kPrismatic) continue;
-    auto* limit =
-        new btMultiBodyJointLimitConstraint(mb, j.link, btScalar(j.lower), btScalar(j.upper));
+    auto* limit = new JointLimit(mb, j.link, j.lower, j.upper);
     storage.constraints.emplace_back(limit);
     world.addMultiBodyConstraint(limit);
   }

@@ -3,9 +3,10 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <algorithm>
 #include <cmath>
+
+#include "sim/detail_joint_rows.h"
 
 namespace orangesim::sim {
 namespace {
@@ -21,8 +22,9 @@ ParallelGripperController::ParallelGripperController(World& world, Body& body,
   for (int k = 0; k < 2; ++k) {
     if (joints[k]->type != JointType::kPrismatic)
       throw Error("gripper finger joint '" + joints[k]->name + "' is not prismatic");
-    motors_[k] = new btMultiBodyJointMotor(mb, joints[k]->link, 0, 0);
+    motors_[k] = new internal::JointVelocityMotor(mb, joints[k]->link);
     world.bullet().addMultiBodyConstraint(motors_[k]);
+    body.setServoed(*joints[k], true);
   }
   // Gear ratio -1 with both joints opening positively keeps q_left = q_right; erp 1, or the gear
   // only acts on velocities and the fingers drift apart (PHYSICS.md).
@@ -44,6 +46,8 @@ ParallelGripperController::~ParallelGripperController() {
     world_.bullet().removeMultiBodyConstraint(m);
     delete m;
   }
+  body_.setServoed(*left_, false);
+  body_.setServoed(*right_, false);
 }
 
 void ParallelGripperController::open(double per_finger) {
@@ -65,7 +69,7 @@ double ParallelGripperController::asymmetry() const {
 
 double ParallelGripperController::gripForce() const {
   if (last_dt_ <= 0) return 0;
-  return -0.5 * (motors_[0]->getAppliedImpulse(0) + motors_[1]->getAppliedImpulse(0)) / last_dt_;
+  return -0.5 * (motors_[0]->lastImpulse() + motors_[1]->lastImpulse()) / last_dt_;
 }
 
 void ParallelGripperController::update(double dt) {
@@ -77,9 +81,7 @@ void ParallelGripperController::update(double dt) {
     const double v = closing_ ? -joints[k]->velocity
                               : std::clamp(kPositionGain * (target_ - q), -joints[k]->velocity,
                                            joints[k]->velocity);
-    motors_[k]->setPositionTarget(0, 0);
-    motors_[k]->setVelocityTarget(btScalar(v), 1);
-    motors_[k]->setMaxAppliedImpulse(btScalar(joints[k]->effort * dt));
+    motors_[k]->setTarget(v, joints[k]->effort * dt);
   }
 }
 

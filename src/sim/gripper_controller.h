@@ -6,10 +6,12 @@
 
 #include "sim/world.h"
 
-class btMultiBodyJointMotor;
 class btMultiBodyGearConstraint;
 
 namespace orangesim::sim {
+namespace internal {
+class JointVelocityMotor;
+}
 
 class ParallelGripperController {
  public:
@@ -38,7 +40,7 @@ class ParallelGripperController {
   Body& body_;
   const Joint* left_;
   const Joint* right_;
-  btMultiBodyJointMotor* motors_[2];
+  internal::JointVelocityMotor* motors_[2];
   btMultiBodyGearConstraint* gear_;
   bool closing_ = false;
   double target_ = 0;

@@ -2,9 +2,10 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <algorithm>
 #include <cmath>
+
+#include "sim/detail_joint_rows.h"
 
 namespace orangesim::sim {
 
@@ -17,8 +18,9 @@ JointPositionController::JointPositionController(World& world, Body& body,
     if (!j.moves())
       throw Error("joint '" + name + "' of '" + body.name() +
                   "' is fixed and cannot be controlled");
-    auto* motor = new btMultiBodyJointMotor(body.multibody(), j.link, 0, 0);
+    auto* motor = new internal::JointVelocityMotor(body.multibody(), j.link);
     world.bullet().addMultiBodyConstraint(motor);
+    body.setServoed(j, true);
     channels_.push_back({&j, motor, body.jointPosition(name)});
   }
   pre_step_ = world.addPreStep([this](double dt) { update(dt); });
@@ -29,6 +31,7 @@ JointPositionController::~JointPositionController() {
   for (auto& c : channels_) {
     world_.bullet().removeMultiBodyConstraint(c.motor);
     delete c.motor;
+    body_.setServoed(*c.joint, false);
   }
 }
 
@@ -60,9 +63,7 @@ void JointPositionController::update(double dt) {
   for (auto& c : channels_) {
     const double q = body_.multibody()->getJointPos(c.joint->link);
     const double v = std::clamp(gain_ * (c.target - q), -c.joint->velocity, c.joint->velocity);
-    c.motor->setPositionTarget(0, 0);
-    c.motor->setVelocityTarget(btScalar(v), 1);
-    c.motor->setMaxAppliedImpulse(btScalar(c.joint->effort * dt));
+    c.motor->setTarget(v, c.joint->effort * dt);
   }
 }
 

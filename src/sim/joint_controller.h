@@ -1,5 +1,6 @@
 // sim: joint position control within the URDF's effort and velocity limits, through Bullet joint
-// motors (a velocity servo: v = clamp(gain * error, +-velocity limit), impulse <= effort * dt).
+// velocity motors (a servo: v = clamp(gain * error, +-velocity limit), impulse <= effort * dt).
+// The servo damps its joints, so their URDF damping rows are left out while it runs.
 #pragma once
 
 #include <string>
@@ -7,9 +8,10 @@
 
 #include "sim/world.h"
 
-class btMultiBodyJointMotor;
-
 namespace orangesim::sim {
+namespace internal {
+class JointVelocityMotor;
+}
 
 class JointPositionController {
  public:
@@ -30,7 +32,7 @@ class JointPositionController {
  private:
   struct Channel {
     const Joint* joint;
-    btMultiBodyJointMotor* motor;
+    internal::JointVelocityMotor* motor;
     double target;
   };
   const Channel& channel(const std::string& joint) const;

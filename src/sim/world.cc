@@ -8,7 +8,6 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <algorithm>
 #include <cmath>
@@ -66,9 +65,14 @@ World::World(const WorldSettings& s) : settings_(s), impl_(std::make_unique<Impl
   info.m_globalCfm = btScalar(s.global_cfm);
   info.m_linearSlop = btScalar(s.linear_slop);
   info.m_warmstartingFactor = btScalar(s.warm_start);
+  if (s.articulated_warm_start > 0) {
+    info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+    info.m_articulatedWarmstartingFactor = btScalar(s.articulated_warm_start);
+  }
   info.m_splitImpulse = s.split_impulse ? 1 : 0;
-  // m_solverMode is left as the constructor set it: it holds SOLVER_USE_2_FRICTION_DIRECTIONS,
-  // without which side contacts have no vertical friction (PHYSICS.md).
+  // m_solverMode keeps what the constructor set (flags are only added): it holds
+  // SOLVER_USE_2_FRICTION_DIRECTIONS, without which side contacts have no vertical friction
+  // (PHYSICS.md).
 }
 
 World::~World() = default;
@@ -129,13 +133,7 @@ void World::removePreStep(int id) {
 void World::step() {
   const double dt = settings_.time_step / settings_.substeps;
   for (int k = 0; k < settings_.substeps; ++k) {
-    for (auto& b : bodies_) {
-      for (auto& [joint, motor] : b->damping_) {
-        const double v = b->multibody_->getJointVel(joint->link);
-        motor->setVelocityTarget(0, 1);
-        motor->setMaxAppliedImpulse(btScalar(joint->damping * std::abs(v) * dt));
-      }
-    }
+    for (auto& b : bodies_) b->updateDamping(dt, settings_.damping_rest_speed);
     for (auto& [id, f] : pre_steps_) f(dt);
     // maxSubSteps = 0: exactly one internal step of dt, no interpolation.
     impl_->world.stepSimulation(btScalar(dt), 0, btScalar(dt));

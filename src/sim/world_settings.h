@@ -11,16 +11,24 @@ struct WorldSettings {
   double time_step = 1.0 / 240.0;            // s, one World::step()
   int substeps = 1;                          // internal Bullet steps per time step
   int solver_iterations = 50;                // Bullet's default 10 caps grip forces (PHYSICS.md)
-  double solver_residual = 0.0;     // stop iterating below this squared residual (0: always all)
-  double contact_erp = 0.08;        // m_erp2: contact error reduction
-  double friction_erp = 0.08;       // m_frictionERP
-  double global_cfm = 0.0;          // constraint force mixing
-  double linear_slop = 1e-5;        // m
-  double warm_start = 0.1;          // warm-starting factor
+  // Stop iterating once no row changes a velocity by more than sqrt(this) (m/s or rad/s); 0: always
+  // run all iterations. With full warm starting a steady hold then needs 2 to 4 iterations.
+  double solver_residual = 1e-8;
+  double contact_erp = 0.08;   // m_erp2: contact error reduction
+  double friction_erp = 0.08;  // m_frictionERP
+  double global_cfm = 0.0;     // constraint force mixing
+  double linear_slop = 1e-5;   // m
+  double warm_start = 0.1;     // warm-starting factor of rigid-body contacts
+  // Warm-starting factor of multibody rows (motors, limits, contacts): each step starts from this
+  // fraction of the last step's impulses. 1 lets a steady hold converge in a few iterations.
+  double articulated_warm_start = 1.0;
   bool split_impulse = false;       // on, joint-limit overshoots are never corrected
   bool friction_anchors = true;     // CF_HAS_FRICTION_ANCHOR on every collider
   int multipoint_iterations = 3;    // convex-convex perturbation; 0 = one contact point per pair
   double collision_margin = 0.001;  // m, on every convex shape
+  // Joints slower than this (rad/s or m/s) get no damping row: the damping force there is below
+  // damping * rest speed (1e-6 N*m for the hand), and each row costs a pass over the multibody.
+  double damping_rest_speed = 1e-4;
   // Health limits: beyond them a step throws SimulationError.
   double max_linear_speed = 20.0;    // m/s
   double max_angular_speed = 200.0;  // rad/s

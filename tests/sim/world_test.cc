@@ -1,5 +1,7 @@
 #include "sim/world.h"
 
+#include "sim/joint_controller.h"
+
 #include <cmath>
 
 #include <gmock/gmock.h>
@@ -105,6 +107,56 @@ TEST(World, PrismaticJointStopsAtItsLimit) {
   EXPECT_NEAR(s.jointPosition("lift"), -0.1, 0.005);
   EXPECT_EQ(s.joint("lift").type, JointType::kPrismatic);
   EXPECT_DOUBLE_EQ(s.joint("lift").effort, 100);
+}
+
+// Pushed up at 2 m/s, the carriage stops at the upper bound and stays there under gravity's pull
+// back (the limit rows only exist at a bound, one for each side).
+TEST(World, PrismaticJointStopsAtItsUpperLimit) {
+  const std::string xml = R"(<robot name="slider">
+    <link name="base"/>
+    <link name="carriage"><inertial><mass value="0.2"/>
+      <inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+    <joint name="lift" type="prismatic"><parent link="base"/><child link="carriage"/><axis xyz="0 0 1"/>
+      <limit lower="-0.1" upper="0.05" effort="100" velocity="1"/></joint>
+  </robot>)";
+  WorldSettings settings;
+  settings.gravity = {0, 0, 0};
+  World world(settings);
+  Body& s = world.addBody(parseUrdf(xml, "slider.urdf"), Pose::Identity(), true, "slider");
+  s.resetJoint("lift", 0.0, 2.0);
+  world.stepFor(0.5);
+  EXPECT_NEAR(s.jointPosition("lift"), 0.05, 0.002);
+  EXPECT_NEAR(s.jointVelocity("lift"), 0.0, 1e-3);
+}
+
+// A wheel spinning on a damped axle slows as I * dw/dt = -d * w: w(t) = w0 * exp(-d t / I).
+// While a controller's servo drives the joint its damping row is out of the solver; the row must
+// be back once the servo lets go.
+TEST(World, JointDampingDecaysAsTheUrdfSaysAndReturnsAfterAServo) {
+  const std::string xml = R"(<robot name="wheel">
+    <link name="base"/>
+    <link name="rim"><inertial><mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.02"/></inertial></link>
+    <joint name="axle" type="continuous"><parent link="base"/><child link="rim"/><axis xyz="0 0 1"/>
+      <limit effort="10" velocity="100"/><dynamics damping="0.01"/></joint>
+  </robot>)";
+  WorldSettings settings;
+  settings.gravity = {0, 0, 0};
+  World world(settings);
+  Body& w = world.addBody(parseUrdf(xml, "wheel.urdf"), Pose::Identity(), true, "wheel");
+  w.resetJoint("axle", 0.0, 10.0);
+  world.stepFor(1.0);
+  EXPECT_NEAR(w.jointVelocity("axle"), 10.0 * std::exp(-0.01 * 1.0 / 0.02), 0.05);
+  {
+    JointPositionController servo(world, w, {"axle"}, 20.0);
+    servo.setTarget("axle", w.jointPosition("axle") + 100.0);  // far: runs at the velocity limit
+    world.stepFor(0.5);
+    EXPECT_NEAR(w.jointVelocity("axle"), 100.0, 0.01);
+  }
+  // The servo is gone: the damping is back.
+  const double v0 = w.jointVelocity("axle");
+  world.stepFor(1.0);
+  EXPECT_NEAR(w.jointVelocity("axle"), v0 * std::exp(-0.01 * 1.0 / 0.02), 0.5);
 }
 
 TEST(World, BlowUpIsASimulationErrorNamingTheBody) {
