@@ -8,10 +8,25 @@ namespace orangesim::experiment {
 namespace fs = std::filesystem;
 
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
-  c.allowOnly({"time_step", "substeps", "solver_iterations", "solver_residual", "contact_erp",
-               "friction_erp", "global_cfm", "linear_slop", "warm_start", "articulated_warm_start",
-               "split_impulse", "friction_anchors", "multipoint_iterations", "collision_margin",
-               "damping_rest_speed", "max_linear_speed", "max_angular_speed", "max_penetration",
+  c.allowOnly({"time_step",
+               "substeps",
+               "solver_iterations",
+               "solver_residual",
+               "contact_erp",
+               "friction_erp",
+               "global_cfm",
+               "linear_slop",
+               "warm_start",
+               "articulated_warm_start",
+               "split_impulse",
+               "friction_anchors",
+               "multipoint_iterations",
+               "collision_margin",
+               "damping_rest_speed",
+               "response_reuse_tolerance",
+               "max_linear_speed",
+               "max_angular_speed",
+               "max_penetration",
                "gravity"});
   s.gravity = c.vector3("gravity", s.gravity);
   s.time_step = c.number("time_step", s.time_step);
@@ -29,6 +44,7 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   s.multipoint_iterations = c.integer("multipoint_iterations", s.multipoint_iterations);
   s.collision_margin = c.number("collision_margin", s.collision_margin);
   s.damping_rest_speed = c.number("damping_rest_speed", s.damping_rest_speed);
+  s.response_reuse_tolerance = c.number("response_reuse_tolerance", s.response_reuse_tolerance);
   s.max_linear_speed = c.number("max_linear_speed", s.max_linear_speed);
   s.max_angular_speed = c.number("max_angular_speed", s.max_angular_speed);
   s.max_penetration = c.number("max_penetration", s.max_penetration);
@@ -39,6 +55,8 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   if (!(s.solver_residual >= 0)) throw Error(c.where("solver_residual") + ": must be >= 0");
   if (!(s.articulated_warm_start >= 0 && s.articulated_warm_start <= 1))
     throw Error(c.where("articulated_warm_start") + ": must be in [0, 1]");
+  if (!(s.response_reuse_tolerance >= 0))
+    throw Error(c.where("response_reuse_tolerance") + ": must be >= 0");
   if (!(s.damping_rest_speed >= 0)) throw Error(c.where("damping_rest_speed") + ": must be >= 0");
   return s;
 }

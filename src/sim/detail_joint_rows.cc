@@ -2,11 +2,34 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <cmath>
 
 namespace orangesim::sim::internal {
 
-JointRows::JointRows(btMultiBody* body, int link, int rows, int type)
-    : btMultiBodyConstraint(body, nullptr, link, -1, rows, false, type) {}
+JointRows::JointRows(btMultiBody* body, int link, int rows, int type, double reuse_tolerance)
+    : btMultiBodyConstraint(body, nullptr, link, -1, rows, false, type),
+      reuse_tolerance_(reuse_tolerance),
+      responses_(std::size_t(rows)) {}
+
+void JointRows::snapshotPositions(std::vector<btScalar>& out) const {
+  out.clear();
+  const btVector3& p = m_bodyA->getBasePos();
+  const btQuaternion& r = m_bodyA->getWorldToBaseRot();
+  out.insert(out.end(), {p.x(), p.y(), p.z(), r.x(), r.y(), r.z(), r.w()});
+  for (int i = 0; i < m_bodyA->getNumLinks(); ++i) {
+    const btScalar* q = m_bodyA->getJointPosMultiDof(i);
+    out.insert(out.end(), q, q + m_bodyA->getLink(i).m_posVarCount);
+  }
+}
+
+bool JointRows::responseStillValid(const Response& r) const {
+  if (reuse_tolerance_ <= 0 || r.positions.size() != scratch_positions_.size()) return false;
+  for (std::size_t i = 0; i < r.positions.size(); ++i) {
+    if (std::abs(double(r.positions[i]) - double(scratch_positions_[i])) > reuse_tolerance_)
+      return false;
+  }
+  return true;
+}
 
 void JointRows::finalizeMultiDof() {
   allocateJacobiansMultiDof();
@@ -30,20 +53,60 @@ void JointRows::addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData
                        const btContactSolverInfo& info, int row, double velocity,
                        double position_error, double lower, double upper) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();  // the body's DoFs changed
+  Response& cached = responses_[std::size_t(row)];
+  snapshotPositions(scratch_positions_);
   btMultiBodySolverConstraint& r = rows.expandNonInitializing();
-  // No body B: the solver's fixed body (no mass, no velocity) stands in for it.
+  if (!responseStillValid(cached)) {
+    // No body B: the solver's fixed body (no mass, no velocity) stands in for it.
+    r.m_solverBodyIdA = data.m_fixedBodyId;
+    r.m_solverBodyIdB = data.m_fixedBodyId;
+    const btVector3 zero(0, 0, 0);
+    fillMultiBodyConstraint(r, data, jacobianA(row), nullptr, zero, zero, zero, zero,
+                            btScalar(position_error), info, btScalar(lower), btScalar(upper), false,
+                            1, false, btScalar(velocity));
+    r.m_orgConstraint = this;
+    r.m_orgDofIndex = row;
+    cached.positions = scratch_positions_;
+    cached.row = r;
+    const btScalar* unit = &data.m_deltaVelocitiesUnitImpulse[r.m_jacAindex];
+    cached.unit_impulse.assign(unit, unit + m_jacSizeA);
+    return;
+  }
+  // What fillMultiBodyConstraint does for a one-body row, with the stored response: claim the
+  // body's slot of solver velocities, append the Jacobian and the response, set the right-hand
+  // side from the current joint velocity.
+  r = cached.row;
   r.m_solverBodyIdA = data.m_fixedBodyId;
   r.m_solverBodyIdB = data.m_fixedBodyId;
-  const btVector3 zero(0, 0, 0);
-  fillMultiBodyConstraint(r, data, jacobianA(row), nullptr, zero, zero, zero, zero,
-                          btScalar(position_error), info, btScalar(lower), btScalar(upper), false,
-                          1, false, btScalar(velocity));
-  r.m_orgConstraint = this;
-  r.m_orgDofIndex = row;
+  r.m_deltaVelAindex = m_bodyA->getCompanionId();
+  if (r.m_deltaVelAindex < 0) {
+    r.m_deltaVelAindex = data.m_deltaVelocities.size();
+    m_bodyA->setCompanionId(r.m_deltaVelAindex);
+    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + m_jacSizeA);
+  }
+  r.m_jacAindex = data.m_jacobians.size();
+  data.m_jacobians.resize(data.m_jacobians.size() + m_jacSizeA);
+  data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + m_jacSizeA);
+  const btScalar* jac = jacobianA(row);
+  btScalar rel_vel = 0;
+  const btScalar* v = m_bodyA->getVelocityVector();
+  for (int i = 0; i < m_jacSizeA; ++i) {
+    data.m_jacobians[r.m_jacAindex + i] = jac[i];
+    data.m_deltaVelocitiesUnitImpulse[r.m_jacAindex + i] = cached.unit_impulse[std::size_t(i)];
+    rel_vel += v[i] * jac[i];
+  }
+  const btScalar positional = -btScalar(position_error) * info.m_erp / info.m_timeStep;
+  r.m_rhs = (positional + btScalar(velocity) - rel_vel) * r.m_jacDiagABInv;
+  r.m_rhsPenetration = 0;
+  r.m_appliedImpulse = 0;
+  r.m_appliedPushImpulse = 0;
+  r.m_cfm = 0;
+  r.m_lowerLimit = btScalar(lower);
+  r.m_upperLimit = btScalar(upper);
 }
 
-JointVelocityMotor::JointVelocityMotor(btMultiBody* body, int link)
-    : JointRows(body, link, 1, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+JointVelocityMotor::JointVelocityMotor(btMultiBody* body, int link, double reuse_tolerance)
+    : JointRows(body, link, 1, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR, reuse_tolerance) {
   m_maxAppliedImpulse = 0;
   finalizeMultiDof();
 }
@@ -63,8 +126,11 @@ void JointVelocityMotor::createConstraintRows(btMultiBodyConstraintArray& rows,
   addRow(rows, data, info, 0, target_velocity_, 0, -m_maxAppliedImpulse, m_maxAppliedImpulse);
 }
 
-JointLimit::JointLimit(btMultiBody* body, int link, double lower, double upper)
-    : JointRows(body, link, 2, MULTIBODY_CONSTRAINT_LIMIT), lower_(lower), upper_(upper) {
+JointLimit::JointLimit(btMultiBody* body, int link, double lower, double upper,
+                       double reuse_tolerance)
+    : JointRows(body, link, 2, MULTIBODY_CONSTRAINT_LIMIT, reuse_tolerance),
+      lower_(lower),
+      upper_(upper) {
   m_maxAppliedImpulse = BT_LARGE_FLOAT;
   finalizeMultiDof();
 }

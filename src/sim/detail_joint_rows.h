@@ -6,10 +6,16 @@
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include <vector>
 
 namespace orangesim::sim::internal {
 
 // Rows whose Jacobian is +1 or -1 on the joint's DoF and zero elsewhere.
+//
+// A row's response (the change of every velocity of the multibody per unit impulse, M^-1 J^T) is
+// a pass over the whole multibody and was 40 % of a step of the robot at rest. It depends on the
+// joint positions alone, so a row keeps it, and reuses it while no position of the multibody has
+// moved more than `reuse_tolerance` (rad or m) since it was computed; 0 recomputes every step.
 class JointRows : public btMultiBodyConstraint {
  public:
   void finalizeMultiDof() override;
@@ -20,7 +26,7 @@ class JointRows : public btMultiBodyConstraint {
  protected:
   // `link` is the Bullet link index of a one-DoF (revolute or prismatic) joint of `body`; row r
   // pushes the joint in direction sign(r).
-  JointRows(btMultiBody* body, int link, int rows, int type);
+  JointRows(btMultiBody* body, int link, int rows, int type, double reuse_tolerance);
   virtual double sign(int row) const = 0;
   // Appends row `row`: drive the velocity along sign(row) to `velocity`, correcting
   // `position_error` (negative: penetration, corrected at the world's erp), with an impulse in
@@ -28,11 +34,24 @@ class JointRows : public btMultiBodyConstraint {
   void addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
               const btContactSolverInfo& info, int row, double velocity, double position_error,
               double lower, double upper);
+
+ private:
+  struct Response {
+    std::vector<btScalar> positions;     // of the whole multibody when `row` was filled
+    btMultiBodySolverConstraint row;     // as Bullet filled it then
+    std::vector<btScalar> unit_impulse;  // M^-1 J^T then
+  };
+  void snapshotPositions(std::vector<btScalar>& out) const;
+  bool responseStillValid(const Response& r) const;
+
+  double reuse_tolerance_;
+  std::vector<Response> responses_;  // per row
+  std::vector<btScalar> scratch_positions_;
 };
 
 class JointVelocityMotor : public JointRows {
  public:
-  JointVelocityMotor(btMultiBody* body, int link);
+  JointVelocityMotor(btMultiBody* body, int link, double reuse_tolerance);
 
   // Target joint velocity (rad/s or m/s) and the largest impulse of one step (N*m*s or N*s);
   // a zero bound takes the row out of the solver.
@@ -51,7 +70,7 @@ class JointVelocityMotor : public JointRows {
 // Keeps a joint within [lower, upper]: a row exists only while the joint is at or past a bound.
 class JointLimit : public JointRows {
  public:
-  JointLimit(btMultiBody* body, int link, double lower, double upper);
+  JointLimit(btMultiBody* body, int link, double lower, double upper, double reuse_tolerance);
 
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;

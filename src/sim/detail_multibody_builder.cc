@@ -263,13 +263,13 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
 
   for (const Joint& j : body.joints_) {
     if (j.moves() && j.damping > 0) {
-      auto* motor = new JointVelocityMotor(mb, j.link);
+      auto* motor = new JointVelocityMotor(mb, j.link, s.response_reuse_tolerance);
       storage.constraints.emplace_back(motor);
       world.addMultiBodyConstraint(motor);
       body.damping_.push_back({&j, motor});
     }
     if (j.type != JointType::kRevolute && j.type != JointType::kPrismatic) continue;
-    auto* limit = new JointLimit(mb, j.link, j.lower, j.upper);
+    auto* limit = new JointLimit(mb, j.link, j.lower, j.upper, s.response_reuse_tolerance);
     storage.constraints.emplace_back(limit);
     world.addMultiBodyConstraint(limit);
   }

@@ -22,7 +22,8 @@ ParallelGripperController::ParallelGripperController(World& world, Body& body,
   for (int k = 0; k < 2; ++k) {
     if (joints[k]->type != JointType::kPrismatic)
       throw Error("gripper finger joint '" + joints[k]->name + "' is not prismatic");
-    motors_[k] = new internal::JointVelocityMotor(mb, joints[k]->link);
+    motors_[k] = new internal::JointVelocityMotor(mb, joints[k]->link,
+                                                  world.settings().response_reuse_tolerance);
     world.bullet().addMultiBodyConstraint(motors_[k]);
     body.setServoed(*joints[k], true);
   }

@@ -18,7 +18,8 @@ JointPositionController::JointPositionController(World& world, Body& body,
     if (!j.moves())
       throw Error("joint '" + name + "' of '" + body.name() +
                   "' is fixed and cannot be controlled");
-    auto* motor = new internal::JointVelocityMotor(body.multibody(), j.link);
+    auto* motor = new internal::JointVelocityMotor(body.multibody(), j.link,
+                                                   world.settings().response_reuse_tolerance);
     world.bullet().addMultiBodyConstraint(motor);
     body.setServoed(j, true);
     channels_.push_back({&j, motor, body.jointPosition(name)});

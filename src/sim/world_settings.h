@@ -29,6 +29,9 @@ struct WorldSettings {
   // Joints slower than this (rad/s or m/s) get no damping row: the damping force there is below
   // damping * rest speed (1e-6 N*m for the hand), and each row costs a pass over the multibody.
   double damping_rest_speed = 1e-4;
+  // A joint row (servo, damping, limit) reuses its response M^-1 J^T while no joint position of
+  // its multibody has moved more than this (rad or m) since it was computed; 0: every step.
+  double response_reuse_tolerance = 1e-6;
   // Health limits: beyond them a step throws SimulationError.
   double max_linear_speed = 20.0;    // m/s
   double max_angular_speed = 200.0;  // rad/s
