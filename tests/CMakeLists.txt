@@ -31,7 +31,7 @@ orangesim_test(sim_test
   LIBS orangesim::sim)
 
 orangesim_test(experiment_test
-  SOURCES experiment/hold_test.cc
+  SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc
   LIBS orangesim::experiment
   LABEL slow)
 

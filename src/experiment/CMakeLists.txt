@@ -1,5 +1,6 @@
 add_library(orangesim_experiment
   hold.cc
+  robot_hold.cc
   judge.cc
   scenario_io.cc
 )
