@@ -207,6 +207,7 @@ HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
     record.detail = e.what();
   }
   record.sim_time = world.time();
+  record.solver_iterations = world.meanSolverIterations();
   record.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return record;

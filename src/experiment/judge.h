@@ -32,6 +32,7 @@ struct HoldRecord {
   double lift_height = 0;      // m, lowest point of the object above the table when the hold began
   double sim_time = 0;         // s simulated
   double wall_time = 0;        // s of computation
+  double solver_iterations = 0;  // mean solver iterations per step (of physics.solver_iterations)
 };
 
 // Judges the hold phase. Call start() once the lift is done, then observe() after every step

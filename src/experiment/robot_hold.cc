@@ -101,6 +101,7 @@ HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const std::string& r
     record.detail = e.what();
   }
   record.sim_time = world.time();
+  record.solver_iterations = world.meanSolverIterations();
   record.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return record;

@@ -18,6 +18,7 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
                "linear_slop",
                "warm_start",
                "articulated_warm_start",
+               "friction_warm_start",
                "split_impulse",
                "friction_anchors",
                "multipoint_iterations",
@@ -39,6 +40,7 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   s.linear_slop = c.number("linear_slop", s.linear_slop);
   s.warm_start = c.number("warm_start", s.warm_start);
   s.articulated_warm_start = c.number("articulated_warm_start", s.articulated_warm_start);
+  s.friction_warm_start = c.number("friction_warm_start", s.friction_warm_start);
   s.split_impulse = c.flag("split_impulse", s.split_impulse);
   s.friction_anchors = c.flag("friction_anchors", s.friction_anchors);
   s.multipoint_iterations = c.integer("multipoint_iterations", s.multipoint_iterations);
@@ -53,6 +55,8 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   if (s.substeps < 1) throw Error(c.where("substeps") + ": must be at least 1");
   if (s.solver_iterations < 1) throw Error(c.where("solver_iterations") + ": must be at least 1");
   if (!(s.solver_residual >= 0)) throw Error(c.where("solver_residual") + ": must be >= 0");
+  if (!(s.friction_warm_start >= 0 && s.friction_warm_start <= 1))
+    throw Error(c.where("friction_warm_start") + ": must be in [0, 1]");
   if (!(s.articulated_warm_start >= 0 && s.articulated_warm_start <= 1))
     throw Error(c.where("articulated_warm_start") + ": must be in [0, 1]");
   if (!(s.response_reuse_tolerance >= 0))
@@ -163,7 +167,8 @@ nlohmann::json toJson(const HoldRecord& r) {
           {"commanded_force_n", r.commanded_force},
           {"lift_height_m", r.lift_height},
           {"sim_time_s", r.sim_time},
-          {"wall_time_s", r.wall_time}};
+          {"wall_time_s", r.wall_time},
+          {"solver_iterations", r.solver_iterations}};
 }
 
 }  // namespace orangesim::experiment

@@ -2,6 +2,7 @@ add_library(orangesim_sim
   body.cc
   detail_joint_rows.cc
   detail_multibody_builder.cc
+  detail_solver.cc
   gripper_controller.cc
   hand_controller.cc
   joint_controller.cc

@@ -17,6 +17,7 @@
 
 #include "sim/bullet_convert.h"
 #include "sim/detail_multibody_builder.h"
+#include "sim/detail_solver.h"
 
 namespace orangesim::sim {
 
@@ -27,7 +28,7 @@ struct World::Impl {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  internal::WarmFrictionSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
   internal::BulletStorage storage;
   // Who owns each collider: body name and link name, for contacts and error messages.
@@ -69,6 +70,10 @@ World::World(const WorldSettings& s) : settings_(s), impl_(std::make_unique<Impl
     info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
     info.m_articulatedWarmstartingFactor = btScalar(s.articulated_warm_start);
   }
+  if (s.friction_warm_start > 0) {
+    info.m_solverMode |= SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
+    impl_->solver.setFrictionWarmStart(s.friction_warm_start);
+  }
   info.m_splitImpulse = s.split_impulse ? 1 : 0;
   // m_solverMode keeps what the constructor set (flags are only added): it holds
   // SOLVER_USE_2_FRICTION_DIRECTIONS, without which side contacts have no vertical friction
@@ -76,6 +81,11 @@ World::World(const WorldSettings& s) : settings_(s), impl_(std::make_unique<Impl
 }
 
 World::~World() = default;
+
+double World::meanSolverIterations() const {
+  const long solves = impl_->solver.solves();
+  return solves > 0 ? double(impl_->solver.iterations()) / double(solves) : 0.0;
+}
 
 btMultiBodyDynamicsWorld& World::bullet() { return impl_->world; }
 

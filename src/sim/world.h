@@ -70,6 +70,10 @@ class World {
   std::vector<ContactPoint> contacts(const std::string& body_a = "",
                                      const std::string& body_b = "") const;
 
+  // Solver iterations per solved island and step, mean since construction: how well warm
+  // starting works (at most settings().solver_iterations).
+  double meanSolverIterations() const;
+
   btMultiBodyDynamicsWorld& bullet();
 
  private:

@@ -1,9 +1,11 @@
 // Real-time factors of the Bullet world (simulated seconds per wall second, counter "rtf"):
-// the 10 s scripted holds, and the whole robot with an object at the default step and 1 kHz.
+// the 10 s scripted holds, the whole robot at rest with an object, and the whole robot holding
+// it, at the default step and at 1 kHz.
 // Run: scripts/bench.sh (docs/RESULTS.md records the figures).
 #include <benchmark/benchmark.h>
 
 #include "experiment/hold.h"
+#include "experiment/robot_hold.h"
 #include "experiment/scenario_io.h"
 #include "sim/gripper_controller.h"
 #include "sim/hand_controller.h"
@@ -71,6 +73,28 @@ void BM_RobotWithObject(benchmark::State& state) {
   state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RobotWithObject)
+    ->Arg(240)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
+
+// The whole robot, every joint servoed, closes its left gripper on the chips can, lifts it 0.2 m
+// with the torso and holds it 10 s (the judge's hold phase): the whole ~16 s trial.
+void BM_RobotGripperHold(benchmark::State& state) {
+  experiment::RobotHoldScenario s;
+  s.physics.time_step = 1.0 / double(state.range(0));
+  double simulated = 0;
+  bool held = true;
+  for (auto _ : state) {
+    const experiment::HoldRecord r = experiment::runRobotGripperHold(s, kRoot);
+    simulated += r.sim_time;
+    held &= r.held;
+  }
+  state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  if (!held) state.SkipWithError("the hold failed");
+}
+BENCHMARK(BM_RobotGripperHold)
     ->Arg(240)
     ->Arg(1000)
     ->Unit(benchmark::kMillisecond)

@@ -21,6 +21,22 @@ TEST(RobotHold, GripperHoldsTheChipsCanForTenSeconds) {
   EXPECT_LT(r.slip, 0.01);
 }
 
+// Warm starting every multibody row (joint rows, contact normals and friction) lets the solver
+// stop on its residual: a held can takes well under the 50-iteration cap, where without it
+// every step runs all 50.
+TEST(RobotHold, WarmStartingLetsTheSolverStopEarly) {
+  RobotHoldScenario warm;
+  warm.judge.hold_time = 2;
+  const HoldRecord w = runRobotGripperHold(warm, kRoot);
+  EXPECT_TRUE(w.held);
+  EXPECT_LT(w.solver_iterations, 30);
+  RobotHoldScenario cold = warm;
+  cold.physics.articulated_warm_start = 0;
+  cold.physics.friction_warm_start = 0;
+  const HoldRecord c = runRobotGripperHold(cold, kRoot);
+  EXPECT_GT(c.solver_iterations, 45);
+}
+
 // Without friction nothing holds the can up: the judge must see it go.
 TEST(RobotHold, FrictionlessCanSlipsOut) {
   RobotHoldScenario s;

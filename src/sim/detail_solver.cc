@@ -1,0 +1,75 @@
+#include "sim/detail_solver.h"
+
+#include <BulletCollision/NarrowPhaseCollision/btManifoldPoint.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+namespace orangesim::sim::internal {
+
+btScalar WarmFrictionSolver::solveGroupCacheFriendlySetup(
+    btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
+    btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
+    btIDebugDraw* debug) {
+  const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
+      bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);
+  // The friction directions must be the ones the stored impulses were along.
+  if (factor_ <= 0 || !(info.m_solverMode & SOLVER_ENABLE_FRICTION_DIRECTION_CACHING) ||
+      !(info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS))
+    return result;
+  for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i) {
+    btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints[i];
+    const auto* point = static_cast<const btManifoldPoint*>(normal.m_originalContactPoint);
+    if (!point) continue;
+    // Bullet warm starts a normal row only when its right-hand side is within a factor of 2 of
+    // the last step's; a squeezed contact's often is not, and its impulse restarts from zero.
+    if (normal.m_appliedImpulse == 0 && point->m_appliedImpulse > 0)
+      applyImpulse(normal, factor_ * point->m_appliedImpulse);
+    if (normal.m_appliedImpulse <= 0) continue;  // a new or separating contact
+    const btScalar stored[2] = {point->m_appliedImpulseLateral1, point->m_appliedImpulseLateral2};
+    for (int k = 0; k < 2; ++k) {
+      btMultiBodySolverConstraint& row =
+          m_multiBodyFrictionContactConstraints[normal.m_frictionIndex + k];
+      // Within the cone of the normal's warm start; the iterations clamp it as they go.
+      const btScalar bound = row.m_friction * normal.m_appliedImpulse;
+      const btScalar impulse = btMax(-bound, btMin(bound, factor_ * stored[k]));
+      if (impulse != 0) applyImpulse(row, impulse);
+    }
+  }
+  return result;
+}
+
+btScalar WarmFrictionSolver::solveSingleIteration(
+    int iteration, btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
+    int num_manifolds, btTypedConstraint** constraints, int num_constraints,
+    const btContactSolverInfo& info, btIDebugDraw* debug) {
+  ++iterations_;
+  if (iteration == 0) ++solves_;
+  return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds,
+                                                           num_manifolds, constraints,
+                                                           num_constraints, info, debug);
+}
+
+// As the solver applies a row's impulse in its iterations (resolveSingleConstraintRowGeneric):
+// into the solver's velocity deltas and the multibodies' own, or the rigid bodies'.
+void WarmFrictionSolver::applyImpulse(btMultiBodySolverConstraint& row, btScalar impulse) {
+  row.m_appliedImpulse = impulse;
+  if (row.m_multiBodyA) {
+    btScalar* delta = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
+    applyDeltaVee(delta, impulse, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
+    row.m_multiBodyA->applyDeltaVeeMultiDof2(delta, impulse);
+  } else if (row.m_solverBodyIdA >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+    body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass(),
+                              row.m_angularComponentA, impulse);
+  }
+  if (row.m_multiBodyB) {
+    btScalar* delta = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
+    applyDeltaVee(delta, impulse, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
+    row.m_multiBodyB->applyDeltaVeeMultiDof2(delta, impulse);
+  } else if (row.m_solverBodyIdB >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+    body.internalApplyImpulse(row.m_contactNormal2 * body.internalGetInvMass(),
+                              row.m_angularComponentB, impulse);
+  }
+}
+
+}  // namespace orangesim::sim::internal
