@@ -42,6 +42,13 @@ std::string Config::where(const std::string& key) const {
 
 bool Config::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
 
+std::vector<std::string> Config::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
 YAML::Node Config::value(const std::string& key) const {
   if (!has(key)) throw Error(where(key) + " is required");
   return node_[key];

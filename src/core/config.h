@@ -19,6 +19,8 @@ class Config {
   static Config parse(const std::string& text, const std::string& origin);
 
   bool has(const std::string& key) const;
+  // The keys of this mapping, in file order.
+  std::vector<std::string> keys() const;
   // A nested mapping; an absent key gives an empty one (so every value takes its default).
   Config section(const std::string& key) const;
 

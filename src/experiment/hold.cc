@@ -127,8 +127,8 @@ sim::SceneDescription holdScene(const HoldScenario& sc, const std::string& proje
   table.pose.translate(Eigen::Vector3d(sc.table_center.x(), sc.table_center.y(),
                                        sc.table_height - sc.table_size.z() / 2));
   d.boxes.push_back(table);
-  d.bodies.push_back({"object", sc.object_urdf, sc.object_pose, false, sc.object_friction, {}});
-  sim::SceneBody effector{"effector", em.urdf, Pose::Identity(), true, -1, {}};
+  d.bodies.push_back({"object", sc.object_urdf, sc.object_pose, false, sc.object_friction, {}, {}});
+  sim::SceneBody effector{"effector", em.urdf, Pose::Identity(), true, -1, {}, {}};
   const auto q = mountJoints(pregraspPose(sc, em), sim::fixedTransform(sim::loadUrdf(em.urdf),
                                                                        em.mount_link, em.tcp_link));
   for (int i = 0; i < 6; ++i) effector.joints[kMountJoints[i]] = q[static_cast<std::size_t>(i)];
@@ -137,6 +137,10 @@ sim::SceneDescription holdScene(const HoldScenario& sc, const std::string& proje
     effector.joints["gripper_right_finger_joint"] = sc.gripper_opening;
   }
   d.bodies.push_back(effector);
+  for (sim::SceneBody& b : d.bodies) {
+    const auto it = sc.contacts.find(b.name);
+    if (it != sc.contacts.end()) b.contacts = it->second;
+  }
   return d;
 }
 

@@ -82,8 +82,8 @@ Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& a, int primary, const Eigen
 }
 
 HoldScenario parseHoldScenario(const Config& c, const std::string& project_root) {
-  c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction", "effector",
-               "grasp", "table", "motion", "physics", "judge", "hand"});
+  c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction", "contacts",
+               "effector", "grasp", "table", "motion", "physics", "judge", "hand"});
   HoldScenario s;
   s.name = c.text("name", fs::path(c.origin()).stem().string());
   s.effector = parseEffector(c.text("effector"));
@@ -110,6 +110,24 @@ HoldScenario parseHoldScenario(const Config& c, const std::string& project_root)
   s.object_pose.translate(Eigen::Vector3d(xy[0], xy[1], s.table_height + 0.001));
   s.object_pose.rotate(Eigen::AngleAxisd(c.number("object_yaw", 0.0), Eigen::Vector3d::UnitZ()));
   s.object_friction = c.number("object_friction", -1.0);
+
+  // contacts: {"effector/LINK" or "object/LINK": {lateral, rolling, spinning}}; a bare body name
+  // is its root link. Unknown links are reported when the scene is built.
+  const Config contacts = c.section("contacts");
+  for (const std::string& key : contacts.keys()) {
+    const std::size_t slash = key.find('/');
+    const std::string body = key.substr(0, slash);
+    if (body != "object" && body != "effector")
+      throw Error(contacts.where(key) + ": expected object/LINK or effector/LINK");
+    const Config entry = contacts.section(key);
+    entry.allowOnly({"lateral", "rolling", "spinning"});
+    sim::LinkContact lc;
+    lc.lateral = entry.number("lateral", -1);
+    lc.rolling = entry.number("rolling", -1);
+    lc.spinning = entry.number("spinning", -1);
+    std::string link = slash == std::string::npos ? "" : key.substr(slash + 1);
+    s.contacts[body][link] = lc;
+  }
 
   const Config grasp = c.section("grasp");
   grasp.allowOnly({"position", "approach", "axis"});

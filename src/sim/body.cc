@@ -101,9 +101,9 @@ void Body::setLateralFriction(int link, double lateral) {
 
 void Body::setFriction(int link, double lateral, double rolling, double spinning) {
   btMultiBodyLinkCollider* c = collider(link);
-  c->setFriction(btScalar(lateral));
-  c->setRollingFriction(btScalar(rolling));
-  c->setSpinningFriction(btScalar(spinning));
+  if (lateral >= 0) c->setFriction(btScalar(lateral));
+  if (rolling >= 0) c->setRollingFriction(btScalar(rolling));
+  if (spinning >= 0) c->setSpinningFriction(btScalar(spinning));
 }
 
 }  // namespace orangesim::sim

@@ -74,8 +74,8 @@ class Body {
   // World-frame bounding box of all colliders (m), for judging heights above a table.
   Eigen::AlignedBox3d worldBounds() const;
 
-  // Friction coefficients of one link's collider (-1: root); Bullet multiplies the two bodies'
-  // lateral coefficients in a contact.
+  // Friction coefficients of one link's collider (-1: root); a negative coefficient keeps the
+  // current one. Bullet multiplies the two bodies' lateral coefficients in a contact.
   void setFriction(int link, double lateral, double rolling, double spinning);
   void setLateralFriction(int link, double lateral);
   btMultiBodyLinkCollider* collider(int link) const;

@@ -26,6 +26,8 @@ std::unique_ptr<World> SceneModel::build() const {
       for (int link = -1; link < int(body.linkNames().size()) - 1; ++link)
         body.setLateralFriction(link, d.lateral_friction);
     }
+    for (const auto& [link, c] : d.contacts)
+      body.setFriction(link.empty() ? -1 : body.linkIndex(link), c.lateral, c.rolling, c.spinning);
     for (const auto& [joint, q] : d.joints) body.resetJoint(joint, q);
   }
   return world;

@@ -77,6 +77,37 @@ TEST(HoldPhysics, SameScenarioSameRecord) {
   EXPECT_DOUBLE_EQ(a.lift_height, b.lift_height);
 }
 
+// The scenario overrides the URDFs' <contact> per link: pads of 0.01 against the can's 0.5
+// (Bullet multiplies them) leave μ = 0.005, far below Coulomb's 0.063, and the can slips.
+TEST(HoldScenarioFile, PerLinkContactOverridesReachTheWorld) {
+  testing::TempDir dir;
+  const std::string grasp =
+      "object: 001_chips_can\nobject_position: [0.6, 0]\neffector: gripper\n"
+      "grasp: {position: [0.6, 0.0, 0.85], approach: [0, 0, -1], axis: [0, 1, 0]}\n"
+      "motion: {opening: 0.045}\n";
+  testing::writeFile(dir / "slippery.yaml",
+                     grasp +
+                         "contacts:\n  effector/gripper_left_finger_link: {lateral: 0.01}\n"
+                         "  effector/gripper_right_finger_link: {lateral: 0.01, spinning: 0}\n");
+  const HoldScenario s = loadHoldScenario(dir / "slippery.yaml", kRoot);
+  EXPECT_DOUBLE_EQ(s.contacts.at("effector").at("gripper_left_finger_link").lateral, 0.01);
+  EXPECT_DOUBLE_EQ(s.contacts.at("effector").at("gripper_left_finger_link").rolling, -1);
+  const HoldRecord r = runHold(s, kRoot);
+  EXPECT_FALSE(r.held);
+  EXPECT_EQ(r.reason, "slipped") << r.detail;
+
+  testing::writeFile(dir / "typo.yaml",
+                     grasp + "contacts:\n  effector/no_such_link: {lateral: 1}\n");
+  try {
+    runHold(loadHoldScenario(dir / "typo.yaml", kRoot), kRoot);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("no link 'no_such_link'"));
+  }
+  testing::writeFile(dir / "badbody.yaml", grasp + "contacts:\n  table: {lateral: 1}\n");
+  EXPECT_THROW(loadHoldScenario(dir / "badbody.yaml", kRoot), Error);
+}
+
 TEST(HoldScenarioFile, ErrorsNameTheKey) {
   testing::TempDir dir;
   testing::writeFile(dir / "bad.yaml",
