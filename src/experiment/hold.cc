@@ -197,23 +197,14 @@ HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
             "the object slid out while lifting ({:.3f} m above the table after the lift)",
             object.worldBounds().min().z() - sc.table_height);
       } else {
-        judge.start(world, object, tcp());
-        while (!judge.done()) {
-          world.step();
-          judge.observe(world, object, tcp(), gripper ? gripper->gripForce() : 0.0);
-        }
-        record = judge.record();
+        record = watchHold(judge, world, object, tcp,
+                           [&] { return gripper ? gripper->gripForce() : 0.0; });
       }
     }
   } catch (const sim::SimulationError& e) {
-    record = HoldRecord{};
-    record.reason = "sim error";
-    record.detail = e.what();
+    record = simulationErrorRecord(e);
   }
-  record.sim_time = world.time();
-  record.solver_iterations = world.meanSolverIterations();
-  record.wall_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  stampRecord(record, world, wall_start);
   return record;
 }
 

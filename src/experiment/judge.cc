@@ -69,4 +69,30 @@ void HoldJudge::fail(const sim::World& world, const std::string& what) {
       what + (slid ? fmt::format(" (sliding since t = {:.2f} s)", slip_onset_ - start_time_) : "");
 }
 
+HoldRecord watchHold(HoldJudge& judge, sim::World& world, const sim::Body& object,
+                     const std::function<Pose()>& tcp,
+                     const std::function<double()>& commanded_force) {
+  judge.start(world, object, tcp());
+  while (!judge.done()) {
+    world.step();
+    judge.observe(world, object, tcp(), commanded_force());
+  }
+  return judge.record();
+}
+
+HoldRecord simulationErrorRecord(const sim::SimulationError& error) {
+  HoldRecord r;
+  r.reason = "sim error";
+  r.detail = error.what();
+  return r;
+}
+
+void stampRecord(HoldRecord& record, const sim::World& world,
+                 std::chrono::steady_clock::time_point wall_start) {
+  record.sim_time = world.time();
+  record.solver_iterations = world.meanSolverIterations();
+  record.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+}
+
 }  // namespace orangesim::experiment

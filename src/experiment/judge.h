@@ -3,6 +3,8 @@
 // and says why a hold failed.
 #pragma once
 
+#include <chrono>
+#include <functional>
 #include <string>
 
 #include "core/pose.h"
@@ -64,5 +66,18 @@ class HoldJudge {
   bool done_ = false;
   HoldRecord record_;
 };
+
+// Runs the hold phase: starts `judge`, then steps `world` until it is done, giving it the end
+// effector's grasp frame and the commanded grip force after every step.
+HoldRecord watchHold(HoldJudge& judge, sim::World& world, const sim::Body& object,
+                     const std::function<Pose()>& tcp,
+                     const std::function<double()>& commanded_force);
+
+// The record of a trial that a physics blow-up ended.
+HoldRecord simulationErrorRecord(const sim::SimulationError& error);
+
+// Stamps a finished trial's record with its simulated time, solver iterations and wall time.
+void stampRecord(HoldRecord& record, const sim::World& world,
+                 std::chrono::steady_clock::time_point wall_start);
 
 }  // namespace orangesim::experiment

@@ -87,23 +87,15 @@ HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const std::string& r
         record.detail = "the object slid out while lifting";
       } else {
         HoldJudge judge(sc.judge, sc.table_height, "object", "robot");
-        judge.start(world, object, robot.linkPose(kTcp));
-        while (!judge.done()) {
-          world.step();
-          judge.observe(world, object, robot.linkPose(kTcp), gripper.gripForce());
-        }
-        record = judge.record();
+        record = watchHold(
+            judge, world, object, [&] { return robot.linkPose(kTcp); },
+            [&] { return gripper.gripForce(); });
       }
     }
   } catch (const sim::SimulationError& e) {
-    record = HoldRecord{};
-    record.reason = "sim error";
-    record.detail = e.what();
+    record = simulationErrorRecord(e);
   }
-  record.sim_time = world.time();
-  record.solver_iterations = world.meanSolverIterations();
-  record.wall_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  stampRecord(record, world, wall_start);
   return record;
 }
 

@@ -93,36 +93,34 @@ TEST(World, PendulumPeriodMatchesTheory) {
   EXPECT_NEAR(p.linkPose("bob").translation().z(), 1.0, 1e-6);
 }
 
-TEST(World, PrismaticJointStopsAtItsLimit) {
-  const std::string xml = R"(<robot name="slider">
+// A 0.2 kg carriage on a vertical prismatic joint limited to [-0.1, 0.05] m.
+UrdfFile sliderUrdf() {
+  return parseUrdf(R"(<robot name="slider">
     <link name="base"/>
     <link name="carriage"><inertial><mass value="0.2"/>
       <inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
     <joint name="lift" type="prismatic"><parent link="base"/><child link="carriage"/><axis xyz="0 0 1"/>
-      <limit lower="-0.1" upper="0.3" effort="100" velocity="1"/></joint>
-  </robot>)";
+      <limit lower="-0.1" upper="0.05" effort="100" velocity="1"/></joint>
+  </robot>)",
+                   "slider.urdf");
+}
+
+TEST(World, PrismaticJointStopsAtItsLimit) {
   World world;
-  Body& s = world.addBody(parseUrdf(xml, "slider.urdf"), Pose::Identity(), true, "slider");
+  Body& s = world.addBody(sliderUrdf(), Pose::Identity(), true, "slider");
   world.stepFor(1.0);  // falls under gravity onto the lower limit
   EXPECT_NEAR(s.jointPosition("lift"), -0.1, 0.005);
   EXPECT_EQ(s.joint("lift").type, JointType::kPrismatic);
   EXPECT_DOUBLE_EQ(s.joint("lift").effort, 100);
 }
 
-// Pushed up at 2 m/s, the carriage stops at the upper bound and stays there under gravity's pull
-// back (the limit rows only exist at a bound, one for each side).
+// Without gravity and pushed up at 2 m/s, the carriage stops at the upper bound and stays there
+// (a limit's rows exist only at a bound, one for each side).
 TEST(World, PrismaticJointStopsAtItsUpperLimit) {
-  const std::string xml = R"(<robot name="slider">
-    <link name="base"/>
-    <link name="carriage"><inertial><mass value="0.2"/>
-      <inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
-    <joint name="lift" type="prismatic"><parent link="base"/><child link="carriage"/><axis xyz="0 0 1"/>
-      <limit lower="-0.1" upper="0.05" effort="100" velocity="1"/></joint>
-  </robot>)";
   WorldSettings settings;
   settings.gravity = {0, 0, 0};
   World world(settings);
-  Body& s = world.addBody(parseUrdf(xml, "slider.urdf"), Pose::Identity(), true, "slider");
+  Body& s = world.addBody(sliderUrdf(), Pose::Identity(), true, "slider");
   s.resetJoint("lift", 0.0, 2.0);
   world.stepFor(0.5);
   EXPECT_NEAR(s.jointPosition("lift"), 0.05, 0.002);
