@@ -1,10 +1,11 @@
 // cli: `orangesim hold SCENARIO.yaml` — one scripted hold of an object by the free-floating
-// gripper or hand; prints the judge's record as JSON.
+// gripper or hand, or by the whole robot's left gripper; prints the judge's record as JSON.
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "core/error.h"
 #include "core/log.h"
 #include "experiment/scenario_io.h"
 
@@ -19,9 +20,25 @@ struct HoldArgs {
   bool trace = false;
 };
 
+void runRobotHold(const Config& c, const HoldArgs& a) {
+  if (a.perturb > 0)
+    throw Error(c.origin() + ": --perturb moves free-floating grasps; the robot's grasp is fixed");
+  experiment::RobotHoldScenario s = experiment::parseRobotHoldScenario(c, a.root);
+  if (a.friction >= 0) s.object_friction = a.friction;
+  nlohmann::json j = experiment::toJson(experiment::runRobotGripperHold(s, a.root));
+  j["scenario"] = s.name;
+  j["effector"] = "robot_gripper";
+  std::cout << j.dump() << std::endl;
+}
+
 void runHoldCommand(const HoldArgs& a) {
   for (const std::string& path : a.scenarios) {
-    experiment::HoldScenario s = experiment::loadHoldScenario(path, a.root);
+    const Config c = Config::load(path);
+    if (experiment::isRobotHoldScenario(c)) {
+      runRobotHold(c, a);
+      continue;
+    }
+    experiment::HoldScenario s = experiment::parseHoldScenario(c, a.root);
     if (a.friction >= 0) s.object_friction = a.friction;
     s.trace = a.trace;
     const std::vector<Pose> grasps = a.perturb > 0 ? experiment::perturbedGrasps(s.grasp, a.perturb)

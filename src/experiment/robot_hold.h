@@ -13,6 +13,7 @@
 namespace orangesim::experiment {
 
 struct RobotHoldScenario {
+  std::string name = "robot_hold";
   std::string object_id = "001_chips_can";  // a folder of objects/
   double grasp_height = 0.12;               // m: the gripper's grasp frame above the table top
   double table_height = 0.72;               // m, top surface

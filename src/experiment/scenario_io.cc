@@ -65,6 +65,17 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   return s;
 }
 
+JudgeSettings readJudge(const Config& c) {
+  c.allowOnly({"hold_time", "margin", "slip_tolerance", "contact_grace"});
+  JudgeSettings j;
+  j.hold_time = c.number("hold_time", j.hold_time);
+  j.margin = c.number("margin", j.margin);
+  j.slip_tolerance = c.number("slip_tolerance", j.slip_tolerance);
+  j.contact_grace = c.number("contact_grace", j.contact_grace);
+  if (!(j.hold_time > 0)) throw Error(c.where("hold_time") + ": must be positive");
+  return j;
+}
+
 Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& a, int primary, const Eigen::Vector3d& b,
                               int secondary, const std::string& what) {
   if (a.norm() < 1e-9) throw Error(what + ": the approach direction is zero");
@@ -154,12 +165,7 @@ HoldScenario parseHoldScenario(const Config& c, const std::string& project_root)
   if (!gripper) physics.time_step = 1.0 / 1000;
   s.physics = readPhysics(c.section("physics"), physics);
 
-  const Config judge = c.section("judge");
-  judge.allowOnly({"hold_time", "margin", "slip_tolerance", "contact_grace"});
-  s.judge.hold_time = judge.number("hold_time", s.judge.hold_time);
-  s.judge.margin = judge.number("margin", s.judge.margin);
-  s.judge.slip_tolerance = judge.number("slip_tolerance", s.judge.slip_tolerance);
-  s.judge.contact_grace = judge.number("contact_grace", s.judge.contact_grace);
+  s.judge = readJudge(c.section("judge"));
 
   const Config hand = c.section("hand");
   hand.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring"});
@@ -172,6 +178,32 @@ HoldScenario parseHoldScenario(const Config& c, const std::string& project_root)
 
 HoldScenario loadHoldScenario(const std::string& path, const std::string& project_root) {
   return parseHoldScenario(Config::load(path), project_root);
+}
+
+bool isRobotHoldScenario(const Config& c) { return c.text("effector", "") == "robot_gripper"; }
+
+RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& project_root) {
+  c.allowOnly({"name", "object", "object_friction", "effector", "grasp_height", "table", "motion",
+               "physics", "judge"});
+  RobotHoldScenario s;
+  s.name = c.text("name", fs::path(c.origin()).stem().string());
+  s.object_id = c.text("object");
+  const fs::path urdf = fs::path(project_root) / "objects" / s.object_id / (s.object_id + ".urdf");
+  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf.string());
+  s.object_friction = c.number("object_friction", -1.0);
+  s.grasp_height = c.number("grasp_height", s.grasp_height);
+  const Config table = c.section("table");
+  table.allowOnly({"height"});
+  s.table_height = table.number("height", s.table_height);
+  const Config motion = c.section("motion");
+  motion.allowOnly({"close_time", "lift", "lift_speed"});
+  s.close_time = motion.number("close_time", s.close_time);
+  s.lift = motion.number("lift", s.lift);
+  s.lift_speed = motion.number("lift_speed", s.lift_speed);
+  if (!(s.lift_speed > 0)) throw Error(motion.where("lift_speed") + ": must be positive");
+  s.physics = readPhysics(c.section("physics"));
+  s.judge = readJudge(c.section("judge"));
+  return s;
 }
 
 nlohmann::json toJson(const HoldRecord& r) {

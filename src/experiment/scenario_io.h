@@ -8,6 +8,7 @@
 
 #include "core/config.h"
 #include "experiment/hold.h"
+#include "experiment/robot_hold.h"
 
 namespace orangesim::experiment {
 
@@ -20,6 +21,15 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings defaults = {}
 // paths to URDFs (relative to the scenario file). Throws Error naming file, line and key.
 HoldScenario loadHoldScenario(const std::string& path, const std::string& project_root);
 HoldScenario parseHoldScenario(const Config& c, const std::string& project_root);
+
+// judge: {hold_time, margin, slip_tolerance, contact_grace}
+JudgeSettings readJudge(const Config& c);
+
+// A whole-robot hold scenario: `effector: robot_gripper`, with object (an id under objects/),
+// grasp_height, object_friction, table {height}, motion {close_time, lift, lift_speed}, physics
+// and judge.
+bool isRobotHoldScenario(const Config& c);
+RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& project_root);
 
 nlohmann::json toJson(const HoldRecord& r);
 

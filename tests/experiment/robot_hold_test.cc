@@ -1,5 +1,7 @@
 #include "experiment/robot_hold.h"
 
+#include "experiment/scenario_io.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -44,6 +46,28 @@ TEST(RobotHold, FrictionlessCanSlipsOut) {
   const HoldRecord r = runRobotGripperHold(s, kRoot);
   EXPECT_FALSE(r.held);
   EXPECT_EQ(r.reason, "slipped") << r.detail;
+}
+
+TEST(RobotHoldScenarioFile, ParsesTheShippedScenarioAndNamesBadKeys) {
+  const Config shipped = Config::load(kRoot + "/experiments/hold/chips_can_robot.yaml");
+  ASSERT_TRUE(isRobotHoldScenario(shipped));
+  const RobotHoldScenario s = parseRobotHoldScenario(shipped, kRoot);
+  EXPECT_EQ(s.name, "chips_can_robot");
+  EXPECT_EQ(s.object_id, "001_chips_can");
+  EXPECT_DOUBLE_EQ(s.grasp_height, 0.12);
+  EXPECT_DOUBLE_EQ(s.lift, 0.2);
+  try {
+    parseRobotHoldScenario(
+        Config::parse("object: 001_chips_can\neffector: robot_gripper\ngrasp: {}\n", "bad.yaml"),
+        kRoot);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("grasp"));
+  }
+  EXPECT_THROW(
+      parseRobotHoldScenario(
+          Config::parse("object: 999_nothing\neffector: robot_gripper\n", "bad.yaml"), kRoot),
+      Error);
 }
 
 TEST(RobotHold, GraspOutOfTheTorsosReachIsAnError) {
