@@ -5,7 +5,7 @@
 
 namespace orangesim::sim::internal {
 
-btScalar WarmFrictionSolver::solveGroupCacheFriendlySetup(
+btScalar WarmContactSolver::solveGroupCacheFriendlySetup(
     btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
     btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
     btIDebugDraw* debug) {
@@ -37,10 +37,12 @@ btScalar WarmFrictionSolver::solveGroupCacheFriendlySetup(
   return result;
 }
 
-btScalar WarmFrictionSolver::solveSingleIteration(
-    int iteration, btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
-    int num_manifolds, btTypedConstraint** constraints, int num_constraints,
-    const btContactSolverInfo& info, btIDebugDraw* debug) {
+btScalar WarmContactSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
+                                                 int num_bodies, btPersistentManifold** manifolds,
+                                                 int num_manifolds, btTypedConstraint** constraints,
+                                                 int num_constraints,
+                                                 const btContactSolverInfo& info,
+                                                 btIDebugDraw* debug) {
   ++iterations_;
   if (iteration == 0) ++solves_;
   return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds,
@@ -50,7 +52,7 @@ btScalar WarmFrictionSolver::solveSingleIteration(
 
 // As the solver applies a row's impulse in its iterations (resolveSingleConstraintRowGeneric):
 // into the solver's velocity deltas and the multibodies' own, or the rigid bodies'.
-void WarmFrictionSolver::applyImpulse(btMultiBodySolverConstraint& row, btScalar impulse) {
+void WarmContactSolver::applyImpulse(btMultiBodySolverConstraint& row, btScalar impulse) {
   row.m_appliedImpulse = impulse;
   if (row.m_multiBodyA) {
     btScalar* delta = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];

@@ -1,18 +1,19 @@
-// sim (internal): Bullet's multibody constraint solver, with warm-started friction. Bullet warm
-// starts a multibody contact's normal row but starts its two friction rows from zero every step,
-// so the friction that carries a held object's weight is rebuilt by the iterations each step and
-// the solver never reaches its residual stop while something is held. This solver starts each
-// friction row from the impulse it ended the last step with, along the same (cached) direction.
+// sim (internal): Bullet's multibody constraint solver, with warm-started contacts. Bullet starts
+// a multibody contact's friction rows from zero every step, and its normal row too unless the
+// right-hand side is within a factor of 2 of the last step's. So the normal and friction impulses
+// that carry a held object are rebuilt by the iterations each step, and the solver never reaches
+// its residual stop while something is held. This solver starts both from the impulses they ended
+// the last step with, friction along the same (cached) directions and within the cone.
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 namespace orangesim::sim::internal {
 
-class WarmFrictionSolver : public btMultiBodyConstraintSolver {
+class WarmContactSolver : public btMultiBodyConstraintSolver {
  public:
-  // factor: the fraction of the last step's friction impulse to start from; 0 starts from zero.
-  void setFrictionWarmStart(double factor) { factor_ = btScalar(factor); }
+  // factor: the fraction of the last step's contact impulses to start from; 0: Bullet's way.
+  void setContactWarmStart(double factor) { factor_ = btScalar(factor); }
   // Iterations run and islands solved since construction (statistics).
   long iterations() const { return iterations_; }
   long solves() const { return solves_; }

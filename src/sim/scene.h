@@ -27,8 +27,8 @@ struct SceneBody {
   std::string urdf;              // path
   Pose pose = Pose::Identity();  // root link frame, world
   bool fixed_base = false;
-  double lateral_friction = -1;                 // overrides every link's when >= 0
-  std::map<std::string, double> joints;         // initial joint positions (rad or m)
+  double lateral_friction = -1;          // overrides every link's when >= 0
+  std::map<std::string, double> joints;  // initial joint positions (rad or m)
   // Overrides of the URDF's <contact> coefficients by link name ("" = root), applied after
   // lateral_friction; a negative coefficient keeps the URDF's.
   std::map<std::string, LinkContact> contacts;

@@ -28,7 +28,7 @@ struct World::Impl {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
-  internal::WarmFrictionSolver solver;
+  internal::WarmContactSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
   internal::BulletStorage storage;
   // Who owns each collider: body name and link name, for contacts and error messages.
@@ -72,7 +72,7 @@ World::World(const WorldSettings& s) : settings_(s), impl_(std::make_unique<Impl
   }
   if (s.friction_warm_start > 0) {
     info.m_solverMode |= SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
-    impl_->solver.setFrictionWarmStart(s.friction_warm_start);
+    impl_->solver.setContactWarmStart(s.friction_warm_start);
   }
   info.m_splitImpulse = s.split_impulse ? 1 : 0;
   // m_solverMode keeps what the constructor set (flags are only added): it holds

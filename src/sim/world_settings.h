@@ -22,8 +22,8 @@ struct WorldSettings {
   // Warm-starting factor of multibody rows (motors, limits, contacts): each step starts from this
   // fraction of the last step's impulses. 1 lets a steady hold converge in a few iterations.
   double articulated_warm_start = 1.0;
-  // The same for the friction rows of multibody contacts, which Bullet starts from zero; their
-  // directions are then cached per contact point. 0: Bullet's behaviour.
+  // The same for multibody contacts, whose friction rows Bullet starts from zero (and normal rows
+  // often too); friction directions are then cached per contact point. 0: Bullet's behaviour.
   double friction_warm_start = 1.0;
   bool split_impulse = false;       // on, joint-limit overshoots are never corrected
   bool friction_anchors = true;     // CF_HAS_FRICTION_ANCHOR on every collider
