@@ -41,6 +41,7 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   s.warm_start = c.number("warm_start", s.warm_start);
   s.articulated_warm_start = c.number("articulated_warm_start", s.articulated_warm_start);
   s.friction_warm_start = c.number("friction_warm_start", s.friction_warm_start);
+  s.torsional_warm_start = c.number("torsional_warm_start", s.torsional_warm_start);
   s.split_impulse = c.flag("split_impulse", s.split_impulse);
   s.friction_anchors = c.flag("friction_anchors", s.friction_anchors);
   s.multipoint_iterations = c.integer("multipoint_iterations", s.multipoint_iterations);
@@ -55,6 +56,8 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   if (s.substeps < 1) throw Error(c.where("substeps") + ": must be at least 1");
   if (s.solver_iterations < 1) throw Error(c.where("solver_iterations") + ": must be at least 1");
   if (!(s.solver_residual >= 0)) throw Error(c.where("solver_residual") + ": must be >= 0");
+  if (!(s.torsional_warm_start >= 0 && s.torsional_warm_start <= 1))
+    throw Error(c.where("torsional_warm_start") + ": must be in [0, 1]");
   if (!(s.friction_warm_start >= 0 && s.friction_warm_start <= 1))
     throw Error(c.where("friction_warm_start") + ": must be in [0, 1]");
   if (!(s.articulated_warm_start >= 0 && s.articulated_warm_start <= 1))

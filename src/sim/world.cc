@@ -73,6 +73,7 @@ World::World(const WorldSettings& s) : settings_(s), impl_(std::make_unique<Impl
   if (s.friction_warm_start > 0) {
     info.m_solverMode |= SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
     impl_->solver.setContactWarmStart(s.friction_warm_start);
+    impl_->solver.setTorsionalWarmStart(s.torsional_warm_start);
   }
   info.m_splitImpulse = s.split_impulse ? 1 : 0;
   // m_solverMode keeps what the constructor set (flags are only added): it holds

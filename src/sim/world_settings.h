@@ -25,6 +25,10 @@ struct WorldSettings {
   // The same for multibody contacts, whose friction rows Bullet starts from zero (and normal rows
   // often too); friction directions are then cached per contact point. 0: Bullet's behaviour.
   double friction_warm_start = 1.0;
+  // The same for the spinning and rolling rows (needs friction_warm_start). Off by default: it
+  // cuts the free gripper's iterations from 43 to 6 a step, but it turned the pear hand hold's
+  // ±3 mm robustness from 6/7 to 2/7, and that is not understood yet.
+  double torsional_warm_start = 0.0;
   bool split_impulse = false;       // on, joint-limit overshoots are never corrected
   bool friction_anchors = true;     // CF_HAS_FRICTION_ANCHOR on every collider
   int multipoint_iterations = 3;    // convex-convex perturbation; 0 = one contact point per pair

@@ -108,6 +108,19 @@ TEST(HoldScenarioFile, PerLinkContactOverridesReachTheWorld) {
   EXPECT_THROW(loadHoldScenario(dir / "badbody.yaml", kRoot), Error);
 }
 
+// Warm-started spinning and rolling rows (off by default) let the free gripper's hold of the can
+// converge in a few iterations a step instead of running into the 50-iteration cap.
+TEST(HoldPhysics, TorsionalWarmStartingConverges) {
+  HoldScenario s = scenario("chips_can_gripper");
+  const HoldRecord cold = runHold(s, kRoot);
+  s.physics.torsional_warm_start = 1.0;
+  const HoldRecord warm = runHold(s, kRoot);
+  EXPECT_TRUE(cold.held);
+  EXPECT_TRUE(warm.held) << warm.reason << ": " << warm.detail;
+  EXPECT_GT(cold.solver_iterations, 30);
+  EXPECT_LT(warm.solver_iterations, 12);
+}
+
 TEST(HoldScenarioFile, ErrorsNameTheKey) {
   testing::TempDir dir;
   testing::writeFile(dir / "bad.yaml",
