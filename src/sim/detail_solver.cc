@@ -41,25 +41,37 @@ btScalar WarmContactSolver::solveGroupCacheFriendlySetup(
   return result;
 }
 
-// Rows of one kind in the order Bullet adds them: one spinning row per point (kind 0), or two
-// rolling rows per point (kinds 1 and 2).
-void WarmContactSolver::warmStartTorsional(btMultiBodyConstraintArray& rows, int first_kind) {
+namespace {
+
+// Calls f(row, point, kind) for torsional rows in the order Bullet adds them: one spinning row
+// per point (kind 0), or two rolling rows per point (kinds 1 and 2).
+template <typename F>
+void forEachTorsionalRow(btMultiBodyConstraintArray& rows, int first_kind, F f) {
   const btManifoldPoint* previous = nullptr;
   int kind = first_kind;
   for (int i = 0; i < rows.size(); ++i) {
-    btMultiBodySolverConstraint& row = rows[i];
-    const auto* point = static_cast<const btManifoldPoint*>(row.m_originalContactPoint);
+    const auto* point = static_cast<const btManifoldPoint*>(rows[i].m_originalContactPoint);
     kind = (first_kind > 0 && point == previous) ? kind + 1 : first_kind;
     previous = point;
-    const auto it = torsional_.find(point);
-    if (it == torsional_.end() || point->getLifeTime() <= it->second.life || kind > 2) continue;
-    const btScalar normal =
-        m_multiBodyNormalContactConstraints[row.m_frictionIndex].m_appliedImpulse;
-    const btScalar bound = row.m_friction * btMax(btScalar(0), normal);
-    const btScalar impulse =
-        btMax(-bound, btMin(bound, torsional_factor_ * it->second.impulse[kind]));
-    if (impulse != 0) applyImpulse(row, impulse);
+    if (point && kind <= 2) f(rows[i], *point, kind);
   }
+}
+
+}  // namespace
+
+void WarmContactSolver::warmStartTorsional(btMultiBodyConstraintArray& rows, int first_kind) {
+  forEachTorsionalRow(
+      rows, first_kind,
+      [this](btMultiBodySolverConstraint& row, const btManifoldPoint& point, int kind) {
+        const auto it = torsional_.find(&point);
+        if (it == torsional_.end() || point.getLifeTime() <= it->second.life) return;
+        const btScalar normal =
+            m_multiBodyNormalContactConstraints[row.m_frictionIndex].m_appliedImpulse;
+        const btScalar bound = row.m_friction * btMax(btScalar(0), normal);
+        const btScalar impulse =
+            btMax(-bound, btMin(bound, torsional_factor_ * it->second.impulse[kind]));
+        if (impulse != 0) applyImpulse(row, impulse);
+      });
 }
 
 btScalar WarmContactSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies,
@@ -67,21 +79,13 @@ btScalar WarmContactSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bo
                                                           const btContactSolverInfo& info) {
   torsional_.clear();
   if (torsional_factor_ > 0) {
-    auto store = [this](const btMultiBodyConstraintArray& rows, int first_kind) {
-      const btManifoldPoint* previous = nullptr;
-      int kind = first_kind;
-      for (int i = 0; i < rows.size(); ++i) {
-        const auto* point = static_cast<const btManifoldPoint*>(rows[i].m_originalContactPoint);
-        kind = (first_kind > 0 && point == previous) ? kind + 1 : first_kind;
-        previous = point;
-        if (!point || kind > 2) continue;
-        TorsionalImpulses& t = torsional_[point];
-        t.life = point->getLifeTime();
-        t.impulse[kind] = rows[i].m_appliedImpulse;
-      }
+    auto store = [this](btMultiBodySolverConstraint& row, const btManifoldPoint& point, int kind) {
+      TorsionalImpulses& t = torsional_[&point];
+      t.life = point.getLifeTime();
+      t.impulse[kind] = row.m_appliedImpulse;
     };
-    store(m_multiBodySpinningFrictionContactConstraints, 0);
-    store(m_multiBodyTorsionalFrictionContactConstraints, 1);
+    forEachTorsionalRow(m_multiBodySpinningFrictionContactConstraints, 0, store);
+    forEachTorsionalRow(m_multiBodyTorsionalFrictionContactConstraints, 1, store);
   }
   return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies, info);
 }
