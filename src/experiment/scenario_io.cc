@@ -19,6 +19,7 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
                "warm_start",
                "articulated_warm_start",
                "friction_warm_start",
+               "torsional_warm_start",
                "split_impulse",
                "friction_anchors",
                "multipoint_iterations",

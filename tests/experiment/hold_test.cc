@@ -121,6 +121,22 @@ TEST(HoldPhysics, TorsionalWarmStartingConverges) {
   EXPECT_LT(warm.solver_iterations, 12);
 }
 
+// Every solver setting of WorldSettings can be set from a scenario's physics section.
+TEST(HoldScenarioFile, PhysicsSectionReadsTheSolverSettings) {
+  const Config c = Config::parse(
+      "{solver_residual: 1e-6, articulated_warm_start: 0.5, friction_warm_start: 0.25, "
+      "torsional_warm_start: 1, damping_rest_speed: 0.001, response_reuse_tolerance: 0}",
+      "physics.yaml");
+  const sim::WorldSettings s = readPhysics(c);
+  EXPECT_DOUBLE_EQ(s.solver_residual, 1e-6);
+  EXPECT_DOUBLE_EQ(s.articulated_warm_start, 0.5);
+  EXPECT_DOUBLE_EQ(s.friction_warm_start, 0.25);
+  EXPECT_DOUBLE_EQ(s.torsional_warm_start, 1.0);
+  EXPECT_DOUBLE_EQ(s.damping_rest_speed, 0.001);
+  EXPECT_DOUBLE_EQ(s.response_reuse_tolerance, 0.0);
+  EXPECT_THROW(readPhysics(Config::parse("{friction_warm_start: 2}", "p.yaml")), Error);
+}
+
 TEST(HoldScenarioFile, ErrorsNameTheKey) {
   testing::TempDir dir;
   testing::writeFile(dir / "bad.yaml",
