@@ -107,6 +107,10 @@ Effector parseEffector(const std::string& name) {
   throw Error("unknown end effector '" + name + "' (use gripper or hand)");
 }
 
+std::string objectUrdfPath(const std::string& project_root, const std::string& id) {
+  return project_root + "/objects/" + id + "/" + id + ".urdf";
+}
+
 std::vector<Pose> perturbedGrasps(const Pose& grasp, double d) {
   std::vector<Pose> out{grasp};
   for (int axis = 0; axis < 3; ++axis) {
@@ -190,16 +194,8 @@ HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
       tracePhase(sc.trace, "lift", world, object, object_start);
       HoldJudge judge(sc.judge, sc.table_height, "object", "effector");
       auto tcp = [&] { return effector.linkPose(em.tcp_link); };
-      if (object.worldBounds().min().z() - sc.table_height < sc.judge.margin) {
-        // It was touched after closing but stayed down: it slid out of the grasp while lifting.
-        record.reason = "slipped";
-        record.detail = fmt::format(
-            "the object slid out while lifting ({:.3f} m above the table after the lift)",
-            object.worldBounds().min().z() - sc.table_height);
-      } else {
-        record = watchHold(judge, world, object, tcp,
-                           [&] { return gripper ? gripper->gripForce() : 0.0; });
-      }
+      record = watchHold(judge, world, object, tcp,
+                         [&] { return gripper ? gripper->gripForce() : 0.0; });
     }
   } catch (const sim::SimulationError& e) {
     record = simulationErrorRecord(e);

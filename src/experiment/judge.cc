@@ -72,6 +72,15 @@ void HoldJudge::fail(const sim::World& world, const std::string& what) {
 HoldRecord watchHold(HoldJudge& judge, sim::World& world, const sim::Body& object,
                      const std::function<Pose()>& tcp,
                      const std::function<double()>& commanded_force) {
+  const double lifted = judge.lowestAboveTable(object);
+  if (lifted < judge.settings().margin) {
+    // It was touched after closing but stayed down: it slid out of the grasp while lifting.
+    HoldRecord r;
+    r.reason = "slipped";
+    r.detail = fmt::format(
+        "the object slid out while lifting ({:.3f} m above the table after the lift)", lifted);
+    return r;
+  }
   judge.start(world, object, tcp());
   while (!judge.done()) {
     world.step();

@@ -49,10 +49,12 @@ class HoldJudge {
   void observe(const sim::World& world, const sim::Body& object, const Pose& tcp,
                double commanded_force);
   bool done() const { return done_; }
+  // Lowest point of the object above the table top (m).
+  double lowestAboveTable(const sim::Body& object) const;
+  const JudgeSettings& settings() const { return settings_; }
   HoldRecord record() const { return record_; }
 
  private:
-  double lowestAboveTable(const sim::Body& object) const;
   void fail(const sim::World& world, const std::string& what);
 
   JudgeSettings settings_;
@@ -67,8 +69,9 @@ class HoldJudge {
   HoldRecord record_;
 };
 
-// Runs the hold phase: starts `judge`, then steps `world` until it is done, giving it the end
-// effector's grasp frame and the commanded grip force after every step.
+// Runs the hold phase after a lift: an object already below the judge's margin slid out of the
+// grasp while lifting ("slipped"); otherwise starts `judge` and steps `world` until it is done,
+// giving it the end effector's grasp frame and the commanded grip force after every step.
 HoldRecord watchHold(HoldJudge& judge, sim::World& world, const sim::Body& object,
                      const std::function<Pose()>& tcp,
                      const std::function<double()>& commanded_force);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "experiment/hold.h"
 #include "sim/gripper_controller.h"
 #include "sim/hand_controller.h"
 #include "sim/joint_controller.h"
@@ -33,9 +34,7 @@ HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const std::string& r
   sim::World world(sc.physics);
   HoldRecord record;
   try {
-    Pose table = Pose::Identity();
-    table.translate(Eigen::Vector3d(0.8, 0, sc.table_height - 0.02));
-    world.addStaticBox("table", {1.2, 0.8, 0.04}, table);
+    world.addStaticBox("table", {1.2, 0.8, 0.04}, poseAt(0.8, 0, sc.table_height - 0.02));
     sim::Body& robot = world.addBody(sim::loadUrdf(root + "/robots/tiago_dual/tiago_dual.urdf"),
                                      Pose::Identity(), true, "robot");
     // With every arm joint at zero the grasp frame points along +x, fingers closing along y; the
@@ -45,9 +44,8 @@ HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const std::string& r
     const sim::Joint& lift_joint = robot.joint("torso_lift_joint");
     if (torso < lift_joint.lower || torso + sc.lift > lift_joint.upper) {
       throw Error(fmt::format(
-          "robot hold: grasp height {:.3f} m and lift {:.3f} m need the torso at {:.3f} to {:.3f} "
-          "m, "
-          "outside its range [{:.3f}, {:.3f}]",
+          "robot hold: grasp height {:.3f} m and lift {:.3f} m need the torso at {:.3f} to "
+          "{:.3f} m, outside its range [{:.3f}, {:.3f}]",
           sc.grasp_height, sc.lift, torso, torso + sc.lift, lift_joint.lower, lift_joint.upper));
     }
     robot.resetJoint("torso_lift_joint", torso);
@@ -55,11 +53,9 @@ HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const std::string& r
     robot.resetJoint("gripper_right_finger_joint", kOpening);
     world.step();  // updates the link poses for the new joint values
     const Eigen::Vector3d tcp = robot.linkPose(kTcp).translation();
-    Pose at = Pose::Identity();
-    at.translate(Eigen::Vector3d(tcp.x(), tcp.y(), sc.table_height + 0.001));
-    sim::Body& object = world.addBody(
-        sim::loadUrdf(root + "/objects/" + sc.object_id + "/" + sc.object_id + ".urdf"), at, false,
-        "object");
+    sim::Body& object =
+        world.addBody(sim::loadUrdf(objectUrdfPath(root, sc.object_id)),
+                      poseAt(tcp.x(), tcp.y(), sc.table_height + 0.001), false, "object");
     if (sc.object_friction >= 0) object.setLateralFriction(-1, sc.object_friction);
 
     sim::JointPositionController joints(world, robot, servoedJoints());
@@ -82,15 +78,10 @@ HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const std::string& r
         world.step();
       }
       while (joints.maxError() > 1e-3 && world.time() < 60) world.step();
-      if (object.worldBounds().min().z() - sc.table_height < sc.judge.margin) {
-        record.reason = "slipped";
-        record.detail = "the object slid out while lifting";
-      } else {
-        HoldJudge judge(sc.judge, sc.table_height, "object", "robot");
-        record = watchHold(
-            judge, world, object, [&] { return robot.linkPose(kTcp); },
-            [&] { return gripper.gripForce(); });
-      }
+      HoldJudge judge(sc.judge, sc.table_height, "object", "robot");
+      record = watchHold(
+          judge, world, object, [&] { return robot.linkPose(kTcp); },
+          [&] { return gripper.gripForce(); });
     }
   } catch (const sim::SimulationError& e) {
     record = simulationErrorRecord(e);

@@ -7,6 +7,22 @@
 namespace orangesim::experiment {
 namespace fs = std::filesystem;
 
+namespace {
+
+double nonNegative(const Config& c, const std::string& key, double fallback) {
+  const double v = c.number(key, fallback);
+  if (!(v >= 0)) throw Error(c.where(key) + ": must be >= 0");
+  return v;
+}
+
+double fraction(const Config& c, const std::string& key, double fallback) {
+  const double v = c.number(key, fallback);
+  if (!(v >= 0 && v <= 1)) throw Error(c.where(key) + ": must be in [0, 1]");
+  return v;
+}
+
+}  // namespace
+
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   c.allowOnly({"time_step",
                "substeps",
@@ -34,21 +50,22 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
   s.time_step = c.number("time_step", s.time_step);
   s.substeps = c.integer("substeps", s.substeps);
   s.solver_iterations = c.integer("solver_iterations", s.solver_iterations);
-  s.solver_residual = c.number("solver_residual", s.solver_residual);
+  s.solver_residual = nonNegative(c, "solver_residual", s.solver_residual);
   s.contact_erp = c.number("contact_erp", s.contact_erp);
   s.friction_erp = c.number("friction_erp", s.friction_erp);
   s.global_cfm = c.number("global_cfm", s.global_cfm);
   s.linear_slop = c.number("linear_slop", s.linear_slop);
   s.warm_start = c.number("warm_start", s.warm_start);
-  s.articulated_warm_start = c.number("articulated_warm_start", s.articulated_warm_start);
-  s.friction_warm_start = c.number("friction_warm_start", s.friction_warm_start);
-  s.torsional_warm_start = c.number("torsional_warm_start", s.torsional_warm_start);
+  s.articulated_warm_start = fraction(c, "articulated_warm_start", s.articulated_warm_start);
+  s.friction_warm_start = fraction(c, "friction_warm_start", s.friction_warm_start);
+  s.torsional_warm_start = fraction(c, "torsional_warm_start", s.torsional_warm_start);
   s.split_impulse = c.flag("split_impulse", s.split_impulse);
   s.friction_anchors = c.flag("friction_anchors", s.friction_anchors);
   s.multipoint_iterations = c.integer("multipoint_iterations", s.multipoint_iterations);
   s.collision_margin = c.number("collision_margin", s.collision_margin);
-  s.damping_rest_speed = c.number("damping_rest_speed", s.damping_rest_speed);
-  s.response_reuse_tolerance = c.number("response_reuse_tolerance", s.response_reuse_tolerance);
+  s.damping_rest_speed = nonNegative(c, "damping_rest_speed", s.damping_rest_speed);
+  s.response_reuse_tolerance =
+      nonNegative(c, "response_reuse_tolerance", s.response_reuse_tolerance);
   s.max_linear_speed = c.number("max_linear_speed", s.max_linear_speed);
   s.max_angular_speed = c.number("max_angular_speed", s.max_angular_speed);
   s.max_penetration = c.number("max_penetration", s.max_penetration);
@@ -56,16 +73,6 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
     throw Error(c.where("time_step") + ": must be in (0, 0.1] s");
   if (s.substeps < 1) throw Error(c.where("substeps") + ": must be at least 1");
   if (s.solver_iterations < 1) throw Error(c.where("solver_iterations") + ": must be at least 1");
-  if (!(s.solver_residual >= 0)) throw Error(c.where("solver_residual") + ": must be >= 0");
-  if (!(s.torsional_warm_start >= 0 && s.torsional_warm_start <= 1))
-    throw Error(c.where("torsional_warm_start") + ": must be in [0, 1]");
-  if (!(s.friction_warm_start >= 0 && s.friction_warm_start <= 1))
-    throw Error(c.where("friction_warm_start") + ": must be in [0, 1]");
-  if (!(s.articulated_warm_start >= 0 && s.articulated_warm_start <= 1))
-    throw Error(c.where("articulated_warm_start") + ": must be in [0, 1]");
-  if (!(s.response_reuse_tolerance >= 0))
-    throw Error(c.where("response_reuse_tolerance") + ": must be >= 0");
-  if (!(s.damping_rest_speed >= 0)) throw Error(c.where("damping_rest_speed") + ": must be >= 0");
   return s;
 }
 
@@ -107,7 +114,7 @@ HoldScenario parseHoldScenario(const Config& c, const std::string& project_root)
   const fs::path as_path = fs::path(c.origin()).parent_path() / object;
   s.object_urdf = object.size() > 5 && object.substr(object.size() - 5) == ".urdf"
                       ? as_path.lexically_normal().string()
-                      : (fs::path(project_root) / "objects" / object / (object + ".urdf")).string();
+                      : objectUrdfPath(project_root, object);
   if (!fs::exists(s.object_urdf)) throw Error(c.where("object") + ": no URDF at " + s.object_urdf);
 
   const Config table = c.section("table");
@@ -192,8 +199,8 @@ RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& pro
   RobotHoldScenario s;
   s.name = c.text("name", fs::path(c.origin()).stem().string());
   s.object_id = c.text("object");
-  const fs::path urdf = fs::path(project_root) / "objects" / s.object_id / (s.object_id + ".urdf");
-  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf.string());
+  const std::string urdf = objectUrdfPath(project_root, s.object_id);
+  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
   s.object_friction = c.number("object_friction", -1.0);
   s.grasp_height = c.number("grasp_height", s.grasp_height);
   const Config table = c.section("table");
