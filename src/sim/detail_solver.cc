@@ -107,23 +107,22 @@ btScalar WarmContactSolver::solveSingleIteration(int iteration, btCollisionObjec
 // into the solver's velocity deltas and the multibodies' own, or the rigid bodies'.
 void WarmContactSolver::applyImpulse(btMultiBodySolverConstraint& row, btScalar impulse) {
   row.m_appliedImpulse = impulse;
-  if (row.m_multiBodyA) {
-    btScalar* delta = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-    applyDeltaVee(delta, impulse, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
-    row.m_multiBodyA->applyDeltaVeeMultiDof2(delta, impulse);
-  } else if (row.m_solverBodyIdA >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass(),
-                              row.m_angularComponentA, impulse);
-  }
-  if (row.m_multiBodyB) {
-    btScalar* delta = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
-    applyDeltaVee(delta, impulse, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
-    row.m_multiBodyB->applyDeltaVeeMultiDof2(delta, impulse);
-  } else if (row.m_solverBodyIdB >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    body.internalApplyImpulse(row.m_contactNormal2 * body.internalGetInvMass(),
-                              row.m_angularComponentB, impulse);
+  applyToSide(row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex, row.m_solverBodyIdA,
+              row.m_contactNormal1, row.m_angularComponentA, impulse);
+  applyToSide(row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex, row.m_solverBodyIdB,
+              row.m_contactNormal2, row.m_angularComponentB, impulse);
+}
+
+void WarmContactSolver::applyToSide(btMultiBody* multibody, int jacobian, int velocities,
+                                    int solver_body, const btVector3& normal,
+                                    const btVector3& angular, btScalar impulse) {
+  if (multibody) {
+    btScalar* delta = &m_data.m_deltaVelocitiesUnitImpulse[jacobian];
+    applyDeltaVee(delta, impulse, velocities, multibody->getNumDofs() + 6);
+    multibody->applyDeltaVeeMultiDof2(delta, impulse);
+  } else if (solver_body >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[solver_body];
+    body.internalApplyImpulse(normal * body.internalGetInvMass(), angular, impulse);
   }
 }
 

@@ -47,6 +47,9 @@ class WarmContactSolver : public btMultiBodyConstraintSolver {
   };
   void warmStartTorsional(btMultiBodyConstraintArray& rows, int first_kind);
   void applyImpulse(btMultiBodySolverConstraint& row, btScalar impulse);
+  // One body of a row: a multibody (its Jacobian and velocity slots) or a solver body.
+  void applyToSide(btMultiBody* multibody, int jacobian, int velocities, int solver_body,
+                   const btVector3& normal, const btVector3& angular, btScalar impulse);
   btScalar factor_ = 0, torsional_factor_ = 0;
   long iterations_ = 0, solves_ = 0;
   std::unordered_map<const btManifoldPoint*, TorsionalImpulses> torsional_;

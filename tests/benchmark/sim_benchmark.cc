@@ -16,18 +16,24 @@ namespace {
 
 const std::string kRoot = ORANGESIM_SOURCE_DIR;
 
-void holdBenchmark(benchmark::State& state, const std::string& name) {
-  const experiment::HoldScenario s =
-      experiment::loadHoldScenario(kRoot + "/experiments/hold/" + name + ".yaml", kRoot);
+// Times whole hold trials: counter "rtf" is simulated seconds per wall second.
+template <typename RunTrial>
+void timeHolds(benchmark::State& state, RunTrial run) {
   double simulated = 0;
   bool held = true;
   for (auto _ : state) {
-    const experiment::HoldRecord r = experiment::runHold(s, kRoot);
+    const experiment::HoldRecord r = run();
     simulated += r.sim_time;
     held &= r.held;
   }
   state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   if (!held) state.SkipWithError("the hold failed");
+}
+
+void holdBenchmark(benchmark::State& state, const std::string& name) {
+  const experiment::HoldScenario s =
+      experiment::loadHoldScenario(kRoot + "/experiments/hold/" + name + ".yaml", kRoot);
+  timeHolds(state, [&] { return experiment::runHold(s, kRoot); });
 }
 
 void BM_GripperHoldChipsCan(benchmark::State& state) { holdBenchmark(state, "chips_can_gripper"); }
@@ -84,15 +90,7 @@ BENCHMARK(BM_RobotWithObject)
 void BM_RobotGripperHold(benchmark::State& state) {
   experiment::RobotHoldScenario s;
   s.physics.time_step = 1.0 / double(state.range(0));
-  double simulated = 0;
-  bool held = true;
-  for (auto _ : state) {
-    const experiment::HoldRecord r = experiment::runRobotGripperHold(s, kRoot);
-    simulated += r.sim_time;
-    held &= r.held;
-  }
-  state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
-  if (!held) state.SkipWithError("the hold failed");
+  timeHolds(state, [&] { return experiment::runRobotGripperHold(s, kRoot); });
 }
 BENCHMARK(BM_RobotGripperHold)
     ->Arg(240)
