@@ -1,8 +1,11 @@
 add_library(orangesim_sim
   body.cc
+  detail_configuration.cc
   detail_joint_rows.cc
+  detail_link_responses.cc
   detail_multibody_builder.cc
   detail_solver.cc
+  detail_solver_contacts.cc
   gripper_controller.cc
   hand_controller.cc
   joint_controller.cc

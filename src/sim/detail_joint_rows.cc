@@ -2,7 +2,8 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <cmath>
+
+#include "sim/detail_configuration.h"
 
 namespace orangesim::sim::internal {
 
@@ -10,26 +11,6 @@ JointRows::JointRows(btMultiBody* body, int link, int rows, int type, double reu
     : btMultiBodyConstraint(body, nullptr, link, -1, rows, false, type),
       reuse_tolerance_(reuse_tolerance),
       responses_(std::size_t(rows)) {}
-
-void JointRows::snapshotPositions(std::vector<btScalar>& out) const {
-  out.clear();
-  const btVector3& p = m_bodyA->getBasePos();
-  const btQuaternion& r = m_bodyA->getWorldToBaseRot();
-  out.insert(out.end(), {p.x(), p.y(), p.z(), r.x(), r.y(), r.z(), r.w()});
-  for (int i = 0; i < m_bodyA->getNumLinks(); ++i) {
-    const btScalar* q = m_bodyA->getJointPosMultiDof(i);
-    out.insert(out.end(), q, q + m_bodyA->getLink(i).m_posVarCount);
-  }
-}
-
-bool JointRows::responseStillValid(const Response& r) const {
-  if (reuse_tolerance_ <= 0 || r.positions.size() != scratch_positions_.size()) return false;
-  for (std::size_t i = 0; i < r.positions.size(); ++i) {
-    if (std::abs(double(r.positions[i]) - double(scratch_positions_[i])) > reuse_tolerance_)
-      return false;
-  }
-  return true;
-}
 
 void JointRows::finalizeMultiDof() {
   allocateJacobiansMultiDof();
@@ -54,9 +35,9 @@ void JointRows::addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData
                        double position_error, double lower, double upper) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();  // the body's DoFs changed
   Response& cached = responses_[std::size_t(row)];
-  snapshotPositions(scratch_positions_);
+  snapshotConfiguration(*m_bodyA, scratch_positions_);
   btMultiBodySolverConstraint& r = rows.expandNonInitializing();
-  if (!responseStillValid(cached)) {
+  if (!sameConfiguration(cached.positions, scratch_positions_, reuse_tolerance_)) {
     // No body B: the solver's fixed body (no mass, no velocity) stands in for it.
     r.m_solverBodyIdA = data.m_fixedBodyId;
     r.m_solverBodyIdB = data.m_fixedBodyId;

@@ -41,9 +41,6 @@ class JointRows : public btMultiBodyConstraint {
     btMultiBodySolverConstraint row;     // as Bullet filled it then
     std::vector<btScalar> unit_impulse;  // M^-1 J^T then
   };
-  void snapshotPositions(std::vector<btScalar>& out) const;
-  bool responseStillValid(const Response& r) const;
-
   double reuse_tolerance_;
   std::vector<Response> responses_;  // per row
   std::vector<btScalar> scratch_positions_;

@@ -5,46 +5,13 @@
 
 namespace orangesim::sim::internal {
 
-btScalar WarmContactSolver::solveGroupCacheFriendlySetup(
-    btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds, int num_manifolds,
-    btTypedConstraint** constraints, int num_constraints, const btContactSolverInfo& info,
-    btIDebugDraw* debug) {
-  const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
-      bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);
-  // The friction directions must be the ones the stored impulses were along.
-  if (factor_ <= 0 || !(info.m_solverMode & SOLVER_ENABLE_FRICTION_DIRECTION_CACHING) ||
-      !(info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS))
-    return result;
-  for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i) {
-    btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints[i];
-    const auto* point = static_cast<const btManifoldPoint*>(normal.m_originalContactPoint);
-    if (!point) continue;
-    // Bullet warm starts a normal row only when its right-hand side is within a factor of 2 of
-    // the last step's; a squeezed contact's often is not, and its impulse restarts from zero.
-    if (normal.m_appliedImpulse == 0 && point->m_appliedImpulse > 0)
-      applyImpulse(normal, factor_ * point->m_appliedImpulse);
-    if (normal.m_appliedImpulse <= 0) continue;  // a new or separating contact
-    const btScalar stored[2] = {point->m_appliedImpulseLateral1, point->m_appliedImpulseLateral2};
-    for (int k = 0; k < 2; ++k) {
-      btMultiBodySolverConstraint& row =
-          m_multiBodyFrictionContactConstraints[normal.m_frictionIndex + k];
-      // Within the cone of the normal's warm start; the iterations clamp it as they go.
-      const btScalar bound = row.m_friction * normal.m_appliedImpulse;
-      const btScalar impulse = btMax(-bound, btMin(bound, factor_ * stored[k]));
-      if (impulse != 0) applyImpulse(row, impulse);
-    }
-  }
-  if (torsional_factor_ > 0) {
-    warmStartTorsional(m_multiBodySpinningFrictionContactConstraints, 0);
-    warmStartTorsional(m_multiBodyTorsionalFrictionContactConstraints, 1);
-  }
-  return result;
-}
-
 namespace {
 
-// Calls f(row, point, kind) for torsional rows in the order Bullet adds them: one spinning row
-// per point (kind 0), or two rolling rows per point (kinds 1 and 2).
+// Stored torsional impulses of points no solve has touched for this many solves are dropped.
+constexpr long kTorsionalMemory = 16;
+
+// Calls f(row, point, kind) for torsional rows in the order they are added: one spinning row per
+// point (kind 0), or two rolling rows per point (kinds 1 and 2).
 template <typename F>
 void forEachTorsionalRow(btMultiBodyConstraintArray& rows, int first_kind, F f) {
   const btManifoldPoint* previous = nullptr;
@@ -59,33 +26,23 @@ void forEachTorsionalRow(btMultiBodyConstraintArray& rows, int first_kind, F f) 
 
 }  // namespace
 
-void WarmContactSolver::warmStartTorsional(btMultiBodyConstraintArray& rows, int first_kind) {
-  forEachTorsionalRow(
-      rows, first_kind,
-      [this](btMultiBodySolverConstraint& row, const btManifoldPoint& point, int kind) {
-        const auto it = torsional_.find(&point);
-        if (it == torsional_.end() || point.getLifeTime() <= it->second.life) return;
-        const btScalar normal =
-            m_multiBodyNormalContactConstraints[row.m_frictionIndex].m_appliedImpulse;
-        const btScalar bound = row.m_friction * btMax(btScalar(0), normal);
-        const btScalar impulse =
-            btMax(-bound, btMin(bound, torsional_factor_ * it->second.impulse[kind]));
-        if (impulse != 0) applyImpulse(row, impulse);
-      });
-}
-
 btScalar WarmContactSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies,
                                                           int num_bodies,
                                                           const btContactSolverInfo& info) {
-  torsional_.clear();
   if (torsional_factor_ > 0) {
+    // Islands are solved one after another: keep other islands' points, forget stale ones.
     auto store = [this](btMultiBodySolverConstraint& row, const btManifoldPoint& point, int kind) {
       TorsionalImpulses& t = torsional_[&point];
+      if (t.solve != solves_) t = TorsionalImpulses{};
       t.life = point.getLifeTime();
+      t.solve = solves_;
       t.impulse[kind] = row.m_appliedImpulse;
     };
     forEachTorsionalRow(m_multiBodySpinningFrictionContactConstraints, 0, store);
     forEachTorsionalRow(m_multiBodyTorsionalFrictionContactConstraints, 1, store);
+    for (auto it = torsional_.begin(); it != torsional_.end();) {
+      it = solves_ - it->second.solve > kTorsionalMemory ? torsional_.erase(it) : std::next(it);
+    }
   }
   return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies, info);
 }

@@ -75,6 +75,7 @@ World::World(const WorldSettings& s) : settings_(s), impl_(std::make_unique<Impl
     impl_->solver.setContactWarmStart(s.friction_warm_start);
     impl_->solver.setTorsionalWarmStart(s.torsional_warm_start);
   }
+  impl_->solver.setResponseReuseTolerance(s.response_reuse_tolerance);
   info.m_splitImpulse = s.split_impulse ? 1 : 0;
   // m_solverMode keeps what the constructor set (flags are only added): it holds
   // SOLVER_USE_2_FRICTION_DIRECTIONS, without which side contacts have no vertical friction
