@@ -27,7 +27,8 @@ orangesim_test(grasp_test
   LIBS orangesim::grasp)
 
 orangesim_test(sim_test
-  SOURCES sim/urdf_loader_test.cc sim/world_test.cc sim/mesh_test.cc sim/models_test.cc sim/controllers_test.cc sim/ycb_object_test.cc
+  SOURCES sim/urdf_loader_test.cc sim/world_test.cc sim/mesh_test.cc sim/models_test.cc
+          sim/controllers_test.cc sim/ycb_object_test.cc sim/solver_rows_test.cc
   LIBS orangesim::sim)
 
 orangesim_test(experiment_test

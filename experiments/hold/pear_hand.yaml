@@ -5,6 +5,6 @@ object: 016_pear
 object_position: [0.6, 0.0]   # m on the table (world x, y)
 effector: hand
 grasp:
-  position: [0.57, -0.015, 0.773]   # the hand's grasp frame (TCP), world (m); table top at 0.72
+  position: [0.565, -0.015, 0.778]   # the hand's grasp frame (TCP), world (m); table top at 0.72
   approach: [1, 0, 0]        # out of the palm, towards the object
   axis: [0, -1, 0]           # along the fingers

@@ -3,8 +3,6 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
-#include "sim/detail_configuration.h"
-
 namespace orangesim::sim::internal {
 
 JointRows::JointRows(btMultiBody* body, int link, int rows, int type, double reuse_tolerance)
@@ -21,13 +19,15 @@ void JointRows::finalizeMultiDof() {
 }
 
 int JointRows::getIslandIdA() const {
-  if (const btMultiBodyLinkCollider* c = m_bodyA->getLink(m_linkA).m_collider)
-    return c->getIslandTag();
-  if (const btMultiBodyLinkCollider* c = m_bodyA->getBaseCollider()) return c->getIslandTag();
-  for (int i = 0; i < m_bodyA->getNumLinks(); ++i) {
-    if (const btMultiBodyLinkCollider* c = m_bodyA->getLink(i).m_collider) return c->getIslandTag();
+  // Asked for every row in every step: find the collider that carries the island tag once.
+  if (!island_collider_) {
+    island_collider_ = m_bodyA->getLink(m_linkA).m_collider;
+    if (!island_collider_) island_collider_ = m_bodyA->getBaseCollider();
+    for (int i = 0; !island_collider_ && i < m_bodyA->getNumLinks(); ++i)
+      island_collider_ = m_bodyA->getLink(i).m_collider;
+    if (!island_collider_) return -1;
   }
-  return -1;
+  return island_collider_->getIslandTag();
 }
 
 void JointRows::addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
@@ -35,9 +35,8 @@ void JointRows::addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData
                        double position_error, double lower, double upper) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();  // the body's DoFs changed
   Response& cached = responses_[std::size_t(row)];
-  snapshotConfiguration(*m_bodyA, scratch_positions_);
   btMultiBodySolverConstraint& r = rows.expandNonInitializing();
-  if (!sameConfiguration(cached.positions, scratch_positions_, reuse_tolerance_)) {
+  if (!cached.positions.unchanged(*m_bodyA, reuse_tolerance_)) {
     // No body B: the solver's fixed body (no mass, no velocity) stands in for it.
     r.m_solverBodyIdA = data.m_fixedBodyId;
     r.m_solverBodyIdB = data.m_fixedBodyId;
@@ -47,7 +46,7 @@ void JointRows::addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData
                             1, false, btScalar(velocity));
     r.m_orgConstraint = this;
     r.m_orgDofIndex = row;
-    cached.positions = scratch_positions_;
+    cached.positions.take(*m_bodyA);
     cached.row = r;
     const btScalar* unit = &data.m_deltaVelocitiesUnitImpulse[r.m_jacAindex];
     cached.unit_impulse.assign(unit, unit + m_jacSizeA);

@@ -8,14 +8,19 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <vector>
 
+#include "sim/detail_configuration.h"
+
+class btMultiBodyLinkCollider;
+
 namespace orangesim::sim::internal {
 
 // Rows whose Jacobian is +1 or -1 on the joint's DoF and zero elsewhere.
 //
 // A row's response (the change of every velocity of the multibody per unit impulse, M^-1 J^T) is
 // a pass over the whole multibody and was 40 % of a step of the robot at rest. It depends on the
-// joint positions alone, so a row keeps it, and reuses it while no position of the multibody has
-// moved more than `reuse_tolerance` (rad or m) since it was computed; 0 recomputes every step.
+// joint positions alone, so a row keeps it, and reuses it while no position it depends on
+// (ConfigurationSnapshot) has moved more than `reuse_tolerance` (rad or m) since it was computed;
+// 0 recomputes every step.
 class JointRows : public btMultiBodyConstraint {
  public:
   void finalizeMultiDof() override;
@@ -37,13 +42,13 @@ class JointRows : public btMultiBodyConstraint {
 
  private:
   struct Response {
-    std::vector<btScalar> positions;     // of the whole multibody when `row` was filled
+    ConfigurationSnapshot positions;     // of the multibody when `row` was filled
     btMultiBodySolverConstraint row;     // as Bullet filled it then
     std::vector<btScalar> unit_impulse;  // M^-1 J^T then
   };
   double reuse_tolerance_;
+  mutable const btMultiBodyLinkCollider* island_collider_ = nullptr;
   std::vector<Response> responses_;  // per row
-  std::vector<btScalar> scratch_positions_;
 };
 
 class JointVelocityMotor : public JointRows {

@@ -2,17 +2,14 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
-#include "sim/detail_configuration.h"
-
 namespace orangesim::sim::internal {
 
 const LinkResponses::Basis& LinkResponses::basis(btMultiBody& body, int link) {
   ++calls_;
   Basis& b = bases_[{&body, link}];
-  snapshotConfiguration(body, positions_);
-  if (!sameConfiguration(b.positions, positions_, tolerance_) || b.size != body.getNumDofs() + 6) {
+  if (!b.positions.unchanged(body, tolerance_) || b.size != body.getNumDofs() + 6) {
     compute(body, link, b);
-    b.positions = positions_;
+    b.positions.take(body);
   }
   b.last_used = calls_;
   return b;
@@ -20,7 +17,7 @@ const LinkResponses::Basis& LinkResponses::basis(btMultiBody& body, int link) {
 
 void LinkResponses::compute(btMultiBody& body, int link, Basis& out) {
   out.size = body.getNumDofs() + 6;
-  out.reference =
+  const btVector3 origin =
       link < 0 ? body.getBasePos() : body.getLink(link).m_cachedWorldTransform.getOrigin();
   const std::size_t n = std::size_t(out.size);
   out.jacobian.resize(6 * n);
@@ -31,9 +28,8 @@ void LinkResponses::compute(btMultiBody& body, int link, Basis& out) {
     unit[k % 3] = 1;
     const bool torque = k < 3;
     btScalar* jac = &out.jacobian[std::size_t(k) * n];
-    body.fillConstraintJacobianMultiDof(link, out.reference, torque ? unit : zero,
-                                        torque ? zero : unit, jac, scratch_r_, scratch_v_,
-                                        scratch_m_);
+    body.fillConstraintJacobianMultiDof(link, origin, torque ? unit : zero, torque ? zero : unit,
+                                        jac, scratch_r_, scratch_v_, scratch_m_);
     body.calcAccelerationDeltasMultiDof(jac, &out.response[std::size_t(k) * n], scratch_r_,
                                         scratch_v_);
   }

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/detail_configuration.h"
+
 class btMultiBody;
 
 namespace orangesim::sim::internal {
@@ -19,21 +21,20 @@ namespace orangesim::sim::internal {
 class LinkResponses {
  public:
   // A row's Jacobian is linear in the wrench it applies: a force f at point p with a torque t is
-  // the torque t + (p - reference) x f with the force f at `reference`. So are its response and
-  // J M^-1 J^T.
+  // the torque t + (p - o) x f with the force f at the link's origin o. So is its response. The
+  // unit wrenches act at the link's origin, so the basis moves with the link.
   struct Basis {
-    btVector3 reference;              // world point the unit wrenches act at
     int size = 0;                     // entries of one Jacobian: 6 base DoFs + joint DoFs
     std::vector<btScalar> jacobian;   // 6 x size: unit torques x, y, z, then unit forces x, y, z
     std::vector<btScalar> response;   // 6 x size: M^-1 J^T of each
-    std::vector<btScalar> positions;  // the configuration both were computed at
+    ConfigurationSnapshot positions;  // the configuration both were computed at
     long last_used = 0;
   };
 
   // The basis of a link depends on the configuration alone (the Jacobian on the link's pose, the
-  // response on the articulated inertias), so it is reused while no position of the multibody
-  // moved more than `reuse_tolerance` (rad or m) since; 0 recomputes it at every call. It
-  // assumes the multibody's masses and inertias stay as they were built.
+  // response on the articulated inertias), so it is reused while no position the two depend on
+  // (ConfigurationSnapshot) moved more than `reuse_tolerance` (rad or m) since; 0 recomputes it
+  // at every call. It assumes the multibody's masses and inertias stay as they were built.
   void setReuseTolerance(double tolerance) { tolerance_ = tolerance; }
 
   // `link` -1 is the base. Call it only after Bullet computed this step's articulated inertias
@@ -50,7 +51,6 @@ class LinkResponses {
   double tolerance_ = 0;
   long calls_ = 0;
   std::map<std::pair<const btMultiBody*, int>, Basis> bases_;
-  std::vector<btScalar> positions_;
   btAlignedObjectArray<btScalar> scratch_r_;
   btAlignedObjectArray<btVector3> scratch_v_;
   btAlignedObjectArray<btMatrix3x3> scratch_m_;

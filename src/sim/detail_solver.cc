@@ -35,6 +35,8 @@ btScalar WarmContactSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bo
       TorsionalImpulses& t = torsional_[&point];
       if (t.solve != solves_) t = TorsionalImpulses{};
       t.life = point.getLifeTime();
+      t.local_a = point.m_localPointA;
+      t.local_b = point.m_localPointB;
       t.solve = solves_;
       t.impulse[kind] = row.m_appliedImpulse;
     };

@@ -88,6 +88,7 @@ class WarmContactSolver : public btMultiBodyConstraintSolver {
   // point that is not older now is a new point in the same slot) and the solve that stored them.
   struct TorsionalImpulses {
     int life = 0;
+    btVector3 local_a, local_b;  // where the point was on each body
     long solve = 0;
     btScalar impulse[3] = {0, 0, 0};
   };

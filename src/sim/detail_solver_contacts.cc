@@ -1,5 +1,7 @@
 // The contact rows of WarmContactSolver (see detail_solver.h): Bullet's multibody contact rows,
 // each built from its links' unit-wrench responses instead of two passes over the tree.
+#include <algorithm>
+
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -227,10 +229,9 @@ void WarmContactSolver::fillSide(btMultiBodySolverConstraint& row, bool side_b,
   const btVector3& cross = side_b ? row.m_relpos2CrossNormal : row.m_relpos1CrossNormal;
   btVector3& angular = side_b ? row.m_angularComponentB : row.m_angularComponentA;
   if (s.body) {
-    // The row's wrench at the basis' reference point; torsional rows have no force.
+    // The row's wrench at the link's origin; torsional rows have no force.
     const LinkResponses::Basis& basis = *s.basis;
-    const btVector3 torque =
-        kind == RowKind::kTorsional ? cross : (point - basis.reference).cross(normal);
+    const btVector3 torque = kind == RowKind::kTorsional ? cross : (point - s.origin).cross(normal);
     const btScalar w[6] = {torque.x(), torque.y(), torque.z(), normal.x(), normal.y(), normal.z()};
     int& velocities = side_b ? row.m_deltaVelBindex : row.m_deltaVelAindex;
     velocities = s.body->getCompanionId();
@@ -247,16 +248,21 @@ void WarmContactSolver::fillSide(btMultiBodySolverConstraint& row, bool side_b,
     btScalar* response = &m_data.m_deltaVelocitiesUnitImpulse[jacobian];
     const btScalar* v = s.body->getVelocityVector();
     const std::size_t n = std::size_t(basis.size);
-    for (std::size_t i = 0; i < n; ++i) {
-      btScalar j = 0, m = 0;
-      for (std::size_t k = 0; k < 6; ++k) {
-        j += w[k] * basis.jacobian[k * n + i];
-        m += w[k] * basis.response[k * n + i];
+    // Wrench by wrench, so that the inner loops run over contiguous entries (and vectorise).
+    std::fill(jac, jac + n, btScalar(0));
+    std::fill(response, response + n, btScalar(0));
+    for (std::size_t k = 0; k < 6; ++k) {
+      if (w[k] == 0) continue;  // a torsional row has no force, an axis-aligned one few terms
+      const btScalar* basis_jac = &basis.jacobian[k * n];
+      const btScalar* basis_response = &basis.response[k * n];
+      for (std::size_t i = 0; i < n; ++i) {
+        jac[i] += w[k] * basis_jac[i];
+        response[i] += w[k] * basis_response[i];
       }
-      jac[i] = j;
-      response[i] = m;
-      denominator += j * m;
-      relative_velocity += v[i] * j;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      denominator += jac[i] * response[i];
+      relative_velocity += v[i] * jac[i];
     }
     return;
   }
@@ -299,6 +305,9 @@ btScalar WarmContactSolver::torsionalWarmStart(const btManifoldPoint& point, int
   if (torsional_factor_ <= 0) return 0;
   const auto it = torsional_.find(&point);
   if (it == torsional_.end() || point.getLifeTime() <= it->second.life) return 0;
+  if ((point.m_localPointA - it->second.local_a).length2() > 1e-6f ||
+      (point.m_localPointB - it->second.local_b).length2() > 1e-6f)
+    return 0;
   return btMax(-bound, btMin(bound, torsional_factor_ * it->second.impulse[kind]));
 }
 

@@ -25,10 +25,10 @@ struct WorldSettings {
   // The same for multibody contacts, whose friction rows Bullet starts from zero (and normal rows
   // often too); friction directions are then cached per contact point. 0: Bullet's behaviour.
   double friction_warm_start = 1.0;
-  // The same for the spinning and rolling rows (needs friction_warm_start). Off by default: it
-  // cuts the free gripper's iterations from 43 to 6 a step, but it turned the pear hand hold's
-  // ±3 mm robustness from 6/7 to 2/7, and that is not understood yet.
-  double torsional_warm_start = 0.0;
+  // The same for the spinning and rolling rows (needs friction_warm_start): the free gripper's
+  // hold of the can needs 6 iterations a step instead of 43, the whole robot's 2.7 instead of 19
+  // (docs/RESULTS.md has what it does to the hand holds' slip).
+  double torsional_warm_start = 1.0;
   bool split_impulse = false;       // on, joint-limit overshoots are never corrected
   bool friction_anchors = true;     // CF_HAS_FRICTION_ANCHOR on every collider
   int multipoint_iterations = 3;    // convex-convex perturbation; 0 = one contact point per pair
@@ -36,9 +36,12 @@ struct WorldSettings {
   // Joints slower than this (rad/s or m/s) get no damping row: the damping force there is below
   // damping * rest speed (1e-6 N*m for the hand), and each row costs a pass over the multibody.
   double damping_rest_speed = 1e-4;
-  // A joint row (servo, damping, limit) reuses its response M^-1 J^T while no joint position of
-  // its multibody has moved more than this (rad or m) since it was computed; 0: every step.
-  double response_reuse_tolerance = 1e-6;
+  // Joint rows (servo, damping, limit) and contact rows reuse their multibody's responses
+  // M^-1 J^T while no joint position they depend on has moved more than this (rad or m) since
+  // they were computed; 0: every step. A servoed float joint holding still jitters by about
+  // 1.5e-6 rad, and the float responses themselves differ by 1e-4 relative between two ways of
+  // computing them, so 1e-5 changes them by less than their own rounding.
+  double response_reuse_tolerance = 1e-5;
   // Health limits: beyond them a step throws SimulationError.
   double max_linear_speed = 20.0;    // m/s
   double max_angular_speed = 200.0;  // rad/s

@@ -108,10 +108,11 @@ TEST(HoldScenarioFile, PerLinkContactOverridesReachTheWorld) {
   EXPECT_THROW(loadHoldScenario(dir / "badbody.yaml", kRoot), Error);
 }
 
-// Warm-started spinning and rolling rows (off by default) let the free gripper's hold of the can
+// Warm-started spinning and rolling rows (the default) let the free gripper's hold of the can
 // converge in a few iterations a step instead of running into the 50-iteration cap.
 TEST(HoldPhysics, TorsionalWarmStartingConverges) {
   HoldScenario s = scenario("chips_can_gripper");
+  s.physics.torsional_warm_start = 0.0;
   const HoldRecord cold = runHold(s, kRoot);
   s.physics.torsional_warm_start = 1.0;
   const HoldRecord warm = runHold(s, kRoot);
