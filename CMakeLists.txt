@@ -27,6 +27,8 @@ find_package(TIFF REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)  # GL and EGL entry points (render/)
 
 add_subdirectory(src)
 

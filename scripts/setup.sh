@@ -25,6 +25,8 @@ packages=(
   libopencv-dev libtiff-dev
   # sim/
   libbullet-dev liburdfdom-dev liburdfdom-tools libtinyxml2-dev
+  # render/: EGL and desktop GL through libepoxy, Mesa's llvmpipe as the renderer (no GPU)
+  libepoxy-dev libegl1 libopengl0 libgl1 libegl-mesa0 libgl1-mesa-dri
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

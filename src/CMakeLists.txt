@@ -1,6 +1,8 @@
-# One library per folder; dependencies point one way: core <- grasp <- cli, core <- sim.
+# One library per folder; dependencies point one way: core <- grasp <- cli, core <- sim,
+# core <- render.
 add_subdirectory(core)
 add_subdirectory(grasp)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(experiment)
 add_subdirectory(cli)

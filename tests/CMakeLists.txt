@@ -31,6 +31,10 @@ orangesim_test(sim_test
           sim/controllers_test.cc sim/ycb_object_test.cc sim/solver_rows_test.cc
   LIBS orangesim::sim)
 
+orangesim_test(render_test
+  SOURCES render/gl_context_test.cc
+  LIBS orangesim::render)
+
 orangesim_test(experiment_test
   SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc
   LIBS orangesim::experiment
