@@ -105,6 +105,7 @@ void World::addStaticBox(const std::string& name, const Eigen::Vector3d& size, c
   impl_->storage.objects.emplace_back(body);
   impl_->world.addRigidBody(body);
   impl_->owners[body] = {name, ""};
+  static_boxes_.push_back({name, size, pose});
 }
 
 Body& World::addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,

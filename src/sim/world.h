@@ -47,6 +47,12 @@ class World {
   // A static box of full `size` (m) centred at `pose`; lateral friction `friction`.
   void addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Pose& pose,
                     double friction = 1.0);
+  struct StaticBox {
+    std::string name;
+    Eigen::Vector3d size;  // m, full extents
+    Pose pose;             // of its centre
+  };
+  const std::vector<StaticBox>& staticBoxes() const { return static_boxes_; }
 
   // Builds a multibody from a checked URDF with its root link frame at `base_pose`. Names must
   // be unique in the world; throws Error naming the URDF and the link or joint at fault.
@@ -83,6 +89,7 @@ class World {
   WorldSettings settings_;
   std::unique_ptr<Impl> impl_;
   std::vector<std::unique_ptr<Body>> bodies_;
+  std::vector<StaticBox> static_boxes_;
   std::vector<std::pair<int, std::function<void(double)>>> pre_steps_;
   int next_pre_step_ = 0;
   double time_ = 0;
