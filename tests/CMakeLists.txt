@@ -36,7 +36,7 @@ orangesim_test(render_test
   LIBS orangesim::render)
 
 orangesim_test(experiment_test
-  SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc
+  SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc experiment/render_scene_test.cc
   LIBS orangesim::experiment
   LABEL slow)
 
@@ -52,4 +52,7 @@ if(ORANGESIM_BUILD_BENCHMARKS)
   add_executable(sim_benchmark benchmark/sim_benchmark.cc)
   target_link_libraries(sim_benchmark PRIVATE orangesim::experiment benchmark::benchmark)
   target_compile_definitions(sim_benchmark PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(render_benchmark benchmark/render_benchmark.cc)
+  target_link_libraries(render_benchmark PRIVATE orangesim::experiment benchmark::benchmark)
+  target_compile_definitions(render_benchmark PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -4,6 +4,7 @@ add_executable(orangesim
   eval_command.cc
   hold_command.cc
   maps_command.cc
+  render_command.cc
   options.cc
 )
 target_link_libraries(orangesim PRIVATE orangesim::grasp orangesim::experiment CLI11::CLI11)

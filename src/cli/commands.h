@@ -10,5 +10,6 @@ void addMapsCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 void addDatasetCommand(CLI::App& app);
 void addHoldCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 }  // namespace orangesim::cli

@@ -2,7 +2,10 @@ add_library(orangesim_experiment
   hold.cc
   robot_hold.cc
   judge.cc
+  render_scene.cc
+  robot_view.cc
   scenario_io.cc
 )
 add_library(orangesim::experiment ALIAS orangesim_experiment)
-target_link_libraries(orangesim_experiment PUBLIC orangesim::sim nlohmann_json::nlohmann_json)
+target_link_libraries(orangesim_experiment PUBLIC orangesim::sim orangesim::render orangesim::grasp
+                      nlohmann_json::nlohmann_json)

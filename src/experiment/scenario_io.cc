@@ -217,6 +217,30 @@ RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& pro
   return s;
 }
 
+bool isRobotViewScenario(const Config& c) { return c.text("effector", "") == "robot_view"; }
+
+RobotViewScenario parseRobotViewScenario(const Config& c, const std::string& project_root) {
+  c.allowOnly({"name", "object", "object_position", "object_yaw", "effector", "table", "joints",
+               "settle_time"});
+  RobotViewScenario s;
+  s.name = c.text("name", fs::path(c.origin()).stem().string());
+  s.object_id = c.text("object");
+  const std::string urdf = objectUrdfPath(project_root, s.object_id);
+  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
+  if (c.has("object_position")) {
+    const auto xy = c.numbers("object_position", 2);
+    s.object_position = {xy[0], xy[1]};
+  }
+  s.object_yaw = c.number("object_yaw", s.object_yaw);
+  const Config table = c.section("table");
+  table.allowOnly({"height"});
+  s.table_height = table.number("height", s.table_height);
+  const Config joints = c.section("joints");
+  for (const std::string& name : joints.keys()) s.joints[name] = joints.number(name);
+  s.settle_time = nonNegative(c, "settle_time", s.settle_time);
+  return s;
+}
+
 nlohmann::json toJson(const HoldRecord& r) {
   return {{"held", r.held},
           {"reason", r.reason},

@@ -9,6 +9,7 @@
 #include "core/config.h"
 #include "experiment/hold.h"
 #include "experiment/robot_hold.h"
+#include "experiment/robot_view.h"
 
 namespace orangesim::experiment {
 
@@ -30,6 +31,12 @@ JudgeSettings readJudge(const Config& c);
 // and judge.
 bool isRobotHoldScenario(const Config& c);
 RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& project_root);
+
+// The robot looking at an object on the table: `effector: robot_view`, with object (an id under
+// objects/), object_position [x, y], object_yaw, table {height}, joints {NAME: position} (added
+// to the defaults) and settle_time.
+bool isRobotViewScenario(const Config& c);
+RobotViewScenario parseRobotViewScenario(const Config& c, const std::string& project_root);
 
 nlohmann::json toJson(const HoldRecord& r);
 

@@ -146,4 +146,24 @@ TEST(Cli, BrokenHoldScenarioIsOneLineErrorNamingTheKey) {
   EXPECT_THAT(r.out, HasSubstr("s.yaml:4: key 'grasp.axis' is required"));
 }
 
+TEST(Cli, RenderWritesTheFiveFiles) {
+  TempDir dir;
+  const CommandResult r = run(std::string("render ") + ORANGESIM_SOURCE_DIR +
+                              "/experiments/render/foam_brick_view.yaml --out " + (dir / "v") +
+                              " --camera top --preview 64");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f :
+       {"depth.tiff", "depth.png", "rgb.png", "seg.png", "camera.json", "preview.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / ("v/" + std::string(f)))) << f;
+}
+
+TEST(Cli, RenderOfAHoldScenarioIsOneLineError) {
+  TempDir dir;
+  const CommandResult r = run(std::string("render ") + ORANGESIM_SOURCE_DIR +
+                              "/experiments/hold/foam_brick_gripper.yaml --out " + (dir / "v"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("render needs a robot_view scenario"));
+}
+
 }  // namespace

@@ -1,0 +1,47 @@
+// cli: `orangesim render SCENARIO.yaml --out DIR [--camera head|top]` — builds a scenario's world,
+// lets it settle and writes what a camera sees: depth.tiff, depth.png, rgb.png, seg.png and
+// camera.json.
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "core/log.h"
+#include "experiment/render_scene.h"
+
+namespace orangesim::cli {
+
+void addRenderCommand(CLI::App& app) {
+  struct Args {
+    std::string scenario, out, camera = "head";
+    int preview = 0;
+    std::string root = defaultProjectRoot();
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand(
+      "render", "Render a scenario's settled world: metric depth, RGB, segmentation, camera");
+  sub->add_option("scenario", args->scenario, "robot_view scenario YAML (experiments/render/)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--out", args->out,
+                  "folder for depth.tiff, depth.png, rgb.png, seg.png, "
+                  "camera.json")
+      ->required();
+  sub->add_option("--camera", args->camera, "head (the robot's) or top (1 m above the object)")
+      ->check(CLI::IsMember({"head", "top"}))
+      ->capture_default_str();
+  sub->add_option("--preview", args->preview,
+                  "also write preview.png: RGB and depth side by side, this many pixels wide each")
+      ->check(CLI::Range(16, 4096));
+  sub->add_option("--root", args->root, "project folder holding robots/ and objects/")
+      ->check(CLI::ExistingDirectory)
+      ->capture_default_str();
+  sub->callback([args] {
+    const experiment::SceneView view = experiment::renderScenario(
+        args->scenario, args->root, experiment::parseCameraChoice(args->camera));
+    experiment::writeSceneView(view, args->out, args->preview);
+    log().info("render: {} camera, {}x{}, written to {}", args->camera, view.frame.width,
+               view.frame.height, args->out);
+  });
+}
+
+}  // namespace orangesim::cli

@@ -1,0 +1,123 @@
+#include "experiment/render_scene.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/config.h"
+#include "core/error.h"
+#include "experiment/robot_view.h"
+#include "experiment/scenario_io.h"
+
+namespace orangesim::experiment {
+
+namespace fs = std::filesystem;
+
+CameraChoice parseCameraChoice(const std::string& name) {
+  if (name == "head") return CameraChoice::kHead;
+  if (name == "top") return CameraChoice::kTop;
+  throw Error("unknown camera '" + name + "' (use head or top)");
+}
+
+namespace {
+
+// Optical z down, image rows running towards the robot (world -x), columns towards world -y.
+Pose topCamera(const Eigen::Vector3d& above) {
+  Eigen::Matrix3d r;
+  r.col(0) = -Eigen::Vector3d::UnitY();
+  r.col(1) = -Eigen::Vector3d::UnitX();
+  r.col(2) = -Eigen::Vector3d::UnitZ();
+  Pose p = Pose::Identity();
+  p.translate(above);
+  p.rotate(r);
+  return p;
+}
+
+void writeImage(const std::string& path, const cv::Mat& image) {
+  if (!cv::imwrite(path, image)) throw Error(path + ": cannot write the image");
+}
+
+// A colour per id, the same in every image: golden-angle hues, id 0 black.
+cv::Vec3b idColour(std::uint32_t id) {
+  if (id == 0) return {0, 0, 0};
+  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(int(id * 137.508) % 180, 200, 230));
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  return bgr.at<cv::Vec3b>(0, 0);
+}
+
+}  // namespace
+
+SceneView renderScenario(const std::string& path, const std::string& root, CameraChoice choice) {
+  const Config c = Config::load(path);
+  if (!isRobotViewScenario(c))
+    throw Error(path +
+                ": render needs a robot_view scenario (effector: robot_view, see "
+                "experiments/render/)");
+  const RobotViewScenario sc = parseRobotViewScenario(c, root);
+  const std::unique_ptr<sim::World> world = buildRobotView(sc, root);
+  const render::CameraIntrinsics k = render::astraIntrinsics();
+  const Pose optical =
+      choice == CameraChoice::kHead
+          ? world->body("robot").linkPose("head_camera_optical_frame")
+          : topCamera({sc.object_position.x(), sc.object_position.y(), sc.table_height + 1.0});
+  render::DepthCamera camera(k);
+  return {camera.capture(*world, optical), render::Camera(k, optical)};
+}
+
+void writeSceneView(const SceneView& v, const std::string& dir, int preview_width) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir + ": cannot create the folder: " + ec.message());
+  const render::Frame& f = v.frame;
+  const cv::Mat depth(f.height, f.width, CV_32F, const_cast<float*>(f.depth.data()));
+  writeImage(dir + "/depth.tiff", depth);
+  // Depth for people: near red, far blue, over the range of what is in view; black = nothing.
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(depth, nullptr, &hi);
+  cv::Mat valid = depth > 0;
+  cv::minMaxLoc(depth, &lo, nullptr, nullptr, nullptr, valid);
+  cv::Mat scaled;
+  depth.convertTo(scaled, CV_8U, hi > lo ? -255.0 / (hi - lo) : 0,
+                  hi > lo ? 255.0 * hi / (hi - lo) : 0);
+  cv::Mat coloured;
+  cv::applyColorMap(scaled, coloured, cv::COLORMAP_JET);
+  coloured.setTo(cv::Scalar(0, 0, 0), ~valid);
+  writeImage(dir + "/depth.png", coloured);
+  cv::Mat rgb(f.height, f.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  writeImage(dir + "/rgb.png", bgr);
+  if (preview_width > 0) {
+    const cv::Size size(preview_width, preview_width * f.height / f.width);
+    cv::Mat small_rgb, small_depth, both;
+    cv::resize(bgr, small_rgb, size, 0, 0, cv::INTER_AREA);
+    cv::resize(coloured, small_depth, size, 0, 0, cv::INTER_AREA);
+    cv::hconcat(small_rgb, small_depth, both);
+    writeImage(dir + "/preview.png", both);
+  }
+  cv::Mat seg(f.height, f.width, CV_8UC3);
+  for (int r = 0; r < f.height; ++r) {
+    for (int col = 0; col < f.width; ++col) seg.at<cv::Vec3b>(r, col) = idColour(f.idAt(col, r));
+  }
+  writeImage(dir + "/seg.png", seg);
+  const render::CameraIntrinsics& k = v.camera.intrinsics();
+  nlohmann::json j;
+  j["intrinsics"] = {{"width", k.width}, {"height", k.height}, {"fx", k.fx},
+                     {"fy", k.fy},       {"cx", k.cx},         {"cy", k.cy},
+                     {"near_m", k.near}, {"far_m", k.far}};
+  const Eigen::Matrix4d m = v.camera.worldFromOptical().matrix();
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  j["world_from_optical"] = rows;
+  j["optical_frame"] = "z forward, x right, y down; pixel (u, v) = (column + 0.5, row + 0.5)";
+  j["segmentation"] = f.id_names;
+  std::ofstream out(dir + "/camera.json");
+  out << j.dump(2) << "\n";
+  if (!out) throw Error(dir + "/camera.json: cannot write");
+}
+
+}  // namespace orangesim::experiment

@@ -1,0 +1,73 @@
+// The robot looking at an object on the table through its head camera, and the files a render
+// writes.
+#include "experiment/render_scene.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "experiment/robot_view.h"
+#include "experiment/scenario_io.h"
+#include "testutil/error_of.h"
+#include "testutil/temp_dir.h"
+
+namespace orangesim::experiment {
+namespace {
+
+const std::string kRoot = ORANGESIM_SOURCE_DIR;
+
+TEST(RobotView, HeadCameraSeesTheObjectOnTheTable) {
+  const SceneView v =
+      renderScenario(kRoot + "/experiments/render/chips_can_view.yaml", kRoot, CameraChoice::kHead);
+  ASSERT_EQ(v.frame.width, 640);
+  // The can's centre (on the table, half its 250 mm height up) projects onto the can's id.
+  const Eigen::Vector3d centre = v.camera.project({0.7, 0.0, 0.72 + 0.125});
+  ASSERT_GT(centre.z(), 0.3);
+  const int u = int(centre.x()), row = int(centre.y());
+  ASSERT_TRUE(u >= 0 && u < 640 && row >= 0 && row < 480);
+  EXPECT_EQ(v.frame.id_names.at(v.frame.idAt(u, row)), "object");
+  // Its depth there is the distance to the can's front, between the camera and the centre.
+  EXPECT_LT(v.frame.depthAt(u, row), centre.z());
+  EXPECT_GT(v.frame.depthAt(u, row), centre.z() - 0.08);
+  // The table fills the bottom rows; the robot's own arms are out of view.
+  EXPECT_EQ(v.frame.id_names.at(v.frame.idAt(320, 470)), "table");
+  for (std::uint32_t id : v.frame.ids) ASSERT_NE(v.frame.id_names.at(id), "robot");
+}
+
+TEST(RobotView, BadJointsAreErrorsNamingThem) {
+  RobotViewScenario s;
+  s.joints["no_such_joint"] = 0;
+  EXPECT_THAT(testing::errorOf([&] { buildRobotView(s, kRoot); }),
+              ::testing::HasSubstr("no_such_joint"));
+  s.joints.erase("no_such_joint");
+  s.joints["head_2_joint"] = 3.0;
+  EXPECT_THAT(testing::errorOf([&] { buildRobotView(s, kRoot); }),
+              ::testing::HasSubstr("head_2_joint = 3.000 is outside its limits"));
+}
+
+TEST(RenderScene, WritesDepthInMetresAndTheCamera) {
+  const SceneView v =
+      renderScenario(kRoot + "/experiments/render/mug_view.yaml", kRoot, CameraChoice::kTop);
+  testing::TempDir dir;
+  writeSceneView(v, dir / "out");
+  const cv::Mat depth = cv::imread(dir / "out/depth.tiff", cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(depth.type(), CV_32F);
+  ASSERT_EQ(depth.cols, 640);
+  // Straight down from 1 m above the table top: the table reads 1 m at the image's edge rows.
+  EXPECT_NEAR(depth.at<float>(5, 320), 1.0, 1e-3);
+  EXPECT_EQ(depth.at<float>(240, 320), v.frame.depthAt(320, 240));
+  std::ifstream in(dir / "out/camera.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_NEAR(j["intrinsics"]["fx"].get<double>(), 522, 1);
+  EXPECT_NEAR(j["world_from_optical"][2][3].get<double>(), 1.72, 1e-9);
+  EXPECT_EQ(j["segmentation"][0], "");
+  EXPECT_THAT(testing::errorOf([&] { parseCameraChoice("side"); }),
+              ::testing::HasSubstr("unknown camera 'side'"));
+}
+
+}  // namespace
+}  // namespace orangesim::experiment
