@@ -33,6 +33,7 @@ orangesim_test(sim_test
 
 orangesim_test(render_test
   SOURCES render/gl_context_test.cc render/camera_test.cc render/depth_camera_test.cc
+          render/depth_noise_test.cc
   LIBS orangesim::render)
 
 orangesim_test(experiment_test

@@ -1,7 +1,9 @@
-// cli: `orangesim render SCENARIO.yaml --out DIR [--camera head|top]` — builds a scenario's world,
-// lets it settle and writes what a camera sees: depth.tiff, depth.png, rgb.png, seg.png and
-// camera.json.
+// cli: `orangesim render SCENARIO.yaml --out DIR [--camera head|top] [--noise SEED]` — builds a
+// scenario's world, lets it settle and writes what a camera sees: depth.tiff, depth.png, rgb.png,
+// seg.png and camera.json (and depth_stereo.tiff with --noise).
+#include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -14,6 +16,7 @@ void addRenderCommand(CLI::App& app) {
   struct Args {
     std::string scenario, out, camera = "head";
     int preview = 0;
+    std::int64_t noise_seed = -1;
     std::string root = defaultProjectRoot();
   };
   auto args = std::make_shared<Args>();
@@ -32,12 +35,18 @@ void addRenderCommand(CLI::App& app) {
   sub->add_option("--preview", args->preview,
                   "also write preview.png: RGB and depth side by side, this many pixels wide each")
       ->check(CLI::Range(16, 4096));
+  sub->add_option("--noise", args->noise_seed,
+                  "also write depth_stereo.tiff: the structured-light sensor model's depth "
+                  "(Jacquard's stereo image), seeded with this number")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--root", args->root, "project folder holding robots/ and objects/")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
   sub->callback([args] {
     const experiment::SceneView view = experiment::renderScenario(
-        args->scenario, args->root, experiment::parseCameraChoice(args->camera));
+        args->scenario, args->root, experiment::parseCameraChoice(args->camera),
+        args->noise_seed >= 0 ? std::optional<std::uint64_t>(std::uint64_t(args->noise_seed))
+                              : std::nullopt);
     experiment::writeSceneView(view, args->out, args->preview);
     log().info("render: {} camera, {}x{}, written to {}", args->camera, view.frame.width,
                view.frame.height, args->out);

@@ -43,10 +43,7 @@ std::array<double, 6> mountJoints(const Pose& tcp, const Pose& mount_to_tcp) {
 class Mount {
  public:
   Mount(sim::World& world, sim::Body& body, const Pose& mount_to_tcp)
-      : controller_(world, body,
-                    std::vector<std::string>(std::begin(kMountJoints), std::end(kMountJoints)),
-                    10.0),
-        mount_to_tcp_(mount_to_tcp) {}
+      : controller_(world, body, mountJointNames(), 10.0), mount_to_tcp_(mount_to_tcp) {}
 
   void moveTo(const Pose& tcp) {
     const auto q = mountJoints(tcp, mount_to_tcp_);
@@ -105,6 +102,11 @@ Effector parseEffector(const std::string& name) {
   if (name == "gripper") return Effector::kGripper;
   if (name == "hand") return Effector::kHand;
   throw Error("unknown end effector '" + name + "' (use gripper or hand)");
+}
+
+const std::vector<std::string>& mountJointNames() {
+  static const std::vector<std::string> joints(std::begin(kMountJoints), std::end(kMountJoints));
+  return joints;
 }
 
 std::string objectUrdfPath(const std::string& project_root, const std::string& id) {

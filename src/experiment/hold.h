@@ -51,6 +51,9 @@ struct HoldScenario {
 // The URDF of object `id` (a folder of project_root/objects/).
 std::string objectUrdfPath(const std::string& project_root, const std::string& id);
 
+// The six joints of a free end effector's mount (x, y, z, roll, pitch, yaw), by name.
+const std::vector<std::string>& mountJointNames();
+
 // The scene of a hold at its start: the table, the object, and the end effector on its mount at
 // the pre-grasp pose with the gripper open. The camera and the planner can build the same one.
 sim::SceneDescription holdScene(const HoldScenario& scenario, const std::string& project_root);

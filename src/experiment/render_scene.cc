@@ -9,8 +9,11 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "experiment/hold.h"
 #include "experiment/robot_view.h"
 #include "experiment/scenario_io.h"
+#include "sim/joint_controller.h"
+#include "sim/scene.h"
 
 namespace orangesim::experiment {
 
@@ -51,21 +54,53 @@ cv::Vec3b idColour(std::uint32_t id) {
 
 }  // namespace
 
-SceneView renderScenario(const std::string& path, const std::string& root, CameraChoice choice) {
+namespace {
+
+// The world of a scenario file after it settled, and where its object stands.
+struct SettledScene {
+  std::unique_ptr<sim::World> world;
+  Eigen::Vector3d object_on_table;  // the object's position, at the table top's height
+  bool has_robot = false;
+};
+
+SettledScene settle(const std::string& path, const std::string& root) {
   const Config c = Config::load(path);
-  if (!isRobotViewScenario(c))
+  if (isRobotViewScenario(c)) {
+    const RobotViewScenario sc = parseRobotViewScenario(c, root);
+    return {buildRobotView(sc, root),
+            {sc.object_position.x(), sc.object_position.y(), sc.table_height},
+            true};
+  }
+  if (isRobotHoldScenario(c))
     throw Error(path +
-                ": render needs a robot_view scenario (effector: robot_view, see "
-                "experiments/render/)");
-  const RobotViewScenario sc = parseRobotViewScenario(c, root);
-  const std::unique_ptr<sim::World> world = buildRobotView(sc, root);
+                ": render takes robot_view scenarios (experiments/render/) and the free "
+                "end effectors' hold scenarios, not the robot hold");
+  const HoldScenario sc = parseHoldScenario(c, root);
+  const sim::SceneModel scene(holdScene(sc, root));
+  SettledScene out{scene.build(), sc.object_pose.translation(), false};
+  out.object_on_table.z() = sc.table_height;
+  // The mount's motors hold the end effector at its pre-grasp pose while the object settles.
+  sim::JointPositionController mount(*out.world, out.world->body("effector"), mountJointNames());
+  out.world->stepFor(0.5);
+  return out;
+}
+
+}  // namespace
+
+SceneView renderScenario(const std::string& path, const std::string& root, CameraChoice choice,
+                         std::optional<std::uint64_t> noise_seed) {
+  const SettledScene scene = settle(path, root);
+  if (choice == CameraChoice::kHead && !scene.has_robot)
+    throw Error(path + ": no robot in this scenario, so no head camera (use --camera top)");
   const render::CameraIntrinsics k = render::astraIntrinsics();
-  const Pose optical =
-      choice == CameraChoice::kHead
-          ? world->body("robot").linkPose("head_camera_optical_frame")
-          : topCamera({sc.object_position.x(), sc.object_position.y(), sc.table_height + 1.0});
+  const Pose optical = choice == CameraChoice::kHead
+                           ? scene.world->body("robot").linkPose("head_camera_optical_frame")
+                           : topCamera(scene.object_on_table + Eigen::Vector3d(0, 0, 1.0));
   render::DepthCamera camera(k);
-  return {camera.capture(*world, optical), render::Camera(k, optical)};
+  SceneView view{camera.capture(*scene.world, optical), render::Camera(k, optical), {}};
+  if (noise_seed)
+    view.stereo_depth = render::noisyDepth(view.frame.depth, k, render::DepthNoise{}, *noise_seed);
+  return view;
 }
 
 void writeSceneView(const SceneView& v, const std::string& dir, int preview_width) {
@@ -75,6 +110,10 @@ void writeSceneView(const SceneView& v, const std::string& dir, int preview_widt
   const render::Frame& f = v.frame;
   const cv::Mat depth(f.height, f.width, CV_32F, const_cast<float*>(f.depth.data()));
   writeImage(dir + "/depth.tiff", depth);
+  if (!v.stereo_depth.empty()) {
+    const cv::Mat stereo(f.height, f.width, CV_32F, const_cast<float*>(v.stereo_depth.data()));
+    writeImage(dir + "/depth_stereo.tiff", stereo);
+  }
   // Depth for people: near red, far blue, over the range of what is in view; black = nothing.
   double lo = 0, hi = 0;
   cv::minMaxLoc(depth, nullptr, &hi);

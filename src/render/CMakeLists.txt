@@ -1,6 +1,7 @@
 add_library(orangesim_render
   camera.cc
   depth_camera.cc
+  depth_noise.cc
   framebuffer.cc
   gl_context.cc
   scene_renderer.cc

@@ -150,20 +150,23 @@ TEST(Cli, RenderWritesTheFiveFiles) {
   TempDir dir;
   const CommandResult r = run(std::string("render ") + ORANGESIM_SOURCE_DIR +
                               "/experiments/render/foam_brick_view.yaml --out " + (dir / "v") +
-                              " --camera top --preview 64");
+                              " --camera top --preview 64 --noise 5");
   ASSERT_EQ(r.status, 0) << r.out;
   for (const char* f :
        {"depth.tiff", "depth.png", "rgb.png", "seg.png", "camera.json", "preview.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / ("v/" + std::string(f)))) << f;
 }
 
-TEST(Cli, RenderOfAHoldScenarioIsOneLineError) {
+TEST(Cli, RenderWithoutARobotHasNoHeadCamera) {
   TempDir dir;
-  const CommandResult r = run(std::string("render ") + ORANGESIM_SOURCE_DIR +
-                              "/experiments/hold/foam_brick_gripper.yaml --out " + (dir / "v"));
+  const std::string hold = std::string(ORANGESIM_SOURCE_DIR) + "/experiments/hold/mug_gripper.yaml";
+  CommandResult r = run("render " + hold + " --out " + (dir / "v"));
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(lines(r.out), 1) << r.out;
-  EXPECT_THAT(r.out, HasSubstr("render needs a robot_view scenario"));
+  EXPECT_THAT(r.out, HasSubstr("no robot in this scenario, so no head camera"));
+  r = run("render " + hold + " --out " + (dir / "v") + " --camera top");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "v/depth.tiff"));
 }
 
 }  // namespace
