@@ -36,18 +36,22 @@ void main() {
 }
 )";
 
+// Throws with GL's log unless `object` (a shader or a program) reports `status` true.
+void checkBuilt(GLuint object, GLenum status, void (*get_iv)(GLuint, GLenum, GLint*),
+                void (*get_log)(GLuint, GLsizei, GLsizei*, GLchar*), const char* what) {
+  GLint ok = 0;
+  get_iv(object, status, &ok);
+  if (ok) return;
+  char log[2048] = {0};
+  get_log(object, sizeof(log) - 1, nullptr, log);
+  throw Error(std::string("render: ") + what + ": " + log);
+}
+
 unsigned compile(GLenum type, const char* source) {
   const GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &source, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetShaderInfoLog(s, sizeof(log) - 1, nullptr, log);
-    glDeleteShader(s);
-    throw Error(std::string("render: shader does not compile: ") + log);
-  }
+  checkBuilt(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, "a shader does not compile");
   return s;
 }
 
@@ -102,13 +106,8 @@ SceneRenderer::SceneRenderer() {
   glLinkProgram(program_);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetProgramInfoLog(program_, sizeof(log) - 1, nullptr, log);
-    throw Error(std::string("render: shaders do not link: ") + log);
-  }
+  checkBuilt(program_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog,
+             "the shaders do not link");
   model_ = glGetUniformLocation(program_, "model");
   view_projection_ = glGetUniformLocation(program_, "view_projection");
   normal_matrix_ = glGetUniformLocation(program_, "normal_matrix");
