@@ -17,6 +17,7 @@ void addRenderCommand(CLI::App& app) {
     std::string scenario, out, camera = "head";
     int preview = 0;
     std::int64_t noise_seed = -1;
+    bool links = false;
     std::string root = defaultProjectRoot();
   };
   auto args = std::make_shared<Args>();
@@ -29,8 +30,10 @@ void addRenderCommand(CLI::App& app) {
                   "folder for depth.tiff, depth.png, rgb.png, seg.png, "
                   "camera.json")
       ->required();
-  sub->add_option("--camera", args->camera, "head (the robot's) or top (1 m above the object)")
-      ->check(CLI::IsMember({"head", "top"}))
+  sub->add_option("--camera", args->camera,
+                  "head (the robot's), top (1 m above the object) or free (the scenario's "
+                  "camera.position and camera.look_at)")
+      ->check(CLI::IsMember({"head", "top", "free"}))
       ->capture_default_str();
   sub->add_option("--preview", args->preview,
                   "also write preview.png: RGB and depth side by side, this many pixels wide each")
@@ -39,6 +42,7 @@ void addRenderCommand(CLI::App& app) {
                   "also write depth_stereo.tiff: the structured-light sensor model's depth "
                   "(Jacquard's stereo image), seeded with this number")
       ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--segment-links", args->links, "one segmentation id per link, not per body");
   sub->add_option("--root", args->root, "project folder holding robots/ and objects/")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
@@ -46,7 +50,8 @@ void addRenderCommand(CLI::App& app) {
     const experiment::SceneView view = experiment::renderScenario(
         args->scenario, args->root, experiment::parseCameraChoice(args->camera),
         args->noise_seed >= 0 ? std::optional<std::uint64_t>(std::uint64_t(args->noise_seed))
-                              : std::nullopt);
+                              : std::nullopt,
+        args->links ? render::Segmentation::kLink : render::Segmentation::kBody);
     experiment::writeSceneView(view, args->out, args->preview);
     log().info("render: {} camera, {}x{}, written to {}", args->camera, view.frame.width,
                view.frame.height, args->out);

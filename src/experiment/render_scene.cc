@@ -22,7 +22,8 @@ namespace fs = std::filesystem;
 CameraChoice parseCameraChoice(const std::string& name) {
   if (name == "head") return CameraChoice::kHead;
   if (name == "top") return CameraChoice::kTop;
-  throw Error("unknown camera '" + name + "' (use head or top)");
+  if (name == "free") return CameraChoice::kFree;
+  throw Error("unknown camera '" + name + "' (use head, top or free)");
 }
 
 namespace {
@@ -61,6 +62,7 @@ struct SettledScene {
   std::unique_ptr<sim::World> world;
   Eigen::Vector3d object_on_table;  // the object's position, at the table top's height
   bool has_robot = false;
+  SceneCamera camera;
 };
 
 SettledScene settle(const std::string& path, const std::string& root) {
@@ -69,7 +71,8 @@ SettledScene settle(const std::string& path, const std::string& root) {
     const RobotViewScenario sc = parseRobotViewScenario(c, root);
     return {buildRobotView(sc, root),
             {sc.object_position.x(), sc.object_position.y(), sc.table_height},
-            true};
+            true,
+            readSceneCamera(c.section("camera"))};
   }
   if (isRobotHoldScenario(c))
     throw Error(path +
@@ -77,7 +80,8 @@ SettledScene settle(const std::string& path, const std::string& root) {
                 "end effectors' hold scenarios, not the robot hold");
   const HoldScenario sc = parseHoldScenario(c, root);
   const sim::SceneModel scene(holdScene(sc, root));
-  SettledScene out{scene.build(), sc.object_pose.translation(), false};
+  SettledScene out{scene.build(), sc.object_pose.translation(), false,
+                   readSceneCamera(c.section("camera"))};
   out.object_on_table.z() = sc.table_height;
   // The mount's motors hold the end effector at its pre-grasp pose while the object settles.
   sim::JointPositionController mount(*out.world, out.world->body("effector"), mountJointNames());
@@ -88,16 +92,31 @@ SettledScene settle(const std::string& path, const std::string& root) {
 }  // namespace
 
 SceneView renderScenario(const std::string& path, const std::string& root, CameraChoice choice,
-                         std::optional<std::uint64_t> noise_seed) {
+                         std::optional<std::uint64_t> noise_seed,
+                         render::Segmentation segmentation) {
   const SettledScene scene = settle(path, root);
-  if (choice == CameraChoice::kHead && !scene.has_robot)
-    throw Error(path + ": no robot in this scenario, so no head camera (use --camera top)");
-  const render::CameraIntrinsics k = render::astraIntrinsics();
-  const Pose optical = choice == CameraChoice::kHead
-                           ? scene.world->body("robot").linkPose("head_camera_optical_frame")
-                           : topCamera(scene.object_on_table + Eigen::Vector3d(0, 0, 1.0));
+  const render::CameraIntrinsics& k = scene.camera.intrinsics;
+  Pose optical;
+  switch (choice) {
+    case CameraChoice::kHead:
+      if (!scene.has_robot)
+        throw Error(path + ": no robot in this scenario, so no head camera (use --camera top)");
+      optical = scene.world->body("robot").linkPose("head_camera_optical_frame");
+      break;
+    case CameraChoice::kTop:
+      optical = topCamera(scene.object_on_table + Eigen::Vector3d(0, 0, 1.0));
+      break;
+    case CameraChoice::kFree:
+      if (!scene.camera.position)
+        throw Error(path +
+                    ": --camera free needs camera: {position: [x, y, z], look_at: [x, y, "
+                    "z]} in the scenario");
+      optical = render::lookAt(*scene.camera.position, *scene.camera.look_at);
+      break;
+  }
   render::DepthCamera camera(k);
-  SceneView view{camera.capture(*scene.world, optical), render::Camera(k, optical), {}};
+  SceneView view{
+      camera.capture(*scene.world, optical, segmentation), render::Camera(k, optical), {}};
   if (noise_seed)
     view.stereo_depth = render::noisyDepth(view.frame.depth, k, render::DepthNoise{}, *noise_seed);
   return view;

@@ -18,8 +18,9 @@ enum class CameraChoice {
   kHead,  // the robot's head camera (its optical frame link)
   kTop,   // looking straight down at the object from 1 m above the table top (image rows run
           // towards world -x, columns towards world -y)
+  kFree,  // the scenario's camera.position looking at camera.look_at
 };
-CameraChoice parseCameraChoice(const std::string& name);  // "head" or "top"; else Error
+CameraChoice parseCameraChoice(const std::string& name);  // "head", "top" or "free"; else Error
 
 struct SceneView {
   render::Frame frame;
@@ -27,11 +28,13 @@ struct SceneView {
   std::vector<float> stereo_depth;  // the sensor model's reading (Jacquard's "stereo"), if asked
 };
 
-// Builds and settles the world of a scenario file and renders it: a robot_view scenario (head or
-// top camera) or a free end effector's hold scenario at its pre-grasp pose (top camera). With a
-// `noise_seed`, also the sensor model's depth (render::DepthNoise defaults) from that seed.
+// Builds and settles the world of a scenario file and renders it: a robot_view scenario (head,
+// top or free camera) or a free end effector's hold scenario at its pre-grasp pose (top or free
+// camera), with the intrinsics of the scenario's camera section. With a `noise_seed`, also the
+// sensor model's depth (render::DepthNoise defaults) from that seed.
 SceneView renderScenario(const std::string& scenario_path, const std::string& project_root,
-                         CameraChoice choice, std::optional<std::uint64_t> noise_seed = {});
+                         CameraChoice choice, std::optional<std::uint64_t> noise_seed = {},
+                         render::Segmentation segmentation = render::Segmentation::kBody);
 
 // Writes the five files into `dir` (created if missing), and depth_stereo.tiff when the view has
 // the sensor model's depth; throws Error naming a file it cannot

@@ -105,7 +105,7 @@ Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& a, int primary, const Eigen
 
 HoldScenario parseHoldScenario(const Config& c, const std::string& project_root) {
   c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction", "contacts",
-               "effector", "grasp", "table", "motion", "physics", "judge", "hand"});
+               "effector", "grasp", "table", "motion", "physics", "judge", "hand", "camera"});
   HoldScenario s;
   s.name = c.text("name", fs::path(c.origin()).stem().string());
   s.effector = parseEffector(c.text("effector"));
@@ -217,11 +217,46 @@ RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& pro
   return s;
 }
 
+SceneCamera readSceneCamera(const Config& c) {
+  c.allowOnly(
+      {"width", "height", "fov_deg", "fx", "fy", "cx", "cy", "near", "far", "position", "look_at"});
+  SceneCamera cam;
+  render::CameraIntrinsics& k = cam.intrinsics;
+  const int width = c.integer("width", k.width), height = c.integer("height", k.height);
+  const double near = c.number("near", k.near), far = c.number("far", k.far);
+  try {
+    if (c.has("fx")) {
+      k.width = width;
+      k.height = height;
+      k.fx = c.number("fx");
+      k.fy = c.number("fy", k.fx);
+      k.cx = c.number("cx", 0.5 * width);
+      k.cy = c.number("cy", 0.5 * height);
+      k.near = near;
+      k.far = far;
+      k.check();
+    } else {
+      k = render::CameraIntrinsics::fromFieldOfView(
+          width, height, c.number("fov_deg", 63.0) * M_PI / 180.0, near, far);
+    }
+  } catch (const Error& e) {
+    throw Error(c.where(c.has("fx") ? "fx" : "width") + ": " + e.what());
+  }
+  if (c.has("position") != c.has("look_at"))
+    throw Error(c.where(c.has("position") ? "position" : "look_at") +
+                ": a free camera needs both position and look_at");
+  if (c.has("position")) {
+    cam.position = c.vector3("position");
+    cam.look_at = c.vector3("look_at");
+  }
+  return cam;
+}
+
 bool isRobotViewScenario(const Config& c) { return c.text("effector", "") == "robot_view"; }
 
 RobotViewScenario parseRobotViewScenario(const Config& c, const std::string& project_root) {
   c.allowOnly({"name", "object", "object_position", "object_yaw", "effector", "table", "joints",
-               "settle_time"});
+               "settle_time", "camera"});
   RobotViewScenario s;
   s.name = c.text("name", fs::path(c.origin()).stem().string());
   s.object_id = c.text("object");

@@ -2,6 +2,7 @@
 // where file formats meet the experiment types.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "experiment/hold.h"
 #include "experiment/robot_hold.h"
 #include "experiment/robot_view.h"
+#include "render/camera.h"
 
 namespace orangesim::experiment {
 
@@ -31,6 +33,14 @@ JudgeSettings readJudge(const Config& c);
 // and judge.
 bool isRobotHoldScenario(const Config& c);
 RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& project_root);
+
+// A scenario's `camera` section: {width, height, fov_deg (horizontal) or fx, fy, cx, cy, near,
+// far} (defaults: ROBOT.md's head camera) and, for a free camera, {position, look_at} (world, m).
+struct SceneCamera {
+  render::CameraIntrinsics intrinsics = render::astraIntrinsics();
+  std::optional<Eigen::Vector3d> position, look_at;
+};
+SceneCamera readSceneCamera(const Config& c);
 
 // The robot looking at an object on the table: `effector: robot_view`, with object (an id under
 // objects/), object_position [x, y], object_yaw, table {height}, joints {NAME: position} (added

@@ -41,6 +41,23 @@ CameraIntrinsics astraIntrinsics() {
   return CameraIntrinsics::fromFieldOfView(640, 480, 63.0 * M_PI / 180.0, 0.3, 8.0);
 }
 
+Pose lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d forward = target - position;
+  if (!(forward.norm() > 1e-9)) throw Error("camera: look_at must differ from the position");
+  const Eigen::Vector3d z = forward.normalized();
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-6) x = z.cross(Eigen::Vector3d::UnitX());  // straight up or down
+  x.normalize();
+  Eigen::Matrix3d r;
+  r.col(0) = x;
+  r.col(1) = z.cross(x);
+  r.col(2) = z;
+  Pose p = Pose::Identity();
+  p.translate(position);
+  p.rotate(r);
+  return p;
+}
+
 Camera::Camera(const CameraIntrinsics& intrinsics, const Pose& world_from_optical)
     : k_(intrinsics), world_from_optical_(world_from_optical) {
   k_.check();

@@ -27,6 +27,11 @@ struct CameraIntrinsics {
 // The head camera of ROBOT.md (Orbbec Astra-like): 640x480, 63 deg horizontal, 0.3-8 m.
 CameraIntrinsics astraIntrinsics();
 
+// The optical frame of a camera at `position` looking at `target` (world, m), image rows running
+// down along the world's -z as far as the view allows; looking straight up or down, the rows run
+// along world -x. Throws orangesim::Error when the two points coincide.
+Pose lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target);
+
 class Camera {
  public:
   Camera(const CameraIntrinsics& intrinsics, const Pose& world_from_optical);

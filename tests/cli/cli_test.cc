@@ -21,8 +21,9 @@ struct CommandResult {
   std::string out;  // stdout and stderr together
 };
 
-CommandResult run(const std::string& args) {
-  const std::string cmd = std::string(ORANGESIM_BINARY) + " " + args + " 2>&1";
+// `env` is put before the command ("NAME=value ..."), for the environment a test needs.
+CommandResult run(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + std::string(ORANGESIM_BINARY) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -167,6 +168,17 @@ TEST(Cli, RenderWithoutARobotHasNoHeadCamera) {
   r = run("render " + hold + " --out " + (dir / "v") + " --camera top");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(std::filesystem::exists(dir / "v/depth.tiff"));
+}
+
+// A machine without a usable EGL (here: glvnd finds no vendor) gets one line saying so.
+TEST(Cli, RenderWithoutEglIsOneLineError) {
+  TempDir dir;
+  const CommandResult r = run(std::string("render ") + ORANGESIM_SOURCE_DIR +
+                                  "/experiments/render/mug_view.yaml --out " + (dir / "v"),
+                              "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("no headless OpenGL 3.3 context through EGL"));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -67,6 +68,43 @@ TEST(RenderScene, WritesDepthInMetresAndTheCamera) {
   EXPECT_EQ(j["segmentation"][0], "");
   EXPECT_THAT(testing::errorOf([&] { parseCameraChoice("side"); }),
               ::testing::HasSubstr("unknown camera 'side'"));
+}
+
+TEST(RenderScene, ScenarioCameraSetsIntrinsicsAndAFreePose) {
+  testing::TempDir dir;
+  testing::writeFile(dir / "v.yaml",
+                     "object: 025_mug\neffector: robot_view\nobject_position: [0.7, 0.1]\n"
+                     "camera: {width: 320, height: 240, fov_deg: 50, position: [0.2, 0.6, 1.3], "
+                     "look_at: [0.7, 0.1, 0.76]}\n");
+  const SceneView v = renderScenario(dir / "v.yaml", kRoot, CameraChoice::kFree);
+  ASSERT_EQ(v.frame.width, 320);
+  ASSERT_EQ(v.frame.height, 240);
+  EXPECT_NEAR(v.camera.intrinsics().fx, 160 / std::tan(25 * M_PI / 180), 1e-9);
+  EXPECT_EQ(v.frame.id_names.at(v.frame.idAt(160, 120)), "object");
+  // Links on request: the robot's links each get their own id.
+  const SceneView links =
+      renderScenario(dir / "v.yaml", kRoot, CameraChoice::kFree, {}, render::Segmentation::kLink);
+  EXPECT_EQ(links.frame.id_names.at(links.frame.idAt(160, 120)), "object/025_mug");
+}
+
+TEST(RenderScene, BadCameraSectionsAreErrorsNamingTheKey) {
+  testing::TempDir dir;
+  const std::string head = "object: 025_mug\neffector: robot_view\n";
+  testing::writeFile(dir / "half.yaml", head + "camera: {position: [0, 0, 1]}\n");
+  EXPECT_THAT(
+      testing::errorOf([&] { renderScenario(dir / "half.yaml", kRoot, CameraChoice::kHead); }),
+      ::testing::HasSubstr("needs both position and look_at"));
+  testing::writeFile(dir / "fx.yaml", head + "camera: {fx: -5}\n");
+  EXPECT_THAT(
+      testing::errorOf([&] { renderScenario(dir / "fx.yaml", kRoot, CameraChoice::kHead); }),
+      ::testing::HasSubstr("fx.yaml:3: key 'camera.fx'"));
+  EXPECT_THAT(
+      testing::errorOf([&] { renderScenario(dir / "fx.yaml", kRoot, CameraChoice::kHead); }),
+      ::testing::HasSubstr("focal lengths must be positive"));
+  testing::writeFile(dir / "none.yaml", head);
+  EXPECT_THAT(
+      testing::errorOf([&] { renderScenario(dir / "none.yaml", kRoot, CameraChoice::kFree); }),
+      ::testing::HasSubstr("--camera free needs camera"));
 }
 
 }  // namespace

@@ -76,5 +76,22 @@ TEST(Camera, GlMatricesPutPointsWhereProjectDoes) {
   EXPECT_EQ(camera.depthFromWindow(1.0), 0.0);  // the cleared far plane: nothing there
 }
 
+TEST(Camera, LookAtPointsTheOpticalAxisAtTheTarget) {
+  const Eigen::Vector3d from(0.1, 0.2, 1.3);
+  const Pose along_x = lookAt(from, from + Eigen::Vector3d(2, 0, 0));
+  EXPECT_TRUE(along_x.isApprox(lookingAlongX(), 1e-12));
+  const Eigen::Vector3d target(0.7, -0.2, 0.75);
+  const Camera camera(astraIntrinsics(), lookAt({0.2, 0.1, 1.4}, target));
+  const Eigen::Vector3d p = camera.project(target);
+  EXPECT_NEAR(p.x(), 320, 1e-9);
+  EXPECT_NEAR(p.y(), 240, 1e-9);
+  // Looking down at the table, "up" in the image is away from the camera: a point further along
+  // the view (beyond the target) lands higher in the image.
+  EXPECT_LT(camera.project(target + Eigen::Vector3d(0.5, -0.3, 0)).y(), 240);
+  const Pose down = lookAt({0, 0, 2}, {0, 0, 0});
+  EXPECT_TRUE(down.linear().col(1).isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
+  EXPECT_THROW(lookAt(target, target), Error);
+}
+
 }  // namespace
 }  // namespace orangesim::render
