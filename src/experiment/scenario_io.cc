@@ -191,6 +191,18 @@ HoldScenario loadHoldScenario(const std::string& path, const std::string& projec
   return parseHoldScenario(Config::load(path), project_root);
 }
 
+namespace {
+
+// The scenario's `object`, an id under project_root/objects/ whose URDF must exist.
+std::string objectId(const Config& c, const std::string& project_root) {
+  const std::string id = c.text("object");
+  const std::string urdf = objectUrdfPath(project_root, id);
+  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
+  return id;
+}
+
+}  // namespace
+
 bool isRobotHoldScenario(const Config& c) { return c.text("effector", "") == "robot_gripper"; }
 
 RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& project_root) {
@@ -198,9 +210,7 @@ RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& pro
                "physics", "judge"});
   RobotHoldScenario s;
   s.name = c.text("name", fs::path(c.origin()).stem().string());
-  s.object_id = c.text("object");
-  const std::string urdf = objectUrdfPath(project_root, s.object_id);
-  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
+  s.object_id = objectId(c, project_root);
   s.object_friction = c.number("object_friction", -1.0);
   s.grasp_height = c.number("grasp_height", s.grasp_height);
   const Config table = c.section("table");
@@ -259,9 +269,7 @@ RobotViewScenario parseRobotViewScenario(const Config& c, const std::string& pro
                "settle_time", "camera"});
   RobotViewScenario s;
   s.name = c.text("name", fs::path(c.origin()).stem().string());
-  s.object_id = c.text("object");
-  const std::string urdf = objectUrdfPath(project_root, s.object_id);
-  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
+  s.object_id = objectId(c, project_root);
   if (c.has("object_position")) {
     const auto xy = c.numbers("object_position", 2);
     s.object_position = {xy[0], xy[1]};
