@@ -29,6 +29,10 @@ find_package(Bullet REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)  # GL and EGL entry points (render/)
+find_package(Torch REQUIRED)  # Debian's libtorch 1.13 (CPU), for orange/
+# libtorch's allocations are about 10x slower with glibc's malloc here (shared/DEPS.md): programs
+# that train or run networks link tcmalloc.
+find_library(TCMALLOC_LIBRARY NAMES tcmalloc REQUIRED)
 
 add_subdirectory(src)
 

@@ -27,6 +27,8 @@ packages=(
   libbullet-dev liburdfdom-dev liburdfdom-tools libtinyxml2-dev
   # render/: EGL and desktop GL through libepoxy, Mesa's llvmpipe as the renderer (no GPU)
   libepoxy-dev libegl1 libopengl0 libgl1 libegl-mesa0 libgl1-mesa-dri
+  # orange/: libtorch (CPU) and tcmalloc, without which its training runs 10x slower here
+  libtorch-dev libgoogle-perftools-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

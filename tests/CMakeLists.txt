@@ -36,6 +36,10 @@ orangesim_test(render_test
           render/depth_noise_test.cc
   LIBS orangesim::render)
 
+orangesim_test(orange_test
+  SOURCES orange/network_test.cc orange/preprocess_test.cc
+  LIBS orangesim::orange ${TCMALLOC_LIBRARY})
+
 orangesim_test(experiment_test
   SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc experiment/render_scene_test.cc
   LIBS orangesim::experiment

@@ -1,0 +1,33 @@
+// orange: a camera's depth image as the network takes it (ORANGE.md "Training", "Inference"):
+// the centred square crop, holes (NaN, 0) filled by inpainting as the reference pipelines do,
+// resized to S x S, then d - mean(d) clipped to [-1, 1]. The crop's mapping back to the camera
+// image is kept, so a grasp found in the network's image lands on the right camera pixel.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace orangesim::orange {
+
+// Network pixel (row, col) -> camera image pixel. Pixel indices; a pixel's centre is at index +
+// 0.5 in continuous coordinates, as OpenCV's resize aligns them.
+struct CropToImage {
+  double row0 = 0, col0 = 0;  // the crop's top-left corner in the camera image (pixels)
+  double scale = 1;           // camera pixels per network pixel
+
+  cv::Point2d toImage(double row, double col) const {  // (x = col, y = row), camera pixels
+    return {col0 + (col + 0.5) * scale - 0.5, row0 + (row + 0.5) * scale - 0.5};
+  }
+  double lengthToImage(double network_pixels) const { return network_pixels * scale; }
+};
+
+struct NetworkInput {
+  cv::Mat depth;  // size x size, CV_32F, in [-1, 1]
+  CropToImage mapping;
+};
+
+// `depth` in metres (CV_32F, NaN or 0 where unknown); `crop` pixels square from the image centre,
+// 0 for the whole shorter side. Throws orangesim::Error for an empty or non-float image, a crop
+// larger than the image or a size below 8, and when no pixel has a depth.
+NetworkInput prepareDepth(const cv::Mat& depth, int size = 320, int crop = 0);
+
+}  // namespace orangesim::orange

@@ -1,0 +1,70 @@
+// The networks' shapes and sizes: GG-CNN2's 66,676 parameters with its plain heads (ORANGE.md),
+// the paper's 14.8 M-parameter U-Net, and the maps each head gives.
+#include "orange/detail_networks.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "testutil/error_of.h"
+
+namespace orangesim::orange {
+namespace {
+
+using internal::makeNetwork;
+using internal::parameterCount;
+
+std::vector<std::int64_t> shape(const torch::Tensor& t) { return t.sizes().vec(); }
+
+TEST(Networks, GgCnn2WithPlainHeadsHasTheReferenceParameterCount) {
+  auto net = makeNetwork({Backbone::kGgCnn2, Heads::kGgCnn, 1, 16});
+  EXPECT_EQ(parameterCount(*net), 66676);
+  torch::NoGradGuard no_grad;
+  const auto out = net->forward(torch::zeros({2, 1, 320, 320}));
+  for (const auto* t : {&out.quality, &out.cos, &out.sin, &out.width})
+    EXPECT_EQ(shape(*t), (std::vector<std::int64_t>{2, 1, 320, 320}));
+  EXPECT_FALSE(out.graspability.defined());
+  EXPECT_FALSE(out.orientation.defined());
+}
+
+TEST(Networks, OrangeHeadsGiveFiveMapsPerBinAndGraspability) {
+  for (int bins : {3, 6}) {
+    auto net = makeNetwork({Backbone::kGgCnn2, Heads::kOrange, bins, 16});
+    // The backbone's 66,608 plus (5N + 1) 1x1 heads of 16 weights and a bias.
+    EXPECT_EQ(parameterCount(*net), 66608 + (5 * bins + 1) * 17);
+    torch::NoGradGuard no_grad;
+    const auto out = net->forward(torch::zeros({1, 1, 96, 96}));
+    for (const auto* t : {&out.quality, &out.cos, &out.sin, &out.width, &out.orientation})
+      EXPECT_EQ(shape(*t), (std::vector<std::int64_t>{1, bins, 96, 96}));
+    EXPECT_EQ(shape(out.graspability), (std::vector<std::int64_t>{1, 1, 96, 96}));
+  }
+}
+
+TEST(Networks, UNetHasThePapersSizeAtWidth64) {
+  auto paper = makeNetwork({Backbone::kUNet, Heads::kOrange, 3, 64});
+  EXPECT_NEAR(double(parameterCount(*paper)), 14.8e6, 0.05e6);  // ORANGE.md: about 14.8 M
+  auto small = makeNetwork({Backbone::kUNet, Heads::kOrange, 3, 8});
+  torch::NoGradGuard no_grad;
+  small->eval();
+  const auto out = small->forward(torch::zeros({2, 1, 64, 64}));
+  EXPECT_EQ(shape(out.quality), (std::vector<std::int64_t>{2, 3, 64, 64}));
+  EXPECT_EQ(shape(out.graspability), (std::vector<std::int64_t>{2, 1, 64, 64}));
+}
+
+TEST(Networks, SpecsAreCheckedAndNamed) {
+  EXPECT_THAT(testing::errorOf([] {
+                makeNetwork({Backbone::kGgCnn2, Heads::kOrange, 0, 16});
+              }),
+              ::testing::HasSubstr("at least 1 orientation bin"));
+  EXPECT_THAT(testing::errorOf([] {
+                makeNetwork({Backbone::kUNet, Heads::kOrange, 3, 0});
+              }),
+              ::testing::HasSubstr("U-Net width"));
+  EXPECT_EQ(parseBackbone("unet"), Backbone::kUNet);
+  EXPECT_EQ(toString(parseHeads("ggcnn")), "ggcnn");
+  EXPECT_THAT(testing::errorOf([] { parseBackbone("resnet"); }),
+              ::testing::HasSubstr("use ggcnn2 or unet"));
+  EXPECT_EQ((NetworkSpec{Backbone::kGgCnn2, Heads::kOrange, 3, 16}.outputChannels()), 16);
+}
+
+}  // namespace
+}  // namespace orangesim::orange

@@ -1,0 +1,65 @@
+// Depth images prepared for the network: the crop's mapping back to camera pixels, holes filled,
+// values centred and clipped.
+#include "orange/preprocess.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "testutil/error_of.h"
+
+namespace orangesim::orange {
+namespace {
+
+TEST(PrepareDepth, CropMapsBackToTheCameraPixel) {
+  // A 480 x 640 camera image of a 1 m wall with a 0.3 m deep step around (row 300, col 400).
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(1.0f));
+  depth(cv::Rect(390, 290, 21, 21)).setTo(0.7f);
+  const NetworkInput in = prepareDepth(depth, 200, 400);
+  ASSERT_EQ(in.depth.rows, 200);
+  EXPECT_DOUBLE_EQ(in.mapping.scale, 2.0);
+  EXPECT_DOUBLE_EQ(in.mapping.row0, 40);
+  EXPECT_DOUBLE_EQ(in.mapping.col0, 120);
+  // The step is the lowest part of the network's image; its centre maps back to where it is.
+  double lo;
+  cv::minMaxLoc(in.depth, &lo);
+  cv::Moments m = cv::moments(in.depth < lo + 1e-4, true);
+  const cv::Point2d at = in.mapping.toImage(m.m01 / m.m00, m.m10 / m.m00);
+  EXPECT_NEAR(at.x, 400, 1.0);
+  EXPECT_NEAR(at.y, 300, 1.0);
+  EXPECT_DOUBLE_EQ(in.mapping.lengthToImage(10), 20);
+}
+
+TEST(PrepareDepth, HolesAreFilledAndValuesCentredAndClipped) {
+  cv::Mat depth(100, 100, CV_32F, cv::Scalar(0.8f));
+  depth(cv::Rect(40, 40, 10, 10)).setTo(std::nanf(""));
+  depth(cv::Rect(10, 10, 5, 5)).setTo(0.0f);
+  depth(cv::Rect(80, 80, 5, 5)).setTo(5.0f);  // 4.2 m above the mean: clipped to 1
+  const NetworkInput in = prepareDepth(depth, 64);
+  double lo, hi;
+  cv::minMaxLoc(in.depth, &lo, &hi);
+  EXPECT_GE(lo, -1.0);
+  EXPECT_LE(hi, 1.0);
+  EXPECT_DOUBLE_EQ(hi, 1.0);
+  for (int r = 0; r < 64; ++r)
+    for (int c = 0; c < 64; ++c) ASSERT_TRUE(std::isfinite(in.depth.at<float>(r, c)));
+  // The filled hole reads like the wall around it (0.8 m: a little below the mean).
+  EXPECT_NEAR(in.depth.at<float>(28, 28), in.depth.at<float>(5, 40), 1e-3);
+}
+
+TEST(PrepareDepth, BadImagesAreErrors) {
+  EXPECT_THAT(testing::errorOf([] { prepareDepth(cv::Mat()); }), ::testing::HasSubstr("empty"));
+  EXPECT_THAT(testing::errorOf([] { prepareDepth(cv::Mat(10, 10, CV_8U, cv::Scalar(1))); }),
+              ::testing::HasSubstr("one float channel"));
+  EXPECT_THAT(
+      testing::errorOf([] { prepareDepth(cv::Mat(100, 50, CV_32F, cv::Scalar(1)), 32, 60); }),
+      ::testing::HasSubstr("does not fit"));
+  EXPECT_THAT(testing::errorOf([] { prepareDepth(cv::Mat(20, 20, CV_32F, cv::Scalar(0)), 16); }),
+              ::testing::HasSubstr("no pixel in the crop has a depth"));
+}
+
+}  // namespace
+}  // namespace orangesim::orange
