@@ -37,7 +37,7 @@ orangesim_test(render_test
   LIBS orangesim::render)
 
 orangesim_test(orange_test
-  SOURCES orange/network_test.cc orange/preprocess_test.cc
+  SOURCES orange/network_test.cc orange/preprocess_test.cc orange/loss_test.cc
   LIBS orangesim::orange ${TCMALLOC_LIBRARY})
 
 orangesim_test(experiment_test

@@ -1,4 +1,5 @@
 add_library(orangesim_orange
+  detail_loss.cc
   detail_networks.cc
   network.cc
   preprocess.cc
