@@ -22,10 +22,10 @@ NetworkInput prepareDepth(const cv::Mat& depth, int size, int crop) {
     throw Error("crop of " + std::to_string(crop) + " px does not fit the " +
                 std::to_string(depth.cols) + "x" + std::to_string(depth.rows) + " depth image");
   NetworkInput in;
-  in.mapping.row0 = (depth.rows - crop) / 2;
-  in.mapping.col0 = (depth.cols - crop) / 2;
-  in.mapping.scale = double(crop) / size;
-  cv::Mat square = depth(cv::Rect(int(in.mapping.col0), int(in.mapping.row0), crop, crop)).clone();
+  in.view = grasp::ImageView::fit(depth.size(), size, crop,
+                                  grasp::ImagePoint{depth.rows / 2.0, depth.cols / 2.0});
+  const cv::Rect roi(int(in.view.left), int(in.view.top), crop, crop);
+  cv::Mat square = depth(roi).clone();
   // Unknown depth (NaN, infinite or 0) is filled from its neighbours.
   int known = 0;
   for (int r = 0; r < square.rows; ++r) {
@@ -40,8 +40,8 @@ NetworkInput prepareDepth(const cv::Mat& depth, int size, int crop) {
   }
   if (known == 0) throw Error("depth image: no pixel in the crop has a depth");
   if (known < square.rows * square.cols) square = grasp::inpaintDepth(square);
-  cv::resize(square, in.depth, cv::Size(size, size), 0, 0,
-             crop > size ? cv::INTER_AREA : cv::INTER_LINEAR);
+  grasp::ImageView whole = grasp::ImageView::fit(square.size(), size);
+  in.depth = whole.apply(square);
   in.depth -= cv::mean(in.depth)[0];
   cv::max(cv::min(in.depth, 1.0), -1.0, in.depth);
   return in;

@@ -6,23 +6,13 @@
 
 #include <opencv2/core.hpp>
 
+#include "grasp/view.h"
+
 namespace orangesim::orange {
 
-// Network pixel (row, col) -> camera image pixel. Pixel indices; a pixel's centre is at index +
-// 0.5 in continuous coordinates, as OpenCV's resize aligns them.
-struct CropToImage {
-  double row0 = 0, col0 = 0;  // the crop's top-left corner in the camera image (pixels)
-  double scale = 1;           // camera pixels per network pixel
-
-  cv::Point2d toImage(double row, double col) const {  // (x = col, y = row), camera pixels
-    return {col0 + (col + 0.5) * scale - 0.5, row0 + (row + 0.5) * scale - 0.5};
-  }
-  double lengthToImage(double network_pixels) const { return network_pixels * scale; }
-};
-
 struct NetworkInput {
-  cv::Mat depth;  // size x size, CV_32F, in [-1, 1]
-  CropToImage mapping;
+  cv::Mat depth;          // size x size, CV_32F, in [-1, 1]
+  grasp::ImageView view;  // network pixels <-> camera pixels, as ground-truth maps use it
 };
 
 // `depth` in metres (CV_32F, NaN or 0 where unknown); `crop` pixels square from the image centre,

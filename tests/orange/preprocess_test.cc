@@ -20,17 +20,16 @@ TEST(PrepareDepth, CropMapsBackToTheCameraPixel) {
   depth(cv::Rect(390, 290, 21, 21)).setTo(0.7f);
   const NetworkInput in = prepareDepth(depth, 200, 400);
   ASSERT_EQ(in.depth.rows, 200);
-  EXPECT_DOUBLE_EQ(in.mapping.scale, 2.0);
-  EXPECT_DOUBLE_EQ(in.mapping.row0, 40);
-  EXPECT_DOUBLE_EQ(in.mapping.col0, 120);
+  EXPECT_DOUBLE_EQ(in.view.scale, 0.5);  // network pixels per camera pixel
+  EXPECT_DOUBLE_EQ(in.view.top, 40);
+  EXPECT_DOUBLE_EQ(in.view.left, 120);
   // The step is the lowest part of the network's image; its centre maps back to where it is.
   double lo;
   cv::minMaxLoc(in.depth, &lo);
   cv::Moments m = cv::moments(in.depth < lo + 1e-4, true);
-  const cv::Point2d at = in.mapping.toImage(m.m01 / m.m00, m.m10 / m.m00);
-  EXPECT_NEAR(at.x, 400, 1.0);
-  EXPECT_NEAR(at.y, 300, 1.0);
-  EXPECT_DOUBLE_EQ(in.mapping.lengthToImage(10), 20);
+  const grasp::ImagePoint at = in.view.toImage(grasp::ImagePoint{m.m01 / m.m00, m.m10 / m.m00});
+  EXPECT_NEAR(at.col, 400, 1.0);
+  EXPECT_NEAR(at.row, 300, 1.0);
 }
 
 TEST(PrepareDepth, HolesAreFilledAndValuesCentredAndClipped) {
