@@ -40,6 +40,11 @@ orangesim_test(orange_test
   SOURCES orange/network_test.cc orange/preprocess_test.cc orange/loss_test.cc
   LIBS orangesim::orange ${TCMALLOC_LIBRARY})
 
+orangesim_test(orange_training_test
+  SOURCES orange/overfit_test.cc
+  LIBS orangesim::orange ${TCMALLOC_LIBRARY}
+  LABEL slow)
+
 orangesim_test(experiment_test
   SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc experiment/render_scene_test.cc
   LIBS orangesim::experiment

@@ -1,6 +1,7 @@
 add_library(orangesim_orange
   detail_loss.cc
   detail_networks.cc
+  detail_tensors.cc
   network.cc
   preprocess.cc
 )

@@ -27,7 +27,7 @@ struct GgCnn2Impl : NetworkImpl {
     };
     decoder = register_module("decoder", torch::nn::Sequential(up(32, 16), torch::nn::ReLU(),
                                                                up(16, 16), torch::nn::ReLU()));
-    heads = register_module("heads", Heads(16, spec));
+    heads = register_module("heads", HeadLayers(16, spec));
     for (auto& p : named_parameters()) {
       if (p.key().find("weight") != std::string::npos) torch::nn::init::xavier_uniform_(p.value());
     }
@@ -36,7 +36,7 @@ struct GgCnn2Impl : NetworkImpl {
     return heads->forward(decoder->forward(encoder->forward(depth)));
   }
   torch::nn::Sequential encoder{nullptr}, decoder{nullptr};
-  Heads heads{nullptr};
+  HeadLayers heads{nullptr};
 };
 
 // Two 3x3 convolutions, each with batch norm and ReLU.
@@ -69,7 +69,7 @@ struct UNetImpl : NetworkImpl {
       up.push_back(register_module("up" + std::to_string(i), doubleConv(in + skip, outs[i])));
       in = outs[i];
     }
-    heads = register_module("heads", Heads(w, spec));
+    heads = register_module("heads", HeadLayers(w, spec));
   }
   HeadOutputs forward(const torch::Tensor& depth) override {
     std::vector<torch::Tensor> skips;
@@ -87,24 +87,24 @@ struct UNetImpl : NetworkImpl {
   }
   std::vector<torch::nn::Sequential> down, up;
   std::vector<torch::nn::ConvTranspose2d> upsample;
-  Heads heads{nullptr};
+  HeadLayers heads{nullptr};
 };
 
 }  // namespace
 
-HeadsImpl::HeadsImpl(int features, const NetworkSpec& spec) {
-  const int n = spec.heads == orange::Heads::kOrange ? spec.bins : 1;
+HeadLayersImpl::HeadLayersImpl(int features, const NetworkSpec& spec) {
+  const int n = spec.heads == Heads::kOrange ? spec.bins : 1;
   quality = register_module("quality", conv(features, n, 1));
   cos = register_module("cos", conv(features, n, 1));
   sin = register_module("sin", conv(features, n, 1));
   width = register_module("width", conv(features, n, 1));
-  if (spec.heads == orange::Heads::kOrange) {
+  if (spec.heads == Heads::kOrange) {
     graspability = register_module("graspability", conv(features, 1, 1));
     orientation = register_module("orientation", conv(features, n, 1));
   }
 }
 
-HeadOutputs HeadsImpl::forward(const torch::Tensor& f) {
+HeadOutputs HeadLayersImpl::forward(const torch::Tensor& f) {
   HeadOutputs o{quality->forward(f), cos->forward(f), sin->forward(f), width->forward(f), {}, {}};
   if (graspability) {
     o.graspability = graspability->forward(f);

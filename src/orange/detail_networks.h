@@ -18,13 +18,13 @@ struct HeadOutputs {
 };
 
 // 1x1 convolutions from the backbone's features to the maps.
-struct HeadsImpl : torch::nn::Module {
-  HeadsImpl(int features, const NetworkSpec& spec);
+struct HeadLayersImpl : torch::nn::Module {
+  HeadLayersImpl(int features, const NetworkSpec& spec);
   HeadOutputs forward(const torch::Tensor& features);
   torch::nn::Conv2d quality{nullptr}, cos{nullptr}, sin{nullptr}, width{nullptr},
       graspability{nullptr}, orientation{nullptr};
 };
-TORCH_MODULE(Heads);
+TORCH_MODULE(HeadLayers);
 
 // A network: input [batch, 1, S, S] depth (S divisible by 4 for GG-CNN2, by 16 for the U-Net).
 struct NetworkImpl : torch::nn::Module {
