@@ -2,10 +2,12 @@ add_library(orangesim_orange
   detail_loss.cc
   detail_networks.cc
   detail_tensors.cc
+  model.cc
   network.cc
   preprocess.cc
 )
 add_library(orangesim::orange ALIAS orangesim_orange)
 # libtorch stays behind the detail_ headers; its headers are system headers (no -Wall noise).
-target_link_libraries(orangesim_orange PUBLIC orangesim::grasp ${TORCH_LIBRARIES})
+target_link_libraries(orangesim_orange PUBLIC orangesim::grasp nlohmann_json::nlohmann_json
+                      ${TORCH_LIBRARIES})
 target_include_directories(orangesim_orange SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})

@@ -1,0 +1,56 @@
+// orange: a model on disk and in memory: the network's weights (model.pt, torch::save) and a JSON
+// card beside them (card.json: backbone, widths, bins, input size, map options, training data,
+// scores). Loading checks the weights against the card and names what does not match. No libtorch
+// in this header.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "orange/network.h"
+
+namespace orangesim::orange {
+
+struct ModelCard {
+  NetworkSpec network;
+  int input_size = 320;        // S
+  double width_scale = 150.0;  // map pixels that W = 1 stands for
+  std::string training_data;   // what it was trained on (free text: dataset folder, split)
+  nlohmann::json scores = nlohmann::json::object();   // e.g. {"iou_0.25": 0.89}
+  nlohmann::json options = nlohmann::json::object();  // training options, as given
+
+  nlohmann::json toJson() const;
+  // Throws orangesim::Error naming `origin` and the key for a malformed card.
+  static ModelCard fromJson(const nlohmann::json& j, const std::string& origin);
+};
+
+class Model {
+ public:
+  // A fresh network with initial weights (seeded by torch's global seed).
+  explicit Model(const ModelCard& card);
+  ~Model();
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
+
+  // Reads DIR/card.json and DIR/model.pt. Throws orangesim::Error for missing files, a bad card,
+  // or weights that do not fit the card's network (naming the first parameter that differs).
+  static Model load(const std::string& dir);
+  // Writes DIR/card.json and DIR/model.pt (the folder is created).
+  void save(const std::string& dir) const;
+
+  const ModelCard& card() const { return card_; }
+  ModelCard& card() { return card_; }
+  std::int64_t parameterCount() const;
+
+  struct Impl;  // the torch network (detail_model.h)
+  Impl& impl() const { return *impl_; }
+
+ private:
+  ModelCard card_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace orangesim::orange

@@ -1,0 +1,76 @@
+// Model files: weights and card round-trip bit-exactly; a card that does not fit its weights is
+// reported with what differs.
+#include "orange/model.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "orange/detail_model.h"
+#include "testutil/error_of.h"
+#include "testutil/temp_dir.h"
+
+namespace orangesim::orange {
+namespace {
+
+ModelCard card(Backbone backbone, int bins) {
+  ModelCard c;
+  c.network = {backbone, Heads::kOrange, bins, 8};
+  c.input_size = 64;
+  c.training_data = "unit test";
+  c.scores = {{"iou_0.25", 0.5}};
+  return c;
+}
+
+TEST(Model, SaveAndLoadRoundTripBitExactly) {
+  for (Backbone b : {Backbone::kGgCnn2, Backbone::kUNet}) {
+    testing::TempDir dir;
+    torch::manual_seed(3);
+    Model original(card(b, 3));
+    // Move the batch-norm running statistics away from their initial values.
+    original.impl().network->train();
+    original.impl().network->forward(torch::randn({2, 1, 64, 64}));
+    original.save(dir / "m");
+    const Model loaded = Model::load(dir / "m");
+    EXPECT_EQ(loaded.card().toJson(), original.card().toJson());
+    auto a = original.impl().network->named_parameters();
+    auto c = loaded.impl().network->named_parameters();
+    ASSERT_EQ(a.size(), c.size());
+    for (const auto& p : a) EXPECT_TRUE(torch::equal(p.value(), c[p.key()])) << p.key();
+    auto ab = original.impl().network->named_buffers();
+    auto cb = loaded.impl().network->named_buffers();
+    for (const auto& p : ab) EXPECT_TRUE(torch::equal(p.value(), cb[p.key()])) << p.key();
+    original.impl().network->eval();
+    loaded.impl().network->eval();
+    torch::NoGradGuard no_grad;
+    const torch::Tensor x = torch::randn({1, 1, 64, 64});
+    EXPECT_TRUE(torch::equal(original.impl().network->forward(x).quality,
+                             loaded.impl().network->forward(x).quality));
+  }
+}
+
+TEST(Model, CardThatDoesNotFitTheWeightsIsNamed) {
+  testing::TempDir dir;
+  Model(card(Backbone::kGgCnn2, 3)).save(dir / "m");
+  // Edit the card to claim 6 bins: the heads' weights no longer fit.
+  nlohmann::json j;
+  std::ifstream(dir / "m/card.json") >> j;
+  j["bins"] = 6;
+  std::ofstream(dir / "m/card.json") << j.dump();
+  EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "m"); }),
+              ::testing::HasSubstr("'heads.quality.weight' is [3, 16, 1, 1] but the card "
+                                   "(ggcnn2, orange maps, 6 bins) needs [6, 16, 1, 1]"));
+  j["backbone"] = "unet";
+  std::ofstream(dir / "m/card.json") << j.dump();
+  EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "m"); }), ::testing::HasSubstr("has no '"));
+  j.erase("bins");
+  std::ofstream(dir / "m/card.json") << j.dump();
+  EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "m"); }),
+              ::testing::HasSubstr("card.json: the model card has no 'bins'"));
+  EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "nothing"); }),
+              ::testing::HasSubstr("no model card"));
+}
+
+}  // namespace
+}  // namespace orangesim::orange
