@@ -4,6 +4,7 @@ add_library(orangesim_orange
   detail_tensors.cc
   model.cc
   network.cc
+  predictor.cc
   preprocess.cc
 )
 add_library(orangesim::orange ALIAS orangesim_orange)

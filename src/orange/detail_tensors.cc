@@ -60,4 +60,10 @@ grasp::OrangeMaps orangeMaps(const HeadOutputs& out, int index) {
   return m;
 }
 
+grasp::GgcnnMaps ggcnnMaps(const HeadOutputs& out, int index) {
+  torch::NoGradGuard no_grad;
+  return {plane(out.quality, index, 0), plane(out.cos, index, 0), plane(out.sin, index, 0),
+          plane(out.width, index, 0)};
+}
+
 }  // namespace orangesim::orange::internal

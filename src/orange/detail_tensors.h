@@ -22,5 +22,7 @@ Targets orangeTargets(const std::vector<grasp::OrangeMaps>& maps);
 // Item `index` of a batch of ORANGE head outputs as maps for grasp/'s decoder, with the sigmoid
 // applied to the occupancy and graspability logits.
 grasp::OrangeMaps orangeMaps(const HeadOutputs& out, int index);
+// The same for GG-CNN heads (no activation: the baseline regresses Q directly).
+grasp::GgcnnMaps ggcnnMaps(const HeadOutputs& out, int index);
 
 }  // namespace orangesim::orange::internal

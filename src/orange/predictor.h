@@ -1,0 +1,40 @@
+// orange: one depth image in, grasps out (ORANGE.md "Inference"). The depth is prepared as the
+// network takes it, the network runs in inference mode, and its maps are decoded: for ORANGE
+// heads the final quality Q * sigma(Gamma) * sigma(O) per bin, the best grasp overall and the best
+// of each bin; for GG-CNN heads the baseline's filtered peak. Grasps are in camera image pixels.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "grasp/decode.h"
+#include "grasp/maps.h"
+#include "grasp/view.h"
+#include "orange/model.h"
+
+namespace orangesim::orange {
+
+struct Prediction {
+  grasp::ImageView view;                    // network pixels <-> camera pixels
+  grasp::OrangeMaps maps;                   // network outputs (sigmoid on O and Gamma); ORANGE only
+  std::vector<cv::Mat> final_quality;       // per bin, network pixels; ORANGE only
+  std::optional<grasp::DecodedGrasp> best;  // camera pixels; empty when GG-CNN finds no peak
+  std::vector<grasp::DecodedGrasp> per_bin;  // camera pixels, one per bin; ORANGE only
+};
+
+class Predictor {
+ public:
+  // `threads` > 0 sets torch's intra-op threads (process-wide); 0 keeps torch's default.
+  explicit Predictor(const Model& model, int threads = 0);
+
+  // `depth` in metres (CV_32F, NaN or 0 where unknown); `crop` as prepareDepth's. Throws
+  // orangesim::Error for a bad image.
+  Prediction predict(const cv::Mat& depth, int crop = 0) const;
+
+ private:
+  const Model& model_;
+};
+
+}  // namespace orangesim::orange
