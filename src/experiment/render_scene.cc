@@ -28,18 +28,6 @@ CameraChoice parseCameraChoice(const std::string& name) {
 
 namespace {
 
-// Optical z down, image rows running towards the robot (world -x), columns towards world -y.
-Pose topCamera(const Eigen::Vector3d& above) {
-  Eigen::Matrix3d r;
-  r.col(0) = -Eigen::Vector3d::UnitY();
-  r.col(1) = -Eigen::Vector3d::UnitX();
-  r.col(2) = -Eigen::Vector3d::UnitZ();
-  Pose p = Pose::Identity();
-  p.translate(above);
-  p.rotate(r);
-  return p;
-}
-
 void writeImage(const std::string& path, const cv::Mat& image) {
   if (!cv::imwrite(path, image)) throw Error(path + ": cannot write the image");
 }
@@ -52,10 +40,6 @@ cv::Vec3b idColour(std::uint32_t id) {
   cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
   return bgr.at<cv::Vec3b>(0, 0);
 }
-
-}  // namespace
-
-namespace {
 
 // The world of a scenario file after it settled, and where its object stands.
 struct SettledScene {
@@ -104,7 +88,9 @@ SceneView renderScenario(const std::string& path, const std::string& root, Camer
       optical = scene.world->body("robot").linkPose("head_camera_optical_frame");
       break;
     case CameraChoice::kTop:
-      optical = topCamera(scene.object_on_table + Eigen::Vector3d(0, 0, 1.0));
+      // Straight down: rows run towards the robot (world -x), columns towards world -y.
+      optical =
+          render::lookAt(scene.object_on_table + Eigen::Vector3d(0, 0, 1.0), scene.object_on_table);
       break;
     case CameraChoice::kFree:
       if (!scene.camera.position)
@@ -157,9 +143,11 @@ void writeSceneView(const SceneView& v, const std::string& dir, int preview_widt
     cv::hconcat(small_rgb, small_depth, both);
     writeImage(dir + "/preview.png", both);
   }
+  std::vector<cv::Vec3b> palette;
+  for (std::uint32_t id = 0; id < f.id_names.size(); ++id) palette.push_back(idColour(id));
   cv::Mat seg(f.height, f.width, CV_8UC3);
   for (int r = 0; r < f.height; ++r) {
-    for (int col = 0; col < f.width; ++col) seg.at<cv::Vec3b>(r, col) = idColour(f.idAt(col, r));
+    for (int col = 0; col < f.width; ++col) seg.at<cv::Vec3b>(r, col) = palette.at(f.idAt(col, r));
   }
   writeImage(dir + "/seg.png", seg);
   const render::CameraIntrinsics& k = v.camera.intrinsics();
