@@ -50,6 +50,12 @@ ModelCard ModelCard::fromJson(const nlohmann::json& j, const std::string& origin
 }
 
 Model::Model(const ModelCard& card) : card_(card), impl_(std::make_unique<Impl>()) {
+  // GG-CNN2 halves the image twice and the U-Net four times; the decoders must land on S again.
+  const int multiple = card.network.backbone == Backbone::kGgCnn2 ? 4 : 16;
+  if (card.input_size < multiple || card.input_size % multiple != 0)
+    throw Error("model: input size " + std::to_string(card.input_size) +
+                " px must be a multiple of " + std::to_string(multiple) + " for " +
+                toString(card.network.backbone));
   impl_->network = internal::makeNetwork(card.network);
 }
 

@@ -70,6 +70,10 @@ TEST(Model, CardThatDoesNotFitTheWeightsIsNamed) {
               ::testing::HasSubstr("card.json: the model card has no 'bins'"));
   EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "nothing"); }),
               ::testing::HasSubstr("no model card"));
+  ModelCard odd = card(Backbone::kUNet, 3);
+  odd.input_size = 100;
+  EXPECT_THAT(testing::errorOf([&] { Model m(odd); }),
+              ::testing::HasSubstr("input size 100 px must be a multiple of 16 for unet"));
 }
 
 }  // namespace
