@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the Google Benchmark binaries pinned to one core and prints their tables; the figures in
-# docs/RESULTS.md come from here. Usage: scripts/bench.sh [maps|sim|render] [extra benchmark flags]
+# docs/RESULTS.md come from here. Usage: scripts/bench.sh [maps|sim|render|orange] [extra flags]
 # (render is not pinned: llvmpipe renders with every core, as the camera would in a trial)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,4 +17,7 @@ if [ "$which" = all ] || [ "$which" = sim ]; then
 fi
 if [ "$which" = all ] || [ "$which" = render ]; then
   "$here/build/tests/render_benchmark" "$@"
+fi
+if [ "$which" = all ] || [ "$which" = orange ]; then
+  "$here/build/tests/orange_benchmark" "$@"  # sets its own thread counts (1 and 2)
 fi
