@@ -1,6 +1,7 @@
 add_library(orangesim_experiment
   hold.cc
   robot_hold.cc
+  robot_scene.cc
   judge.cc
   render_scene.cc
   robot_view.cc

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "experiment/hold.h"
+#include "experiment/robot_scene.h"
 #include "sim/gripper_controller.h"
 #include "sim/hand_controller.h"
 #include "sim/joint_controller.h"
@@ -19,14 +20,6 @@ namespace {
 const char* const kTcp = "gripper_grasping_frame";
 constexpr double kOpening = 0.04;  // m per finger
 
-std::vector<std::string> servoedJoints() {
-  std::vector<std::string> joints{"torso_lift_joint", "head_1_joint", "head_2_joint"};
-  for (const char* side : {"left", "right"}) {
-    for (int k = 1; k <= 7; ++k) joints.push_back(fmt::format("arm_{}_{}_joint", side, k));
-  }
-  return joints;
-}
-
 }  // namespace
 
 HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const std::string& root) {
@@ -34,9 +27,7 @@ HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const std::string& r
   sim::World world(sc.physics);
   HoldRecord record;
   try {
-    world.addStaticBox("table", {1.2, 0.8, 0.04}, poseAt(0.8, 0, sc.table_height - 0.02));
-    sim::Body& robot = world.addBody(sim::loadUrdf(root + "/robots/tiago_dual/tiago_dual.urdf"),
-                                     Pose::Identity(), true, "robot");
+    sim::Body& robot = addRobotAtTable(world, root, sc.table_height);
     // With every arm joint at zero the grasp frame points along +x, fingers closing along y; the
     // torso alone sets its height.
     const double tcp_z0 = robot.linkPose(kTcp).translation().z();
@@ -58,7 +49,7 @@ HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const std::string& r
                       poseAt(tcp.x(), tcp.y(), sc.table_height + 0.001), false, "object");
     if (sc.object_friction >= 0) object.setLateralFriction(-1, sc.object_friction);
 
-    sim::JointPositionController joints(world, robot, servoedJoints());
+    sim::JointPositionController joints(world, robot, robotServoedJoints());
     sim::ParallelGripperController gripper(world, robot, "gripper_left_finger_joint",
                                            "gripper_right_finger_joint");
     gripper.open(kOpening);

@@ -4,21 +4,14 @@
 
 #include "core/error.h"
 #include "experiment/hold.h"
+#include "experiment/robot_scene.h"
 #include "sim/joint_controller.h"
 
 namespace orangesim::experiment {
 
 std::unique_ptr<sim::World> buildRobotView(const RobotViewScenario& sc, const std::string& root) {
   auto world = std::make_unique<sim::World>();
-  world->addStaticBox("table", {1.2, 0.8, 0.04}, poseAt(0.8, 0, sc.table_height - 0.02));
-  sim::Body& robot = world->addBody(sim::loadUrdf(root + "/robots/tiago_dual/tiago_dual.urdf"),
-                                    Pose::Identity(), true, "robot");
-  std::vector<std::string> servoed;
-  for (const sim::Joint& j : robot.joints()) {
-    if (j.moves() && j.effort > 0 && j.name.rfind("hand_", 0) != 0 &&
-        j.name.rfind("gripper_", 0) != 0)
-      servoed.push_back(j.name);
-  }
+  sim::Body& robot = addRobotAtTable(*world, root, sc.table_height);
   for (const auto& [name, position] : sc.joints) {
     const sim::Joint& j = robot.joint(name);  // throws for an unknown joint
     if (position < j.lower || position > j.upper)
@@ -30,7 +23,7 @@ std::unique_ptr<sim::World> buildRobotView(const RobotViewScenario& sc, const st
       poseAt(sc.object_position.x(), sc.object_position.y(), sc.table_height + 0.001);
   object_pose.rotate(Eigen::AngleAxisd(sc.object_yaw, Eigen::Vector3d::UnitZ()));
   world->addBody(sim::loadUrdf(objectUrdfPath(root, sc.object_id)), object_pose, false, "object");
-  sim::JointPositionController servos(*world, robot, servoed);
+  sim::JointPositionController servos(*world, robot, robotServoedJoints());
   world->stepFor(sc.settle_time);
   return world;
 }

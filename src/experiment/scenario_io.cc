@@ -21,6 +21,11 @@ double fraction(const Config& c, const std::string& key, double fallback) {
   return v;
 }
 
+// The scenario's `name`, by default its file name without the extension.
+std::string scenarioName(const Config& c) {
+  return c.text("name", fs::path(c.origin()).stem().string());
+}
+
 }  // namespace
 
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
@@ -107,7 +112,7 @@ HoldScenario parseHoldScenario(const Config& c, const std::string& project_root)
   c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction", "contacts",
                "effector", "grasp", "table", "motion", "physics", "judge", "hand", "camera"});
   HoldScenario s;
-  s.name = c.text("name", fs::path(c.origin()).stem().string());
+  s.name = scenarioName(c);
   s.effector = parseEffector(c.text("effector"));
 
   const std::string object = c.text("object");
@@ -193,6 +198,13 @@ HoldScenario loadHoldScenario(const std::string& path, const std::string& projec
 
 namespace {
 
+// The scenario's `table`, where only its height may be set (the robot's scenes).
+double robotTableHeight(const Config& c, double fallback) {
+  const Config table = c.section("table");
+  table.allowOnly({"height"});
+  return table.number("height", fallback);
+}
+
 // The scenario's `object`, an id under project_root/objects/ whose URDF must exist.
 std::string objectId(const Config& c, const std::string& project_root) {
   const std::string id = c.text("object");
@@ -209,13 +221,11 @@ RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& pro
   c.allowOnly({"name", "object", "object_friction", "effector", "grasp_height", "table", "motion",
                "physics", "judge"});
   RobotHoldScenario s;
-  s.name = c.text("name", fs::path(c.origin()).stem().string());
+  s.name = scenarioName(c);
   s.object_id = objectId(c, project_root);
   s.object_friction = c.number("object_friction", -1.0);
   s.grasp_height = c.number("grasp_height", s.grasp_height);
-  const Config table = c.section("table");
-  table.allowOnly({"height"});
-  s.table_height = table.number("height", s.table_height);
+  s.table_height = robotTableHeight(c, s.table_height);
   const Config motion = c.section("motion");
   motion.allowOnly({"close_time", "lift", "lift_speed"});
   s.close_time = motion.number("close_time", s.close_time);
@@ -268,16 +278,14 @@ RobotViewScenario parseRobotViewScenario(const Config& c, const std::string& pro
   c.allowOnly({"name", "object", "object_position", "object_yaw", "effector", "table", "joints",
                "settle_time", "camera"});
   RobotViewScenario s;
-  s.name = c.text("name", fs::path(c.origin()).stem().string());
+  s.name = scenarioName(c);
   s.object_id = objectId(c, project_root);
   if (c.has("object_position")) {
     const auto xy = c.numbers("object_position", 2);
     s.object_position = {xy[0], xy[1]};
   }
   s.object_yaw = c.number("object_yaw", s.object_yaw);
-  const Config table = c.section("table");
-  table.allowOnly({"height"});
-  s.table_height = table.number("height", s.table_height);
+  s.table_height = robotTableHeight(c, s.table_height);
   const Config joints = c.section("joints");
   for (const std::string& name : joints.keys()) s.joints[name] = joints.number(name);
   s.settle_time = nonNegative(c, "settle_time", s.settle_time);

@@ -1,0 +1,20 @@
+// experiment: the robot's standard scene, shared by the robot hold and the robot view: the robot
+// at the origin facing +x, fixed base, and the table in front of it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/world.h"
+
+namespace orangesim::experiment {
+
+// Adds the 1.2 x 0.8 m table (top at `table_height`, centred 0.8 m ahead) and the TIAGo++-like
+// robot ("robot") to `world`; returns the robot.
+sim::Body& addRobotAtTable(sim::World& world, const std::string& project_root, double table_height);
+
+// The joints a position controller holds during a trial: torso lift, head pan and tilt, and both
+// arms' seven joints (the gripper and the hand have their own controllers).
+std::vector<std::string> robotServoedJoints();
+
+}  // namespace orangesim::experiment
