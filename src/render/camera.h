@@ -43,10 +43,6 @@ class Camera {
   Eigen::Vector3d project(const Eigen::Vector3d& world_point) const;
   // The world point at pixel coordinates (u, v) and depth (m): project's inverse.
   Eigen::Vector3d deproject(double u, double v, double depth) const;
-  // The same for the centre of pixel (column, row).
-  Eigen::Vector3d deprojectPixel(int column, int row, double depth) const {
-    return deproject(column + 0.5, row + 0.5, depth);
-  }
 
   // OpenGL's view and projection matrices (column vectors, GL's eye frame: x right, y up,
   // looking along -z; window row 0 at the bottom). Their product maps a world point to clip

@@ -88,10 +88,6 @@ std::string makeContext(EGLDisplay display, bool pbuffer, GlContext::Egl& out) {
   return "";
 }
 
-bool hasExtension(EGLDisplay display, const char* name) {
-  return epoxy_has_egl_extension(display, name);
-}
-
 }  // namespace
 
 GlContext::GlContext() : egl_(std::make_unique<Egl>()) {
@@ -106,8 +102,9 @@ GlContext::GlContext() : egl_(std::make_unique<Egl>()) {
       tried += (tried.empty() ? "" : "; ") + name + ": " + why;
     }
   };
-  const bool client_platforms = hasExtension(EGL_NO_DISPLAY, "EGL_EXT_platform_base");
-  if (client_platforms && hasExtension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless")) {
+  const bool client_platforms = epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_platform_base");
+  if (client_platforms &&
+      epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless")) {
     attempt(
         "surfaceless",
         [] {
@@ -120,7 +117,7 @@ GlContext::GlContext() : egl_(std::make_unique<Egl>()) {
   }
   attempt(
       "pbuffer", [] { return eglGetDisplay(EGL_DEFAULT_DISPLAY); }, true);
-  if (client_platforms && hasExtension(EGL_NO_DISPLAY, "EGL_EXT_device_enumeration")) {
+  if (client_platforms && epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_device_enumeration")) {
     EGLint count = 0;
     eglQueryDevicesEXT(0, nullptr, &count);
     std::vector<EGLDeviceEXT> devices(std::size_t(std::max(count, 0)));

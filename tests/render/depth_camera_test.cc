@@ -11,17 +11,9 @@
 namespace orangesim::render {
 namespace {
 
-// A camera at the world origin looking along +x (optical x = world -y, optical y = world -z).
-Pose cameraAlongX(double height = 0) {
-  Eigen::Matrix3d r;
-  r.col(0) = -Eigen::Vector3d::UnitY();
-  r.col(1) = -Eigen::Vector3d::UnitZ();
-  r.col(2) = Eigen::Vector3d::UnitX();
-  Pose p = Pose::Identity();
-  p.translate(Eigen::Vector3d(0, 0, height));
-  p.rotate(r);
-  return p;
-}
+// A camera at the world origin (raised by `height`) looking along +x: optical x = world -y,
+// optical y = world -z.
+Pose cameraAlongX(double height = 0) { return lookAt({0, 0, height}, {1, 0, height}); }
 
 sim::WorldSettings still() {
   sim::WorldSettings s;
