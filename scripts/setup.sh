@@ -27,8 +27,9 @@ packages=(
   libbullet-dev liburdfdom-dev liburdfdom-tools libtinyxml2-dev
   # render/: EGL and desktop GL through libepoxy, Mesa's llvmpipe as the renderer (no GPU)
   libepoxy-dev libegl1 libopengl0 libgl1 libegl-mesa0 libgl1-mesa-dri
-  # orange/: libtorch (CPU) and tcmalloc, without which its training runs 10x slower here
-  libtorch-dev libgoogle-perftools-dev
+  # orange/: libtorch (CPU); tcmalloc, without which its training runs 6-8x slower here; OpenBLAS,
+  # without which Debian's libblas.so.3 is the reference BLAS and the networks run 2-3x slower
+  libtorch-dev libgoogle-perftools-dev libopenblas0-openmp
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -15,18 +15,15 @@ torch::nn::Conv2d conv(int in, int out, int kernel, int padding = 0, int dilatio
 struct GgCnn2Impl : NetworkImpl {
   explicit GgCnn2Impl(const NetworkSpec& spec) {
     encoder = register_module(
-        "encoder",
-        torch::nn::Sequential(conv(1, 16, 11, 5), torch::nn::ReLU(), conv(16, 16, 5, 2),
-                              torch::nn::ReLU(), torch::nn::MaxPool2d(2), conv(16, 16, 5, 2),
-                              torch::nn::ReLU(), conv(16, 16, 5, 2), torch::nn::ReLU(),
-                              torch::nn::MaxPool2d(2), conv(16, 32, 5, 4, 2), torch::nn::ReLU(),
-                              conv(32, 32, 5, 8, 4), torch::nn::ReLU()));
-    auto up = [](int in, int out) {
-      return torch::nn::ConvTranspose2d(
-          torch::nn::ConvTranspose2dOptions(in, out, 3).stride(2).padding(1).output_padding(1));
-    };
-    decoder = register_module("decoder", torch::nn::Sequential(up(32, 16), torch::nn::ReLU(),
-                                                               up(16, 16), torch::nn::ReLU()));
+        "encoder", torch::nn::Sequential(conv(1, 16, 11, 5), torch::nn::ReLU(), conv(16, 16, 5, 2),
+                                         torch::nn::ReLU(), torch::nn::Functional(maxPool2),
+                                         conv(16, 16, 5, 2), torch::nn::ReLU(), conv(16, 16, 5, 2),
+                                         torch::nn::ReLU(), torch::nn::Functional(maxPool2),
+                                         conv(16, 32, 5, 4, 2), torch::nn::ReLU(),
+                                         conv(32, 32, 5, 8, 4), torch::nn::ReLU()));
+    decoder = register_module(
+        "decoder", torch::nn::Sequential(SubpixelTransposedConv(32, 16), torch::nn::ReLU(),
+                                         SubpixelTransposedConv(16, 16), torch::nn::ReLU()));
     heads = register_module("heads", HeadLayers(16, spec));
     for (auto& p : named_parameters()) {
       if (p.key().find("weight") != std::string::npos) torch::nn::init::xavier_uniform_(p.value());
@@ -75,7 +72,7 @@ struct UNetImpl : NetworkImpl {
     std::vector<torch::Tensor> skips;
     torch::Tensor x = depth;
     for (std::size_t i = 0; i < down.size(); ++i) {
-      if (i > 0) x = torch::max_pool2d(x, 2);
+      if (i > 0) x = maxPool2(x);
       x = down[i]->forward(x);
       skips.push_back(x);
     }
@@ -92,25 +89,79 @@ struct UNetImpl : NetworkImpl {
 
 }  // namespace
 
-HeadLayersImpl::HeadLayersImpl(int features, const NetworkSpec& spec) {
-  const int n = spec.heads == Heads::kOrange ? spec.bins : 1;
-  quality = register_module("quality", conv(features, n, 1));
-  cos = register_module("cos", conv(features, n, 1));
-  sin = register_module("sin", conv(features, n, 1));
-  width = register_module("width", conv(features, n, 1));
-  if (spec.heads == Heads::kOrange) {
-    graspability = register_module("graspability", conv(features, 1, 1));
-    orientation = register_module("orientation", conv(features, n, 1));
-  }
+HeadLayersImpl::HeadLayersImpl(int features, const NetworkSpec& spec)
+    : bins(spec.heads == Heads::kOrange ? spec.bins : 1), orange(spec.heads == Heads::kOrange) {
+  maps = register_module("maps", conv(features, spec.outputChannels(), 1));
 }
 
 HeadOutputs HeadLayersImpl::forward(const torch::Tensor& f) {
-  HeadOutputs o{quality->forward(f), cos->forward(f), sin->forward(f), width->forward(f), {}, {}};
-  if (graspability) {
-    o.graspability = graspability->forward(f);
-    o.orientation = orientation->forward(f);
+  const torch::Tensor all = maps->forward(f);
+  auto map = [&](int index, int channels) { return all.narrow(1, index * bins, channels); };
+  HeadOutputs o{map(0, bins), map(1, bins), map(2, bins), map(3, bins), {}, {}};
+  if (orange) {
+    o.graspability = map(4, 1);
+    o.orientation = all.narrow(1, 4 * bins + 1, bins);
   }
   return o;
+}
+
+namespace {
+
+// For each of the 2x2 kernel's 16 entries (output phase py, px; input offset dy, dx), the index
+// into the flattened 3x3 transposed kernel, or 9 (a zero) where that phase takes no tap. Output row
+// 2m reads input row m through kernel row 1; row 2m + 1 reads row m through kernel row 2 and row
+// m + 1 through kernel row 0 (y = 2i - 1 + k, from stride 2 and padding 1).
+torch::Tensor subpixelTaps() {
+  auto tap = [](int phase, int offset) {
+    return phase == 0 ? (offset == 0 ? 1 : -1) : 2 - 2 * offset;
+  };
+  std::vector<std::int64_t> index;
+  for (int py = 0; py < 2; ++py)
+    for (int px = 0; px < 2; ++px)
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+          const int ky = tap(py, dy), kx = tap(px, dx);
+          index.push_back(ky < 0 || kx < 0 ? 9 : 3 * ky + kx);
+        }
+  return torch::tensor(index, torch::kLong);
+}
+
+}  // namespace
+
+SubpixelTransposedConvImpl::SubpixelTransposedConvImpl(int in, int out) {
+  // ConvTranspose2d's default initialisation (the caller re-initialises the weights anyway).
+  weight = register_parameter("weight", torch::empty({in, out, 3, 3}));
+  bias = register_parameter("bias", torch::empty({out}));
+  torch::nn::init::kaiming_uniform_(weight, std::sqrt(5.0));
+  const double bound = 1.0 / std::sqrt(double(out) * 9.0);
+  torch::nn::init::uniform_(bias, -bound, bound);
+}
+
+torch::Tensor SubpixelTransposedConvImpl::forward(const torch::Tensor& x) {
+  const torch::Tensor taps = subpixelTaps();  // built per call: a static would be an inference
+                                              // tensor if made under InferenceMode
+  const std::int64_t in = weight.size(0), out = weight.size(1);
+  const torch::Tensor padded_kernel =
+      torch::cat({weight.reshape({in, out, 9}), torch::zeros({in, out, 1}, weight.options())}, 2);
+  const torch::Tensor kernel = padded_kernel.index_select(2, taps)
+                                   .view({in, out, 2, 2, 2, 2})
+                                   .permute({1, 2, 3, 0, 4, 5})
+                                   .reshape({4 * out, in, 2, 2});
+  const torch::Tensor phases =
+      torch::conv2d(torch::constant_pad_nd(x, {0, 1, 0, 1}), kernel, bias.repeat_interleave(4));
+  return torch::pixel_shuffle(phases, 2);
+}
+
+torch::Tensor maxPool2(const torch::Tensor& x) {
+  if (torch::GradMode::is_enabled() || x.size(-1) % 2 || x.size(-2) % 2)
+    return torch::max_pool2d(x, 2);
+  using torch::indexing::None;
+  using torch::indexing::Slice;
+  auto corner = [&](int row, int col) {
+    return x.index({"...", Slice(row, None, 2), Slice(col, None, 2)});
+  };
+  return torch::maximum(torch::maximum(corner(0, 0), corner(0, 1)),
+                        torch::maximum(corner(1, 0), corner(1, 1)));
 }
 
 std::shared_ptr<NetworkImpl> makeNetwork(const NetworkSpec& spec) {

@@ -17,14 +17,33 @@ struct HeadOutputs {
   torch::Tensor graspability, orientation;  // undefined for GG-CNN heads
 };
 
-// 1x1 convolutions from the backbone's features to the maps.
+// The 1x1 heads from the backbone's features to the maps, as one convolution whose output channels
+// are split into the maps (NetworkSpec::outputChannels: Q, cos, sin, W per bin, then Γ and O for
+// ORANGE). The same weights as one 1x1 convolution per map, in one pass over the features.
 struct HeadLayersImpl : torch::nn::Module {
   HeadLayersImpl(int features, const NetworkSpec& spec);
   HeadOutputs forward(const torch::Tensor& features);
-  torch::nn::Conv2d quality{nullptr}, cos{nullptr}, sin{nullptr}, width{nullptr},
-      graspability{nullptr}, orientation{nullptr};
+  torch::nn::Conv2d maps{nullptr};
+  int bins = 1;
+  bool orange = false;
 };
 TORCH_MODULE(HeadLayers);
+
+// A 3x3 transposed convolution of stride 2, padding 1 and output padding 1 (GG-CNN2's decoder),
+// computed as the equivalent 2x2 convolution to 4x the channels (one set per output pixel phase)
+// and a pixel shuffle. The parameters are the transposed convolution's own ([in, out, 3, 3] and
+// [out]); libtorch 1.13 runs transposed convolutions several times slower than oneDNN's ordinary
+// ones (docs/RESULTS.md), and the rearrangement is differentiable, so training uses it too.
+struct SubpixelTransposedConvImpl : torch::nn::Module {
+  SubpixelTransposedConvImpl(int in, int out);
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::Tensor weight, bias;
+};
+TORCH_MODULE(SubpixelTransposedConv);
+
+// 2x2 max pooling of stride 2. Without gradients it is the maximum of four strided views, which
+// libtorch 1.13 runs about 10x faster than max_pool2d on one image; with them, max_pool2d.
+torch::Tensor maxPool2(const torch::Tensor& x);
 
 // A network: input [batch, 1, S, S] depth (S divisible by 4 for GG-CNN2, by 16 for the U-Net).
 struct NetworkImpl : torch::nn::Module {

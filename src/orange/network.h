@@ -26,6 +26,10 @@ struct NetworkSpec {
   void check() const;
   // Output channels of the heads: 5N + 1 (ORANGE) or 4 (GG-CNN).
   int outputChannels() const;
+  // Multiply-adds of one forward pass on a size x size image: every convolution, transposed ones at
+  // their own count (each input pixel times the kernel), batch norm, ReLU and pooling left out.
+  // Twice this is the FLOP count the benchmarks hold the measured time against.
+  double forwardMultiplyAdds(int size) const;
 };
 
 std::string toString(Backbone b);                 // "ggcnn2", "unet"

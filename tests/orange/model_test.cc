@@ -59,8 +59,8 @@ TEST(Model, CardThatDoesNotFitTheWeightsIsNamed) {
   j["bins"] = 6;
   std::ofstream(dir / "m/card.json") << j.dump();
   EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "m"); }),
-              ::testing::HasSubstr("'heads.quality.weight' is [3, 16, 1, 1] but the card "
-                                   "(ggcnn2, orange maps, 6 bins) needs [6, 16, 1, 1]"));
+              ::testing::HasSubstr("'heads.maps.weight' is [16, 16, 1, 1] but the card "
+                                   "(ggcnn2, orange maps, 6 bins) needs [31, 16, 1, 1]"));
   j["backbone"] = "unet";
   std::ofstream(dir / "m/card.json") << j.dump();
   EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "m"); }), ::testing::HasSubstr("has no '"));

@@ -50,6 +50,48 @@ TEST(Networks, UNetHasThePapersSizeAtWidth64) {
   EXPECT_EQ(shape(out.graspability), (std::vector<std::int64_t>{2, 1, 64, 64}));
 }
 
+TEST(Networks, ForwardMultiplyAddsAreTheLayersSums) {
+  // ORANGE.md's figure for GG-CNN2 at 320: about 1.5 G multiply-adds (3 GFLOP).
+  const NetworkSpec ggcnn2{Backbone::kGgCnn2, Heads::kGgCnn, 1, 16};
+  EXPECT_NEAR(ggcnn2.forwardMultiplyAdds(320), 1.5e9, 0.05e9);
+  // Halving the side quarters every layer's work.
+  EXPECT_DOUBLE_EQ(ggcnn2.forwardMultiplyAdds(160) * 4, ggcnn2.forwardMultiplyAdds(320));
+  // The U-Net's work grows as its width squared, but for the first layer and the heads.
+  const NetworkSpec unet16{Backbone::kUNet, Heads::kOrange, 3, 16};
+  const NetworkSpec unet32{Backbone::kUNet, Heads::kOrange, 3, 32};
+  const double ratio = unet32.forwardMultiplyAdds(320) / unet16.forwardMultiplyAdds(320);
+  EXPECT_GT(ratio, 3.9);
+  EXPECT_LT(ratio, 4.0);
+}
+
+TEST(Networks, SubpixelTransposedConvIsTheTransposedConvolution) {
+  torch::manual_seed(3);
+  internal::SubpixelTransposedConv sub(5, 7);
+  const torch::Tensor x = torch::randn({2, 5, 6, 8});
+  const torch::Tensor reference = torch::conv_transpose2d(x, sub->weight, sub->bias, 2, 1, 1);
+  const torch::Tensor y = sub->forward(x);
+  EXPECT_EQ(shape(y), (std::vector<std::int64_t>{2, 7, 12, 16}));
+  EXPECT_LT((y - reference).abs().max().item<float>(), 1e-5);
+  // The gradients reach the transposed kernel's own parameters.
+  const torch::Tensor g = torch::randn_like(y);
+  auto grad = [&](const torch::Tensor& out) {
+    return torch::autograd::grad({out}, {sub->weight, sub->bias}, {g});
+  };
+  const auto a = grad(y), b = grad(reference);
+  for (int i = 0; i < 2; ++i) EXPECT_LT((a[i] - b[i]).abs().max().item<float>(), 1e-4);
+}
+
+TEST(Networks, FastMaxPoolIsMaxPool) {
+  const torch::Tensor x = torch::randn({1, 3, 8, 10});
+  torch::Tensor fast;
+  {
+    torch::NoGradGuard no_grad;
+    fast = internal::maxPool2(x);
+  }
+  EXPECT_TRUE(torch::equal(fast, torch::max_pool2d(x, 2)));
+  EXPECT_TRUE(torch::equal(internal::maxPool2(x), torch::max_pool2d(x, 2)));
+}
+
 TEST(Networks, SpecsAreCheckedAndNamed) {
   EXPECT_THAT(testing::errorOf([] {
                 makeNetwork({Backbone::kGgCnn2, Heads::kOrange, 0, 16});
