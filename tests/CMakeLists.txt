@@ -24,6 +24,7 @@ orangesim_test(core_test
 orangesim_test(grasp_test
   SOURCES grasp/rectangle_test.cc grasp/maps_test.cc grasp/decode_test.cc grasp/metric_test.cc
           grasp/formats_test.cc grasp/reconstruction_test.cc grasp/evaluation_test.cc
+          grasp/split_test.cc
   LIBS orangesim::grasp)
 
 orangesim_test(sim_test
@@ -38,11 +39,11 @@ orangesim_test(render_test
 
 orangesim_test(orange_test
   SOURCES orange/network_test.cc orange/preprocess_test.cc orange/loss_test.cc
-          orange/model_test.cc orange/predictor_test.cc
+          orange/model_test.cc orange/predictor_test.cc orange/schedule_test.cc
   LIBS orangesim::orange ${TCMALLOC_LIBRARY})
 
 orangesim_test(orange_training_test
-  SOURCES orange/overfit_test.cc
+  SOURCES orange/overfit_test.cc orange/trainer_test.cc
   LIBS orangesim::orange ${TCMALLOC_LIBRARY}
   LABEL slow)
 

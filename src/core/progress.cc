@@ -46,6 +46,11 @@ void ProgressBar::advance(std::size_t n) {
   draw(false);
 }
 
+void ProgressBar::setStatus(std::string status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  status_ = std::move(status);
+}
+
 void ProgressBar::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return;
@@ -68,6 +73,7 @@ void ProgressBar::draw(bool final_line) {
     line = fmt::format("\r{} [{}] {}/{} {:.1f} {}/s, {} elapsed", label_, bar, done, total_, r,
                        unit_, formatDuration(elapsedSeconds()));
   }
+  if (!status_.empty()) line += ", " + status_;
   std::fputs(line.c_str(), stderr);
   std::fputs(final_line ? "\n" : "\033[K", stderr);
   std::fflush(stderr);

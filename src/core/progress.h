@@ -19,6 +19,8 @@ class ProgressBar {
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   void advance(std::size_t n = 1);
+  // Text drawn after the rate, e.g. the running loss of a training epoch.
+  void setStatus(std::string status);
   // Draws the final state and ends the line; called by the destructor if not before.
   void finish();
 
@@ -36,6 +38,7 @@ class ProgressBar {
   std::size_t total_;
   std::string label_;
   std::string unit_;
+  std::string status_;
   std::atomic<std::size_t> done_{0};
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;

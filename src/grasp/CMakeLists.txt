@@ -11,6 +11,7 @@ add_library(orangesim_grasp
   rasterize.cc
   reconstruction.cc
   rectangle.cc
+  split.cc
   synthetic_dataset.cc
   view.cc
 )

@@ -2,10 +2,13 @@ add_library(orangesim_orange
   detail_loss.cc
   detail_networks.cc
   detail_tensors.cc
+  evaluate.cc
   model.cc
   network.cc
   predictor.cc
   preprocess.cc
+  schedule.cc
+  trainer.cc
 )
 add_library(orangesim::orange ALIAS orangesim_orange)
 # libtorch stays behind the detail_ headers; its headers are system headers (no -Wall noise).

@@ -7,15 +7,9 @@
 #include <torch/torch.h>
 
 #include "orange/detail_networks.h"
+#include "orange/loss_switches.h"
 
 namespace orangesim::orange::internal {
-
-struct LossSwitches {
-  bool regression = true;    // MSE of Q, cos, sin and W
-  bool orientation = true;   // BCE of the bin occupancy O ("bin classification")
-  bool graspability = true;  // BCE of Gamma
-  bool attention = true;     // MSE of Q * sigma(O) against Q_gt
-};
 
 // Ground-truth maps in the heads' layout ([batch, N, S, S]; graspability [batch, 1, S, S]).
 struct Targets {

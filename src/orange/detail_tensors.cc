@@ -45,6 +45,17 @@ Targets orangeTargets(const std::vector<grasp::OrangeMaps>& maps) {
           torch::stack(w), torch::stack(o), torch::stack(g)};
 }
 
+Targets ggcnnTargets(const std::vector<grasp::GgcnnMaps>& maps) {
+  std::vector<torch::Tensor> q, c, s, w;
+  for (const grasp::GgcnnMaps& m : maps) {
+    q.push_back(stack({m.quality}));
+    c.push_back(stack({m.cos2}));
+    s.push_back(stack({m.sin2}));
+    w.push_back(stack({m.width}));
+  }
+  return {torch::stack(q), torch::stack(c), torch::stack(s), torch::stack(w), {}, {}};
+}
+
 grasp::OrangeMaps orangeMaps(const HeadOutputs& out, int index) {
   torch::NoGradGuard no_grad;
   grasp::OrangeMaps m;

@@ -18,6 +18,8 @@ torch::Tensor depthBatch(const std::vector<cv::Mat>& depths);
 
 // Ground-truth ORANGE maps of a batch as loss targets.
 Targets orangeTargets(const std::vector<grasp::OrangeMaps>& maps);
+// Ground-truth GG-CNN maps of a batch (one channel each; no occupancy or graspability).
+Targets ggcnnTargets(const std::vector<grasp::GgcnnMaps>& maps);
 
 // Item `index` of a batch of ORANGE head outputs as maps for grasp/'s decoder, with the sigmoid
 // applied to the occupancy and graspability logits.

@@ -11,6 +11,16 @@ namespace orangesim::orange {
 
 namespace fs = std::filesystem;
 
+grasp::MapOptions ModelCard::mapOptions() const {
+  grasp::MapOptions m;
+  m.size = input_size;
+  m.bins = network.heads == Heads::kOrange ? network.bins : 1;
+  m.soft_quality = soft_quality;
+  m.jaw = jaw;
+  m.width_scale = width_scale;
+  return m;
+}
+
 nlohmann::json ModelCard::toJson() const {
   return {{"format", "orangesim model 1"},
           {"backbone", toString(network.backbone)},
@@ -19,6 +29,13 @@ nlohmann::json ModelCard::toJson() const {
           {"unet_width", network.unet_width},
           {"input_size", input_size},
           {"width_scale", width_scale},
+          {"soft_quality", soft_quality},
+          {"jaw", jaw == grasp::JawChoice::kSmallest ? "smallest" : "largest"},
+          {"loss",
+           {{"regression", loss.regression},
+            {"orientation", loss.orientation},
+            {"graspability", loss.graspability},
+            {"attention", loss.attention}}},
           {"training_data", training_data},
           {"scores", scores},
           {"options", options}};
@@ -37,6 +54,16 @@ ModelCard ModelCard::fromJson(const nlohmann::json& j, const std::string& origin
     c.network.unet_width = j.value("unet_width", c.network.unet_width);
     c.input_size = field("input_size").get<int>();
     c.width_scale = j.value("width_scale", c.width_scale);
+    c.soft_quality = j.value("soft_quality", c.soft_quality);
+    const std::string jaw = j.value("jaw", std::string("smallest"));
+    if (jaw != "smallest" && jaw != "largest")
+      throw Error("jaw '" + jaw + "' is neither smallest nor largest");
+    c.jaw = jaw == "smallest" ? grasp::JawChoice::kSmallest : grasp::JawChoice::kLargest;
+    const nlohmann::json loss = j.value("loss", nlohmann::json::object());
+    c.loss.regression = loss.value("regression", true);
+    c.loss.orientation = loss.value("orientation", true);
+    c.loss.graspability = loss.value("graspability", true);
+    c.loss.attention = loss.value("attention", true);
     c.training_data = j.value("training_data", std::string());
     c.scores = j.value("scores", nlohmann::json::object());
     c.options = j.value("options", nlohmann::json::object());
@@ -69,18 +96,25 @@ void Model::save(const std::string& dir) const {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw Error(dir + ": cannot create the model folder: " + ec.message());
-  std::ofstream card(dir + "/card.json");
-  card << card_.toJson().dump(2) << "\n";
-  if (!card) throw Error(dir + "/card.json: cannot write");
+  // Each file is written beside its final name and renamed over it, so an interrupted save
+  // leaves the previous model whole.
+  {
+    std::ofstream card(dir + "/card.json.tmp");
+    card << card_.toJson().dump(2) << "\n";
+    if (!card) throw Error(dir + "/card.json: cannot write");
+  }
   // One flat archive of dotted names ("encoder.0.weight"), which load() checks one by one.
   torch::serialize::OutputArchive archive;
   for (const auto& p : impl_->network->named_parameters()) archive.write(p.key(), p.value());
   for (const auto& b : impl_->network->named_buffers()) archive.write(b.key(), b.value(), true);
   try {
-    archive.save_to(dir + "/model.pt");
+    archive.save_to(dir + "/model.pt.tmp");
   } catch (const c10::Error& e) {
     throw Error(dir + "/model.pt: cannot write: " + e.what_without_backtrace());
   }
+  fs::rename(dir + "/model.pt.tmp", dir + "/model.pt", ec);
+  if (!ec) fs::rename(dir + "/card.json.tmp", dir + "/card.json", ec);
+  if (ec) throw Error(dir + ": cannot move the model files into place: " + ec.message());
 }
 
 namespace {
@@ -91,31 +125,18 @@ std::string shapeOf(const torch::Tensor& t) {
   return s.str();
 }
 
-}  // namespace
-
-Model Model::load(const std::string& dir) {
-  const std::string card_path = dir + "/card.json", weights = dir + "/model.pt";
-  std::ifstream in(card_path);
-  if (!in) throw Error(card_path + ": no model card (is " + dir + " a model folder?)");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(card_path + ": not JSON: " + e.what());
-  }
-  Model model(ModelCard::fromJson(j, card_path));
+// Reads DIR/model.pt and copies every parameter and buffer of `network` from it, after checking
+// names and shapes, so a mismatch says what differs instead of failing inside torch. `what`
+// names the network for the message.
+void copyWeights(const std::string& dir, internal::NetworkImpl& network, const std::string& what) {
+  const std::string weights = dir + "/model.pt";
   if (!fs::exists(weights)) throw Error(weights + ": no weights beside the card");
-  // Read every stored tensor, then compare names and shapes with the card's network before
-  // copying, so a mismatch says what differs instead of failing inside torch.
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(weights);
   } catch (const c10::Error& e) {
     throw Error(weights + ": cannot read the weights: " + e.what_without_backtrace());
   }
-  const std::string what = "the card (" + toString(model.card_.network.backbone) + ", " +
-                           toString(model.card_.network.heads) + " maps, " +
-                           std::to_string(model.card_.network.bins) + " bins)";
   torch::NoGradGuard no_grad;
   auto copyInto = [&](const std::string& name, torch::Tensor& target) {
     torch::Tensor stored;
@@ -126,9 +147,39 @@ Model Model::load(const std::string& dir) {
                   shapeOf(target));
     target.copy_(stored);
   };
-  for (auto& p : model.impl_->network->named_parameters()) copyInto(p.key(), p.value());
-  for (auto& b : model.impl_->network->named_buffers()) copyInto(b.key(), b.value());
+  for (auto& p : network.named_parameters()) copyInto(p.key(), p.value());
+  for (auto& b : network.named_buffers()) copyInto(b.key(), b.value());
+}
+
+std::string describe(const ModelCard& card) {
+  return "(" + toString(card.network.backbone) + ", " + toString(card.network.heads) + " maps, " +
+         std::to_string(card.network.bins) + " bins)";
+}
+
+ModelCard readCard(const std::string& dir) {
+  const std::string card_path = dir + "/card.json";
+  std::ifstream in(card_path);
+  if (!in) throw Error(card_path + ": no model card (is " + dir + " a model folder?)");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(card_path + ": not JSON: " + e.what());
+  }
+  return ModelCard::fromJson(j, card_path);
+}
+
+}  // namespace
+
+Model Model::load(const std::string& dir) {
+  Model model(readCard(dir));
+  copyWeights(dir, *model.impl_->network, "the card " + describe(model.card_));
   return model;
+}
+
+void Model::loadWeights(const std::string& dir) {
+  readCard(dir);  // a clear error when DIR is not a model folder
+  copyWeights(dir, *impl_->network, "this model " + describe(card_));
 }
 
 }  // namespace orangesim::orange

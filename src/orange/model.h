@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/maps.h"
+#include "orange/loss_switches.h"
 #include "orange/network.h"
 
 namespace orangesim::orange {
@@ -18,9 +20,17 @@ struct ModelCard {
   NetworkSpec network;
   int input_size = 320;        // S
   double width_scale = 150.0;  // map pixels that W = 1 stands for
-  std::string training_data;   // what it was trained on (free text: dataset folder, split)
+  // How its ground-truth maps were drawn and which loss terms it trained with. Inference leaves
+  // sigma(Gamma) or sigma(O) out of the final quality when their terms were off (untrained heads).
+  bool soft_quality = true;
+  grasp::JawChoice jaw = grasp::JawChoice::kSmallest;
+  LossSwitches loss;
+  std::string training_data;  // what it was trained on (free text: dataset folder, split)
   nlohmann::json scores = nlohmann::json::object();   // e.g. {"iou_0.25": 0.89}
   nlohmann::json options = nlohmann::json::object();  // training options, as given
+
+  // The ground-truth map options this model trains against (S, N, Q, jaw, width scale).
+  grasp::MapOptions mapOptions() const;
 
   nlohmann::json toJson() const;
   // Throws orangesim::Error naming `origin` and the key for a malformed card.
@@ -40,6 +50,10 @@ class Model {
   static Model load(const std::string& dir);
   // Writes DIR/card.json and DIR/model.pt (the folder is created).
   void save(const std::string& dir) const;
+  // Copies the weights of the model in DIR into this one (a warm start, as the paper fine-tunes on
+  // Cornell from Jacquard weights, or going back to the best epoch). The card stays this model's.
+  // Throws Error naming the first parameter that does not fit.
+  void loadWeights(const std::string& dir);
 
   const ModelCard& card() const { return card_; }
   ModelCard& card() { return card_; }

@@ -1,10 +1,36 @@
 #include "orange/predictor.h"
 
+#include "orange/detail_decode.h"
 #include "orange/detail_model.h"
 #include "orange/detail_tensors.h"
 #include "orange/preprocess.h"
 
 namespace orangesim::orange {
+
+namespace internal {
+
+DecodedOutputs decodeOutputs(const ModelCard& card, const HeadOutputs& out, int index) {
+  DecodedOutputs d;
+  if (card.network.heads == Heads::kOrange) {
+    d.maps = orangeMaps(out, index);
+    // A head trained by no loss term gives noise; the final quality leaves it out (factor 1).
+    if (!card.loss.graspability) d.maps.graspability.setTo(1.0);
+    if (!card.loss.orientation && !card.loss.attention)
+      for (cv::Mat& o : d.maps.occupancy) o.setTo(1.0);
+    for (int b = 0; b < d.maps.bins(); ++b)
+      d.final_quality.push_back(grasp::finalQuality(d.maps, b));
+    grasp::OrangeDecoding decoded = grasp::decodeOrange(d.maps, card.width_scale);
+    d.best = decoded.best;
+    d.per_bin = std::move(decoded.per_bin);
+  } else {
+    grasp::GgcnnDecodeOptions options;
+    options.width_scale = card.width_scale;
+    d.best = grasp::decodeGgcnn(ggcnnMaps(out, index), options);
+  }
+  return d;
+}
+
+}  // namespace internal
 
 Predictor::Predictor(const Model& model, int threads) : model_(model) {
   if (threads > 0) torch::set_num_threads(threads);
@@ -14,32 +40,23 @@ Predictor::Predictor(const Model& model, int threads) : model_(model) {
 Prediction Predictor::predict(const cv::Mat& depth, int crop) const {
   const ModelCard& card = model_.card();
   const NetworkInput in = prepareDepth(depth, card.input_size, crop);
-  Prediction p;
-  p.view = in.view;
   internal::HeadOutputs out;
   {
     c10::InferenceMode inference;
     out = model_.impl().network->forward(internal::depthBatch({in.depth}));
   }
-  if (card.network.heads == Heads::kOrange) {
-    p.maps = internal::orangeMaps(out, 0);
-    for (int b = 0; b < p.maps.bins(); ++b)
-      p.final_quality.push_back(grasp::finalQuality(p.maps, b));
-    const grasp::OrangeDecoding d = grasp::decodeOrange(p.maps, card.width_scale);
-    grasp::DecodedGrasp best = d.best;
-    best.rect = in.view.toImage(best.rect);
-    p.best = best;
-    for (grasp::DecodedGrasp g : d.per_bin) {
-      g.rect = in.view.toImage(g.rect);
-      p.per_bin.push_back(g);
-    }
-  } else {
-    const grasp::GgcnnMaps maps = internal::ggcnnMaps(out, 0);
-    grasp::GgcnnDecodeOptions options;
-    options.width_scale = card.width_scale;
-    std::optional<grasp::DecodedGrasp> g = grasp::decodeGgcnn(maps, options);
-    if (g) g->rect = in.view.toImage(g->rect);
-    p.best = g;
+  internal::DecodedOutputs d = internal::decodeOutputs(card, out, 0);
+  Prediction p;
+  p.view = in.view;
+  p.maps = std::move(d.maps);
+  p.final_quality = std::move(d.final_quality);
+  if (d.best) {
+    d.best->rect = in.view.toImage(d.best->rect);
+    p.best = d.best;
+  }
+  for (grasp::DecodedGrasp g : d.per_bin) {
+    g.rect = in.view.toImage(g.rect);
+    p.per_bin.push_back(g);
   }
   return p;
 }

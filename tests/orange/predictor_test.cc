@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "orange/detail_decode.h"
 #include "orange/detail_model.h"
 
 namespace orangesim::orange {
@@ -52,6 +53,26 @@ TEST(Predictor, GgcnnHeadsUseTheBaselinesDecoding) {
   EXPECT_TRUE(p.per_bin.empty());
   EXPECT_TRUE(p.final_quality.empty());
   EXPECT_DOUBLE_EQ(p.view.scale, 64.0 / 480);
+}
+
+// A head that no loss term trained is left out of the final quality: with Gamma's logits at -20
+// (sigma ~ 2e-9) the trained model's quality is ~0, the one trained without the Gamma term
+// ignores it.
+TEST(Predictor, UntrainedHeadsAreLeftOutOfTheFinalQuality) {
+  ModelCard card;
+  card.network = {Backbone::kGgCnn2, Heads::kOrange, 2, 16};
+  internal::HeadOutputs out;
+  for (torch::Tensor* t : {&out.quality, &out.cos, &out.sin, &out.width, &out.orientation})
+    *t = torch::full({1, 2, 8, 8}, 0.5);
+  out.graspability = torch::full({1, 1, 8, 8}, -20.0);
+  EXPECT_LT(internal::decodeOutputs(card, out, 0).best->score, 1e-6);
+  card.loss.graspability = false;
+  EXPECT_NEAR(internal::decodeOutputs(card, out, 0).best->score, 0.5 / (1 + std::exp(-0.5)), 1e-6);
+  // O is trained by the bin classification or by the attention term; without both it is out.
+  card.loss.orientation = false;
+  EXPECT_NEAR(internal::decodeOutputs(card, out, 0).best->score, 0.5 / (1 + std::exp(-0.5)), 1e-6);
+  card.loss.attention = false;
+  EXPECT_NEAR(internal::decodeOutputs(card, out, 0).best->score, 0.5, 1e-6);
 }
 
 }  // namespace

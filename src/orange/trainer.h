@@ -1,0 +1,65 @@
+// orange: training a model on a Jacquard- or Cornell-format dataset (ORANGE.md "Training"):
+// an object-wise split, Adam at 0.002 in batches of 8, the plateau or exponential schedule with
+// early stopping, a checkpoint after every epoch (resumable), a progress bar and one JSONL line
+// per epoch. The best model (lowest validation loss) is kept in the output folder.
+//
+// Output folder:  card.json, model.pt           the best model so far
+//                 train_log.jsonl               one line per epoch
+//                 checkpoint/                   the latest epoch: model, optimizer, trainer state
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "grasp/split.h"
+#include "orange/model.h"
+#include "orange/schedule.h"
+
+namespace orangesim::orange {
+
+struct TrainOptions {
+  std::string dataset;  // folder
+  std::string out;      // model folder; must not hold a model unless resuming
+  ModelCard card;       // network, input size, maps and loss switches
+  ScheduleOptions schedule;
+  int batch = 8;
+  grasp::SplitOptions split;
+  int threads = 0;  // torch intra-op threads; 0 keeps torch's default
+  std::uint64_t seed = 1;
+  std::string init_from;  // a model folder to warm-start from
+  bool resume = false;    // continue from out/checkpoint
+  // 0 = all; otherwise that many images, evenly spread over the part (quick runs and tests).
+  int max_train_images = 0;
+  int max_val_images = 0;
+  bool progress = true;  // progress bar on a terminal
+};
+
+struct EpochRecord {
+  int epoch = 0;  // 0-based
+  double rate = 0;
+  double train_loss = 0;
+  double train_regression = 0, train_orientation = 0, train_graspability = 0, train_attention = 0;
+  double val_loss = 0;
+  std::array<double, 3> val_accuracy{};  // IoU 0.25 / 0.30 / 0.50, best grasp per image
+  double images_per_second = 0;          // training images
+  double seconds = 0;                    // the whole epoch, validation included
+  bool best = false;
+  std::string action;  // "continue", "cut and restore", "stop"
+};
+
+struct TrainSummary {
+  int epochs_run = 0;  // in this call (a resumed run counts only its own)
+  int last_epoch = -1;
+  int best_epoch = -1;
+  double best_val_loss = 0;
+  std::array<double, 3> best_val_accuracy{};
+  std::string stop_reason;
+  int train_images = 0, val_images = 0, test_images = 0;
+};
+
+// Throws orangesim::Error for a bad dataset, split, output folder or checkpoint, and when the
+// loss becomes NaN (the weights of the last good epoch are kept on disk).
+TrainSummary train(const TrainOptions& options);
+
+}  // namespace orangesim::orange
