@@ -5,8 +5,13 @@ add_executable(orangesim
   hold_command.cc
   maps_command.cc
   render_command.cc
+  train_command.cc
+  predict_command.cc
+  ablation_command.cc
   options.cc
 )
-target_link_libraries(orangesim PRIVATE orangesim::grasp orangesim::experiment CLI11::CLI11)
+# orangesim runs networks: tcmalloc (CMakeLists.txt says why).
+target_link_libraries(orangesim PRIVATE orangesim::grasp orangesim::experiment orangesim::orange
+                      CLI11::CLI11 ${TCMALLOC_LIBRARY})
 target_compile_definitions(orangesim PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(orangesim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

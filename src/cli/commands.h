@@ -11,5 +11,8 @@ void addEvalCommand(CLI::App& app);
 void addDatasetCommand(CLI::App& app);
 void addHoldCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addTrainCommand(CLI::App& app);
+void addPredictCommand(CLI::App& app);
+void addAblationCommand(CLI::App& app);
 
 }  // namespace orangesim::cli

@@ -1,15 +1,21 @@
-// cli: `orangesim eval` — scores predicted grasps (any method, Jacquard format) against a
-// dataset with the Jacquard/Cornell rule.
+// cli: `orangesim eval` — scores grasps against a dataset with the Jacquard/Cornell rule: those
+// of a model (run on a split of the dataset) or predictions of any method in Jacquard format.
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <numeric>
 
 #include <fmt/format.h>
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "core/error.h"
 #include "core/log.h"
 #include "core/table.h"
 #include "grasp/evaluation.h"
+#include "grasp/jacquard.h"
+#include "grasp/split.h"
+#include "orange/evaluate.h"
 
 namespace orangesim::cli {
 namespace {
@@ -17,31 +23,91 @@ namespace {
 struct EvalArgs {
   DatasetFlags dataset;
   std::string predictions;
+  std::string model;
+  std::string split = "test";
+  std::string write_predictions;
+  int threads = 0;
+  std::string precision = "fp32";
+  bool no_progress = false;
   std::string per_image;
   double iou = 0.25;
   MetricFlags metric;
 };
 
+// Accuracy at the standard thresholds, and at the user's when it is another.
+Table accuracyTable(const grasp::Accuracy& accuracy, double custom_iou, long custom_hits) {
+  Table t{{"IoU threshold", "accuracy (%)", "hits"}, {}};
+  for (std::size_t i = 0; i < grasp::Accuracy::kThresholds.size(); ++i) {
+    t.rows.push_back({fmt::format("{:.2f}", grasp::Accuracy::kThresholds[i]),
+                      fmt::format("{:.2f}", 100.0 * accuracy.fraction(i)),
+                      std::to_string(accuracy.hits[i])});
+  }
+  bool standard = false;
+  for (double x : grasp::Accuracy::kThresholds) standard |= std::abs(x - custom_iou) < 1e-12;
+  if (!standard) {
+    t.rows.push_back({fmt::format("{:.2f}", custom_iou),
+                      fmt::format("{:.2f}", 100.0 * double(custom_hits) / double(accuracy.images)),
+                      std::to_string(custom_hits)});
+  }
+  return t;
+}
+
+// The split the model was trained with (its card), so "test" is what it never saw.
+grasp::SplitOptions trainingSplit(const orange::ModelCard& card) {
+  grasp::SplitOptions s;
+  const nlohmann::json split = card.options.value("split", nlohmann::json::object());
+  s.train = split.value("train", s.train);
+  s.val = split.value("val", s.val);
+  s.val_is_test = split.value("val_is_test", s.val_is_test);
+  return s;
+}
+
+void runModelEval(const EvalArgs& a) {
+  const grasp::Dataset dataset = a.dataset.open();
+  const orange::Model model = orange::Model::load(a.model);
+  // "all" needs no split (a dataset of other objects than the training set's, say).
+  std::vector<int> indices(dataset.size());
+  std::iota(indices.begin(), indices.end(), 0);
+  if (a.split != "all")
+    indices = grasp::splitByObject(dataset, trainingSplit(model.card())).part(a.split);
+  orange::EvaluateOptions options;
+  options.match = a.metric.matchOptions();
+  options.rule = a.metric.hitRule();
+  options.threads = a.threads;
+  options.precision = orange::parsePrecision(a.precision);
+  options.progress = !a.no_progress;
+  const orange::ModelEvaluation e = orange::evaluateModel(model, dataset, indices, options);
+  long custom_hits = 0;
+  for (const orange::ImageResult& r : e.images)
+    custom_hits += grasp::isHit(r.match.best_iou, a.iou, a.metric.hitRule()) ? 1 : 0;
+  std::cout << accuracyTable(e.accuracy, a.iou, custom_hits).toText()
+            << fmt::format(
+                   "{}: {} images of the {} split of {} ({:.1f} images/s); angle within "
+                   "30 deg of any ground truth, IoU {}\n",
+                   a.model, e.accuracy.images, a.split, a.dataset.folder,
+                   e.accuracy.images / std::max(e.seconds, 1e-9), a.metric.hit);
+  if (!a.write_predictions.empty()) {
+    std::filesystem::create_directories(a.write_predictions);
+    for (const orange::ImageResult& r : e.images) {
+      const grasp::Sample& s = dataset.samples()[std::size_t(r.index)];
+      std::vector<grasp::GraspRect> best;
+      if (r.best) best.push_back(*r.best);
+      grasp::writeJacquardGrasps(a.write_predictions + "/" + s.name + "_grasps.txt", best);
+    }
+    std::cout << "wrote " << e.images.size() << " prediction files (Jacquard format) to "
+              << a.write_predictions << "\n";
+  }
+}
+
 void runEval(const EvalArgs& a) {
+  if (a.predictions.empty() == a.model.empty())
+    throw Error("eval: give either --model (to run a model) or --predictions (to score files)");
+  if (!a.model.empty()) return runModelEval(a);
   const grasp::Dataset dataset = a.dataset.open();
   const grasp::Predictions predictions = grasp::readPredictions(a.predictions);
   const auto r = grasp::evaluatePredictions(dataset, predictions, a.metric.matchOptions(),
                                             a.metric.hitRule(), a.iou);
-  Table t{{"IoU threshold", "accuracy (%)", "hits"}, {}};
-  for (std::size_t i = 0; i < grasp::Accuracy::kThresholds.size(); ++i) {
-    t.rows.push_back({fmt::format("{:.2f}", grasp::Accuracy::kThresholds[i]),
-                      fmt::format("{:.2f}", 100.0 * r.accuracy.fraction(i)),
-                      std::to_string(r.accuracy.hits[i])});
-  }
-  bool standard = false;
-  for (double x : grasp::Accuracy::kThresholds) standard |= std::abs(x - a.iou) < 1e-12;
-  if (!standard) {
-    t.rows.push_back(
-        {fmt::format("{:.2f}", a.iou),
-         fmt::format("{:.2f}", 100.0 * double(r.hits_at_custom) / double(r.accuracy.images)),
-         std::to_string(r.hits_at_custom)});
-  }
-  std::cout << t.toText()
+  std::cout << accuracyTable(r.accuracy, a.iou, r.hits_at_custom).toText()
             << fmt::format("{} images; angle within 30 deg of any ground truth, IoU {}\n",
                            r.accuracy.images, a.metric.hit);
   if (r.missing > 0)
@@ -61,14 +127,27 @@ void runEval(const EvalArgs& a) {
 
 void addEvalCommand(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
-  CLI::App* sub =
-      app.add_subcommand("eval", "Score predicted grasps against a dataset (IoU 0.25/0.30/0.50)");
+  CLI::App* sub = app.add_subcommand("eval",
+                                     "Score a model's or any predicted grasps against a dataset "
+                                     "(IoU 0.25/0.30/0.50)");
   args->dataset.add(*sub);
+  sub->add_option("--model", args->model, "a model folder: run it on --split of the dataset")
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--split", args->split,
+                  "with --model: test, val, train (the model's own object-wise split) or all")
+      ->check(CLI::IsMember({"test", "val", "train", "all"}))
+      ->capture_default_str();
+  sub->add_option("--write-predictions", args->write_predictions,
+                  "with --model: write each image's best grasp here (<image>_grasps.txt)");
+  sub->add_option("--threads", args->threads, "with --model: torch threads (0: default)");
+  sub->add_option("--precision", args->precision, "with --model: fp32 or bf16 arithmetic")
+      ->check(CLI::IsMember({"fp32", "bf16"}))
+      ->capture_default_str();
+  sub->add_flag("--no-progress", args->no_progress, "no progress bar");
   sub->add_option(
          "--predictions", args->predictions,
          "folder of <image>_grasps.txt files, or one file of 'image_name x;y;theta;opening;jaw' "
          "lines; the first grasp of an image is its prediction")
-      ->required()
       ->check(CLI::ExistingPath);
   sub->add_option("--iou", args->iou, "an extra IoU threshold to report")
       ->check(CLI::Range(0.0, 1.0))

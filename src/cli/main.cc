@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   orangesim::cli::addDatasetCommand(app);
   orangesim::cli::addHoldCommand(app);
   orangesim::cli::addRenderCommand(app);
+  orangesim::cli::addTrainCommand(app);
+  orangesim::cli::addPredictCommand(app);
+  orangesim::cli::addAblationCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -23,7 +23,8 @@ DecodedGrasp orangeGraspAt(const OrangeMaps& maps, int bin, int row, int col, do
   d.rect.center = {double(row), double(col)};
   d.rect.angle = wrapAngle(
       0.5 * std::atan2(maps.sin2[bin].at<float>(row, col), maps.cos2[bin].at<float>(row, col)));
-  d.rect.opening = width_scale * maps.width[bin].at<float>(row, col);
+  // A network's width output can dip below 0; no gripper opens less than closed.
+  d.rect.opening = width_scale * std::max(0.0f, maps.width[bin].at<float>(row, col));
   d.rect.jaw = d.rect.opening / 2;
   return d;
 }
@@ -170,7 +171,7 @@ std::optional<DecodedGrasp> decodeGgcnn(const GgcnnMaps& maps, const GgcnnDecode
     d.rect.angle = wrapAngle(0.5 * std::atan2(gaussianAt(maps.sin2, r, c, o.angle_sigma),
                                               gaussianAt(maps.cos2, r, c, o.angle_sigma)));
   }
-  d.rect.opening = o.width_scale * gaussianAt(maps.width, r, c, o.width_sigma);
+  d.rect.opening = o.width_scale * std::max(0.0, gaussianAt(maps.width, r, c, o.width_sigma));
   d.rect.jaw = d.rect.opening / 2;
   return d;
 }

@@ -23,7 +23,7 @@ cv::Mat heatOverlay(const cv::Mat& bgr, const cv::Mat& value) {
   for (int r = 0; r < out.rows; ++r) {
     for (int c = 0; c < out.cols; ++c) {
       const float a = std::min(1.0f, value.at<float>(r, c));
-      if (a <= 0) continue;
+      if (a <= 0.02f) continue;  // a network's near-zero noise would tint everything
       const float alpha = 0.35f + 0.5f * a;
       auto& px = out.at<cv::Vec3b>(r, c);
       const auto& h = heat.at<cv::Vec3b>(r, c);
@@ -81,6 +81,33 @@ cv::Mat orangePanels(const cv::Mat& depth_bgr, const OrangeMaps& maps, const Ora
   }
   cv::Mat out;
   cv::hconcat(panels, out);
+  return out;
+}
+
+cv::Mat orangeStages(const cv::Mat& depth_bgr, const OrangeMaps& maps, const OrangeDecoding& d) {
+  const int n = maps.bins();
+  std::vector<cv::Mat> rows;
+  for (int stage = 0; stage < 3; ++stage) {
+    std::vector<cv::Mat> panels;
+    for (int b = 0; b < n; ++b) {
+      cv::Mat value = maps.quality[std::size_t(b)].clone();
+      if (stage >= 1) cv::multiply(value, maps.graspability, value);
+      if (stage >= 2) cv::multiply(value, maps.occupancy[std::size_t(b)], value);
+      cv::Mat panel = heatOverlay(depth_bgr, value);
+      const DecodedGrasp& g = d.per_bin[std::size_t(b)];
+      if (stage == 2 && g.score > 0)
+        drawGrasp(panel, g.rect, b == d.best.bin ? kBestGrasp : kBinGrasp);
+      const char* name = stage == 0 ? "Q" : stage == 1 ? "Q*G" : "Q*G*O";
+      const int lo = -90 + 180 * b / n, hi = -90 + 180 * (b + 1) / n;
+      label(panel, fmt::format("{}  bin {} [{}, {}) deg", name, b, lo, hi));
+      panels.push_back(panel);
+    }
+    cv::Mat row;
+    cv::hconcat(panels, row);
+    rows.push_back(row);
+  }
+  cv::Mat out;
+  cv::vconcat(rows, out);
   return out;
 }
 

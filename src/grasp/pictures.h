@@ -20,6 +20,10 @@ void drawGrasp(cv::Mat& bgr, const GraspRect& g, const cv::Scalar& color);
 // drawn, and the overall best highlighted. Panels side by side, labelled by angle range.
 cv::Mat orangePanels(const cv::Mat& depth_bgr, const OrangeMaps& maps, const OrangeDecoding& d);
 
+// The paper's figure of intermediate maps: a row per stage (Q alone, Q*Gamma, Q*Gamma*O) and a
+// column per bin, each over `depth_bgr`, with each bin's best grasp on the last row.
+cv::Mat orangeStages(const cv::Mat& depth_bgr, const OrangeMaps& maps, const OrangeDecoding& d);
+
 // GG-CNN's filtered quality over the depth with its decoded grasp (if any).
 cv::Mat ggcnnPanel(const cv::Mat& depth_bgr, const cv::Mat& filtered_quality,
                    const std::optional<DecodedGrasp>& d);

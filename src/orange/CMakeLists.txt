@@ -1,4 +1,5 @@
 add_library(orangesim_orange
+  ablation.cc
   detail_loss.cc
   detail_networks.cc
   detail_tensors.cc

@@ -1,5 +1,7 @@
 #include "orange/detail_networks.h"
 
+#include "core/error.h"
+
 namespace orangesim::orange::internal {
 
 namespace {
@@ -22,8 +24,8 @@ struct GgCnn2Impl : NetworkImpl {
                                          conv(16, 32, 5, 4, 2), torch::nn::ReLU(),
                                          conv(32, 32, 5, 8, 4), torch::nn::ReLU()));
     decoder = register_module(
-        "decoder", torch::nn::Sequential(SubpixelTransposedConv(32, 16), torch::nn::ReLU(),
-                                         SubpixelTransposedConv(16, 16), torch::nn::ReLU()));
+        "decoder", torch::nn::Sequential(SubpixelTransposedConv(32, 16, 3), torch::nn::ReLU(),
+                                         SubpixelTransposedConv(16, 16, 3), torch::nn::ReLU()));
     heads = register_module("heads", HeadLayers(16, spec));
     for (auto& p : named_parameters()) {
       if (p.key().find("weight") != std::string::npos) torch::nn::init::xavier_uniform_(p.value());
@@ -60,9 +62,8 @@ struct UNetImpl : NetworkImpl {
     const int outs[4] = {4 * w, 2 * w, w, w};
     for (int i = 0; i < 4; ++i) {
       const int skip = widths[3 - i];
-      upsample.push_back(register_module(
-          "upsample" + std::to_string(i),
-          torch::nn::ConvTranspose2d(torch::nn::ConvTranspose2dOptions(in, in, 2).stride(2))));
+      upsample.push_back(
+          register_module("upsample" + std::to_string(i), SubpixelTransposedConv(in, in, 2)));
       up.push_back(register_module("up" + std::to_string(i), doubleConv(in + skip, outs[i])));
       in = outs[i];
     }
@@ -83,7 +84,7 @@ struct UNetImpl : NetworkImpl {
     return heads->forward(x);
   }
   std::vector<torch::nn::Sequential> down, up;
-  std::vector<torch::nn::ConvTranspose2d> upsample;
+  std::vector<SubpixelTransposedConv> upsample;
   HeadLayers heads{nullptr};
 };
 
@@ -128,19 +129,27 @@ torch::Tensor subpixelTaps() {
 
 }  // namespace
 
-SubpixelTransposedConvImpl::SubpixelTransposedConvImpl(int in, int out) {
-  // ConvTranspose2d's default initialisation (the caller re-initialises the weights anyway).
-  weight = register_parameter("weight", torch::empty({in, out, 3, 3}));
+SubpixelTransposedConvImpl::SubpixelTransposedConvImpl(int in, int out, int kernel) {
+  if (kernel != 2 && kernel != 3)
+    throw Error("SubpixelTransposedConv: kernel " + std::to_string(kernel) + " (2 or 3 only)");
+  // ConvTranspose2d's default initialisation (GG-CNN2 re-initialises its weights).
+  weight = register_parameter("weight", torch::empty({in, out, kernel, kernel}));
   bias = register_parameter("bias", torch::empty({out}));
   torch::nn::init::kaiming_uniform_(weight, std::sqrt(5.0));
-  const double bound = 1.0 / std::sqrt(double(out) * 9.0);
+  const double bound = 1.0 / std::sqrt(double(out) * kernel * kernel);
   torch::nn::init::uniform_(bias, -bound, bound);
 }
 
 torch::Tensor SubpixelTransposedConvImpl::forward(const torch::Tensor& x) {
+  const std::int64_t in = weight.size(0), out = weight.size(1);
+  if (weight.size(2) == 2) {
+    // Kernel 2, stride 2: the output pixel (2m + py, 2n + px) sees only input pixel (m, n)
+    // through kernel tap (py, px), a 1x1 convolution per phase.
+    const torch::Tensor kernel = weight.permute({1, 2, 3, 0}).reshape({4 * out, in, 1, 1});
+    return torch::pixel_shuffle(torch::conv2d(x, kernel, bias.repeat_interleave(4)), 2);
+  }
   const torch::Tensor taps = subpixelTaps();  // built per call: a static would be an inference
                                               // tensor if made under InferenceMode
-  const std::int64_t in = weight.size(0), out = weight.size(1);
   const torch::Tensor padded_kernel =
       torch::cat({weight.reshape({in, out, 9}), torch::zeros({in, out, 1}, weight.options())}, 2);
   const torch::Tensor kernel = padded_kernel.index_select(2, taps)

@@ -29,13 +29,15 @@ struct HeadLayersImpl : torch::nn::Module {
 };
 TORCH_MODULE(HeadLayers);
 
-// A 3x3 transposed convolution of stride 2, padding 1 and output padding 1 (GG-CNN2's decoder),
-// computed as the equivalent 2x2 convolution to 4x the channels (one set per output pixel phase)
-// and a pixel shuffle. The parameters are the transposed convolution's own ([in, out, 3, 3] and
-// [out]); libtorch 1.13 runs transposed convolutions several times slower than oneDNN's ordinary
-// ones (docs/RESULTS.md), and the rearrangement is differentiable, so training uses it too.
+// A transposed convolution of stride 2 — 3x3 with padding 1 and output padding 1 (GG-CNN2's
+// decoder) or 2x2 (the U-Net's) — computed as the equivalent ordinary convolution to 4x the
+// channels (one set per output pixel phase; 2x2 and 1x1 kernels) and a pixel shuffle. The
+// parameters are the transposed convolution's own ([in, out, k, k] and [out]). libtorch 1.13 runs
+// transposed convolutions several times slower than oneDNN's ordinary ones, and its bf16 path for
+// them computes the wrong shape (docs/RESULTS.md); the rearrangement is differentiable, so
+// training uses it too.
 struct SubpixelTransposedConvImpl : torch::nn::Module {
-  SubpixelTransposedConvImpl(int in, int out);
+  SubpixelTransposedConvImpl(int in, int out, int kernel);
   torch::Tensor forward(const torch::Tensor& x);
   torch::Tensor weight, bias;
 };

@@ -6,18 +6,16 @@
 #include <fmt/format.h>
 
 #include "core/progress.h"
-#include "orange/predictor.h"
 
 namespace orangesim::orange {
 
 ModelEvaluation evaluateModel(const Model& model, const grasp::Dataset& dataset,
-                              const std::vector<int>& indices, const grasp::MatchOptions& match,
-                              grasp::HitRule rule, int threads, bool progress) {
+                              const std::vector<int>& indices, const EvaluateOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  const Predictor predictor(model, threads);
+  const Predictor predictor(model, o.threads, o.precision);
   ModelEvaluation e;
   std::optional<ProgressBar> bar;
-  if (progress) bar.emplace(indices.size(), "evaluating", "img");
+  if (o.progress) bar.emplace(indices.size(), "evaluating", "img");
   for (int i : indices) {
     const Prediction p = predictor.predict(dataset.depth(std::size_t(i)));
     ImageResult r;
@@ -25,9 +23,9 @@ ModelEvaluation evaluateModel(const Model& model, const grasp::Dataset& dataset,
     if (p.best) {
       r.best = p.best->rect;
       r.score = p.best->score;
-      r.match = grasp::bestMatch(p.best->rect, dataset.grasps(std::size_t(i)), match);
+      r.match = grasp::bestMatch(p.best->rect, dataset.grasps(std::size_t(i)), o.match);
     }
-    e.accuracy.add(r.match.best_iou, rule);
+    e.accuracy.add(r.match.best_iou, o.rule);
     e.images.push_back(r);
     if (bar) {
       bar->setStatus(fmt::format("IoU>0.25 {:.1f} %", 100 * e.accuracy.fraction(0)));

@@ -9,6 +9,7 @@
 #include "grasp/dataset.h"
 #include "grasp/metric.h"
 #include "orange/model.h"
+#include "orange/predictor.h"
 
 namespace orangesim::orange {
 
@@ -25,11 +26,16 @@ struct ModelEvaluation {
   double seconds = 0;
 };
 
-// `threads` as Predictor's. Throws orangesim::Error for unreadable images.
+struct EvaluateOptions {
+  grasp::MatchOptions match;
+  grasp::HitRule rule = grasp::HitRule::kStrict;
+  int threads = 0;  // as Predictor's
+  Precision precision = Precision::kFloat32;
+  bool progress = true;
+};
+
+// Throws orangesim::Error for unreadable images.
 ModelEvaluation evaluateModel(const Model& model, const grasp::Dataset& dataset,
-                              const std::vector<int>& indices,
-                              const grasp::MatchOptions& match = {},
-                              grasp::HitRule rule = grasp::HitRule::kStrict, int threads = 0,
-                              bool progress = true);
+                              const std::vector<int>& indices, const EvaluateOptions& options = {});
 
 }  // namespace orangesim::orange

@@ -1,5 +1,6 @@
 #include "orange/predictor.h"
 
+#include "core/error.h"
 #include "orange/detail_decode.h"
 #include "orange/detail_model.h"
 #include "orange/detail_tensors.h"
@@ -32,10 +33,34 @@ DecodedOutputs decodeOutputs(const ModelCard& card, const HeadOutputs& out, int 
 
 }  // namespace internal
 
-Predictor::Predictor(const Model& model, int threads) : model_(model) {
+Precision parsePrecision(const std::string& name) {
+  if (name == "fp32") return Precision::kFloat32;
+  if (name == "bf16") return Precision::kBFloat16;
+  throw Error("unknown precision '" + name + "' (use fp32 or bf16)");
+}
+
+struct Predictor::Bf16Network {
+  std::shared_ptr<internal::NetworkImpl> network;
+};
+
+Predictor::Predictor(const Model& model, int threads, Precision precision) : model_(model) {
   if (threads > 0) torch::set_num_threads(threads);
   model_.impl().network->eval();
+  if (precision == Precision::kBFloat16) {
+    bf16_ = std::make_shared<Bf16Network>();
+    bf16_->network = internal::makeNetwork(model.card().network);
+    torch::NoGradGuard no_grad;
+    auto to = bf16_->network->named_parameters();
+    for (const auto& p : model_.impl().network->named_parameters()) to[p.key()].copy_(p.value());
+    auto to_buffers = bf16_->network->named_buffers();
+    for (const auto& b : model_.impl().network->named_buffers())
+      to_buffers[b.key()].copy_(b.value());
+    bf16_->network->to(torch::kBFloat16);
+    bf16_->network->eval();
+  }
 }
+
+Predictor::~Predictor() = default;
 
 Prediction Predictor::predict(const cv::Mat& depth, int crop) const {
   const ModelCard& card = model_.card();
@@ -43,7 +68,15 @@ Prediction Predictor::predict(const cv::Mat& depth, int crop) const {
   internal::HeadOutputs out;
   {
     c10::InferenceMode inference;
-    out = model_.impl().network->forward(internal::depthBatch({in.depth}));
+    const torch::Tensor x = internal::depthBatch({in.depth});
+    if (bf16_) {
+      out = bf16_->network->forward(x.to(torch::kBFloat16));
+      for (torch::Tensor* t :
+           {&out.quality, &out.cos, &out.sin, &out.width, &out.graspability, &out.orientation})
+        if (t->defined()) *t = t->to(torch::kFloat);
+    } else {
+      out = model_.impl().network->forward(x);
+    }
   }
   internal::DecodedOutputs d = internal::decodeOutputs(card, out, 0);
   Prediction p;

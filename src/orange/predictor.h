@@ -4,7 +4,9 @@
 // of each bin; for GG-CNN heads the baseline's filtered peak. Grasps are in camera image pixels.
 #pragma once
 
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -24,17 +26,27 @@ struct Prediction {
   std::vector<grasp::DecodedGrasp> per_bin;  // camera pixels, one per bin; ORANGE only
 };
 
+// The arithmetic of the forward pass. bf16 runs the convolutions on the CPU's bf16 dot products
+// through oneDNN (where the CPU has them) with a bf16 copy of the weights; the maps come back as
+// float. docs/RESULTS.md has its speed and what it changes in accuracy.
+enum class Precision { kFloat32, kBFloat16 };
+Precision parsePrecision(const std::string& name);  // "fp32", "bf16"; throws Error otherwise
+
 class Predictor {
  public:
   // `threads` > 0 sets torch's intra-op threads (process-wide); 0 keeps torch's default.
-  explicit Predictor(const Model& model, int threads = 0);
+  explicit Predictor(const Model& model, int threads = 0,
+                     Precision precision = Precision::kFloat32);
+  ~Predictor();
 
   // `depth` in metres (CV_32F, NaN or 0 where unknown); `crop` as prepareDepth's. Throws
   // orangesim::Error for a bad image.
   Prediction predict(const cv::Mat& depth, int crop = 0) const;
 
  private:
+  struct Bf16Network;  // the bf16 copy of the network (predictor.cc)
   const Model& model_;
+  std::shared_ptr<Bf16Network> bf16_;
 };
 
 }  // namespace orangesim::orange

@@ -435,6 +435,14 @@ class Trainer {
 
 }  // namespace
 
+TrainingState trainingState(const std::string& out, int epochs) {
+  const std::string path = out + "/checkpoint/state.json";
+  if (!fs::exists(path)) return TrainingState::kNone;
+  const nlohmann::json state = readJsonFile(path);
+  const bool over = state.value("stopped", false) || state.value("epoch", 0) + 1 >= epochs;
+  return over ? TrainingState::kFinished : TrainingState::kUnfinished;
+}
+
 TrainSummary train(const TrainOptions& options) {
   checkOutputFolder(options);
   Trainer trainer(options);

@@ -58,6 +58,11 @@ struct TrainSummary {
   int train_images = 0, val_images = 0, test_images = 0;
 };
 
+// What an output folder holds: nothing yet, a training that can go on (--resume), or one that is
+// over (its schedule stopped it, or it has had `epochs` epochs).
+enum class TrainingState { kNone, kUnfinished, kFinished };
+TrainingState trainingState(const std::string& out, int epochs);
+
 // Throws orangesim::Error for a bad dataset, split, output folder or checkpoint, and when the
 // loss becomes NaN (the weights of the last good epoch are kept on disk).
 TrainSummary train(const TrainOptions& options);

@@ -42,11 +42,15 @@ class BoundCounters {
   std::chrono::steady_clock::time_point start_;
 };
 
-void forward(benchmark::State& state, Backbone backbone) {
+void forward(benchmark::State& state, Backbone backbone, bool bf16 = false) {
   torch::set_num_threads(int(state.range(0)));
   auto net = internal::makeNetwork(spec(backbone));
   net->eval();
-  const torch::Tensor x = torch::randn({1, 1, kSize, kSize});
+  torch::Tensor x = torch::randn({1, 1, kSize, kSize});
+  if (bf16) {  // as the bf16 Predictor runs it (the bound stays the FP32 one)
+    net->to(torch::kBFloat16);
+    x = x.to(torch::kBFloat16);
+  }
   c10::InferenceMode inference;
   net->forward(x);  // first-call setup
   BoundCounters counters(state, 2 * spec(backbone).forwardMultiplyAdds(kSize));
@@ -84,6 +88,8 @@ void BM_OneDnnConvolution(benchmark::State& state) {
 void BM_GgCnn2Forward(benchmark::State& s) { forward(s, Backbone::kGgCnn2); }
 void BM_GgCnn2TrainingStep(benchmark::State& s) { trainingStep(s, Backbone::kGgCnn2); }
 void BM_UNet16Forward(benchmark::State& s) { forward(s, Backbone::kUNet); }
+void BM_GgCnn2ForwardBf16(benchmark::State& s) { forward(s, Backbone::kGgCnn2, true); }
+void BM_UNet16ForwardBf16(benchmark::State& s) { forward(s, Backbone::kUNet, true); }
 void BM_UNet16TrainingStep(benchmark::State& s) { trainingStep(s, Backbone::kUNet); }
 BENCHMARK(BM_OneDnnConvolution)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GgCnn2Forward)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -94,6 +100,8 @@ BENCHMARK(BM_GgCnn2TrainingStep)
     ->UseRealTime()
     ->Iterations(5);
 BENCHMARK(BM_UNet16Forward)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GgCnn2ForwardBf16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_UNet16ForwardBf16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_UNet16TrainingStep)
     ->Arg(1)
     ->Arg(2)

@@ -181,4 +181,59 @@ TEST(Cli, RenderWithoutEglIsOneLineError) {
   EXPECT_THAT(r.out, HasSubstr("no headless OpenGL 3.3 context through EGL"));
 }
 
+// train -> eval -> predict -> ablation on a tiny dataset at S = 32: each writes what it says,
+// an occupied model folder is refused, and a finished ablation is not run again.
+TEST(Cli, TrainEvalPredictAndAblationEndToEnd) {
+  TempDir dir;
+  const std::string data = dir / "data", model = dir / "model";
+  CommandResult r =
+      run("dataset synth --out " + data + " --images 20 --seed 3 --size 128 --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string train = "train --dataset " + data + " --size 32 --epochs 1 --threads 2 " +
+                            "--no-progress --split 0.6,0.2 --out " + model;
+  r = run(train);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("1 epochs run (1 epochs done)"));
+  EXPECT_TRUE(std::filesystem::exists(model + "/train_log.jsonl"));
+  r = run(train);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("already holds a model; pass --resume"));
+
+  r = run("eval --dataset " + data + " --model " + model + " --no-progress --write-predictions " +
+          (dir / "pred"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("5 images of the test split"));  // 1 of the 4 objects
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "pred"),
+                          std::filesystem::directory_iterator{}),
+            5);
+  r = run("eval --dataset " + data);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("give either --model"));
+
+  r = run("predict --depth " + data + "/synth00000/0_synth00000_perfect_depth.tiff --model " +
+          model + " --out " + (dir / "one"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"grasps.png", "maps.png", "grasps.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / ("one/" + std::string(f)))) << f;
+
+  orangesim::testing::writeFile(dir / "plan.yaml", "dataset: " + data +
+                                                       "\nout: " + (dir / "ablation") +
+                                                       "\nbase: {size: 32, epochs: 1, threads: "
+                                                       "2, split: [0.6, 0.2]}\nvariants:\n  full: {paper_iou_25: "
+                                                       "94.71}\n  ggcnn_maps: {maps: ggcnn}\n");
+  r = run("ablation " + (dir / "plan.yaml") + " --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("| full |"));
+  EXPECT_THAT(r.out, HasSubstr("94.71"));
+  r = run("ablation " + (dir / "plan.yaml") + " --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("ggcnn_maps done already"));
+  orangesim::testing::writeFile(dir / "bad.yaml",
+                                "dataset: x\nout: y\nvariants:\n  a: {binz: 3}\n");
+  r = run("ablation " + (dir / "bad.yaml"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("binz"));
+}
+
 }  // namespace

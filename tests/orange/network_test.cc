@@ -66,19 +66,23 @@ TEST(Networks, ForwardMultiplyAddsAreTheLayersSums) {
 
 TEST(Networks, SubpixelTransposedConvIsTheTransposedConvolution) {
   torch::manual_seed(3);
-  internal::SubpixelTransposedConv sub(5, 7);
-  const torch::Tensor x = torch::randn({2, 5, 6, 8});
-  const torch::Tensor reference = torch::conv_transpose2d(x, sub->weight, sub->bias, 2, 1, 1);
-  const torch::Tensor y = sub->forward(x);
-  EXPECT_EQ(shape(y), (std::vector<std::int64_t>{2, 7, 12, 16}));
-  EXPECT_LT((y - reference).abs().max().item<float>(), 1e-5);
-  // The gradients reach the transposed kernel's own parameters.
-  const torch::Tensor g = torch::randn_like(y);
-  auto grad = [&](const torch::Tensor& out) {
-    return torch::autograd::grad({out}, {sub->weight, sub->bias}, {g});
-  };
-  const auto a = grad(y), b = grad(reference);
-  for (int i = 0; i < 2; ++i) EXPECT_LT((a[i] - b[i]).abs().max().item<float>(), 1e-4);
+  for (int kernel : {3, 2}) {
+    internal::SubpixelTransposedConv sub(5, 7, kernel);
+    const torch::Tensor x = torch::randn({2, 5, 6, 8});
+    const int padding = kernel == 3 ? 1 : 0;
+    const torch::Tensor reference =
+        torch::conv_transpose2d(x, sub->weight, sub->bias, 2, padding, padding);
+    const torch::Tensor y = sub->forward(x);
+    EXPECT_EQ(shape(y), (std::vector<std::int64_t>{2, 7, 12, 16}));
+    EXPECT_LT((y - reference).abs().max().item<float>(), 1e-5) << kernel;
+    // The gradients reach the transposed kernel's own parameters.
+    const torch::Tensor g = torch::randn_like(y);
+    auto grad = [&](const torch::Tensor& out) {
+      return torch::autograd::grad({out}, {sub->weight, sub->bias}, {g});
+    };
+    const auto a = grad(y), b = grad(reference);
+    for (int i = 0; i < 2; ++i) EXPECT_LT((a[i] - b[i]).abs().max().item<float>(), 1e-4) << kernel;
+  }
 }
 
 TEST(Networks, FastMaxPoolIsMaxPool) {

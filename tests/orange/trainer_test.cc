@@ -76,10 +76,21 @@ TEST_F(TrainerTest, LogsEveryEpochAndKeepsTheBestModel) {
               ::testing::HasSubstr("already holds a model; pass --resume"));
   // Its test split scores 5 images.
   const grasp::Dataset d = grasp::Dataset::open(data_->path().string());
-  const ModelEvaluation e =
-      evaluateModel(best, d, grasp::splitByObject(d).test, {}, grasp::HitRule::kStrict, 2, false);
+  EvaluateOptions eval;
+  eval.progress = false;
+  const ModelEvaluation e = evaluateModel(best, d, grasp::splitByObject(d).test, eval);
   EXPECT_EQ(e.accuracy.images, 5);
   EXPECT_EQ(e.images.size(), 5u);
+  // In bf16 the same grasps come out, give or take a pixel of the 32 px maps (4 image pixels).
+  eval.precision = Precision::kBFloat16;
+  const ModelEvaluation e16 = evaluateModel(best, d, grasp::splitByObject(d).test, eval);
+  for (std::size_t i = 0; i < 5; ++i) {
+    ASSERT_EQ(e.images[i].best.has_value(), e16.images[i].best.has_value());
+    if (!e.images[i].best) continue;
+    EXPECT_NEAR(e.images[i].best->center.row, e16.images[i].best->center.row, 4.01);
+    EXPECT_NEAR(e.images[i].best->center.col, e16.images[i].best->center.col, 4.01);
+    EXPECT_NEAR(e.images[i].score, e16.images[i].score, 0.05);
+  }
 }
 
 TEST_F(TrainerTest, ResumingGivesTheWeightsOfOneUninterruptedRun) {

@@ -1,0 +1,128 @@
+// cli: `orangesim train` — trains an ORANGE (or GG-CNN baseline) model on a dataset
+// (orange/trainer.h): object-wise split, Adam, plateau or exponential schedule, a checkpoint per
+// epoch and --resume.
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "orange/trainer.h"
+
+namespace orangesim::cli {
+namespace {
+
+struct TrainArgs {
+  orange::TrainOptions o;
+  std::string backbone = "ggcnn2", maps = "orange", schedule = "plateau";
+  double width_scale = 0;  // 0: 150 px at S = 320, scaled to S (ORANGE.md)
+  std::vector<double> split{0.8, 0.1};
+  bool no_regression = false, no_orientation = false, no_graspability = false, no_attention = false,
+       binary_q = false, max_jaw = false, no_progress = false;
+};
+
+void runTrain(TrainArgs& a) {
+  orange::TrainOptions& o = a.o;
+  o.card.network.backbone = orange::parseBackbone(a.backbone);
+  o.card.network.heads = orange::parseHeads(a.maps);
+  o.card.width_scale = a.width_scale > 0 ? a.width_scale : 150.0 * o.card.input_size / 320;
+  o.card.soft_quality = !a.binary_q;
+  o.card.jaw = a.max_jaw ? grasp::JawChoice::kLargest : grasp::JawChoice::kSmallest;
+  o.card.loss = {!a.no_regression, !a.no_orientation, !a.no_graspability, !a.no_attention};
+  if (o.card.network.heads == orange::Heads::kGgCnn &&
+      (a.no_orientation || a.no_graspability || a.no_attention)) {
+    throw Error(
+        "train: --no-orientation, --no-graspability and --no-attention are ORANGE "
+        "loss terms; GG-CNN maps have only the regression");
+  }
+  o.schedule.kind = orange::parseSchedule(a.schedule);
+  if (a.split.size() != 2) throw Error("train: --split takes TRAIN,VAL fractions");
+  o.split.train = a.split[0];
+  o.split.val = a.split[1];
+  o.progress = !a.no_progress;
+  const orange::TrainSummary s = orange::train(o);
+  std::cout << fmt::format(
+      "{}: {} epochs run ({}); best epoch {} with validation loss {:.4f}, IoU>0.25 {:.1f} %, "
+      "IoU>0.30 {:.1f} %\n"
+      "test with: orangesim eval --dataset {} --model {}\n",
+      o.out, s.epochs_run, s.stop_reason, s.best_epoch + 1, s.best_val_loss,
+      100 * s.best_val_accuracy[0], 100 * s.best_val_accuracy[1], o.dataset, o.out);
+}
+
+}  // namespace
+
+void addTrainCommand(CLI::App& app) {
+  auto args = std::make_shared<TrainArgs>();
+  orange::TrainOptions& o = args->o;
+  CLI::App* sub = app.add_subcommand("train", "Train an ORANGE or GG-CNN model on a dataset");
+  sub->add_option("--dataset", o.dataset, "dataset folder (Jacquard or Cornell layout)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--out", o.out, "model folder (card.json, model.pt, train_log.jsonl)")
+      ->required();
+  sub->add_option("--backbone", args->backbone, "ggcnn2 or unet")
+      ->check(CLI::IsMember({"ggcnn2", "unet"}))
+      ->capture_default_str();
+  sub->add_option("--maps", args->maps, "orange (per-bin maps) or ggcnn (the baseline's)")
+      ->check(CLI::IsMember({"orange", "ggcnn"}))
+      ->capture_default_str();
+  sub->add_option("--bins", o.card.network.bins, "orientation bins N")
+      ->check(CLI::Range(1, 36))
+      ->capture_default_str();
+  sub->add_option("--unet-width", o.card.network.unet_width, "U-Net base width (paper: 64)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--size", o.card.input_size, "network input size S in pixels")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--width-scale", args->width_scale,
+                  "map pixels that W = 1 stands for (default: 150 at S = 320, scaled to S)");
+  sub->add_option("--epochs", o.schedule.epochs, "at most this many epochs")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--batch", o.batch, "images per step")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--lr", o.schedule.initial_rate, "Adam's learning rate")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--schedule", args->schedule,
+                  "plateau (the reference code: x0.3 after 2 stale epochs, back to the best, "
+                  "stop at the 4th cut) or exponential (the paper: decay per epoch, early stop)")
+      ->check(CLI::IsMember({"plateau", "exponential"}))
+      ->capture_default_str();
+  sub->add_option("--decay", o.schedule.decay, "exponential: rate factor per epoch")
+      ->capture_default_str();
+  sub->add_option("--patience", o.schedule.early_stop_patience,
+                  "exponential: stop after this many epochs without a better validation loss")
+      ->capture_default_str();
+  sub->add_option("--split", args->split,
+                  "TRAIN,VAL fractions of the objects (the rest is the test set)")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str();
+  sub->add_flag("--val-is-test", o.split.val_is_test,
+                "the reference code's split: validate on the test set (train on TRAIN+VAL)");
+  sub->add_option("--max-train-images", o.max_train_images,
+                  "use only this many training images, spread over the split (0: all)");
+  sub->add_option("--max-val-images", o.max_val_images, "the same for validation (0: all)");
+  sub->add_option("--threads", o.threads, "torch threads (0: torch's default, all cores)");
+  sub->add_option("--seed", o.seed, "initial weights and image order")->capture_default_str();
+  sub->add_option("--init-from", o.init_from, "start from this model's weights")
+      ->check(CLI::ExistingDirectory);
+  sub->add_flag("--resume", o.resume, "continue the training in --out from its checkpoint");
+  sub->add_flag("--no-regression", args->no_regression, "ablation: drop the MSE of Q, cos, sin, W");
+  sub->add_flag("--no-orientation", args->no_orientation,
+                "ablation: drop the bin classification (BCE of O)");
+  sub->add_flag("--no-graspability", args->no_graspability, "ablation: drop the BCE of Gamma");
+  sub->add_flag("--no-attention", args->no_attention,
+                "ablation: drop the orientation attention (MSE of Q * sigma(O))");
+  sub->add_flag("--binary-q", args->binary_q, "ablation: binary Q instead of the soft one");
+  sub->add_flag("--max-jaw", args->max_jaw,
+                "ablation: draw the largest jaw instead of the smallest");
+  sub->add_flag("--no-progress", args->no_progress, "no progress bar");
+  sub->callback([args] { runTrain(*args); });
+}
+
+}  // namespace orangesim::cli

@@ -1,0 +1,49 @@
+// orange: the paper's ablation rerun (experiments/ablation.yaml): a list of variants — loss terms
+// off, binary Q, largest jaw, N = 6, GG-CNN maps — each trained and scored on the same dataset
+// and split, with the paper's figures beside ours. Resumable: each finished variant is one line
+// of OUT/results.jsonl and is not run again; an interrupted training goes on from its checkpoint.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "orange/trainer.h"
+
+namespace orangesim::orange {
+
+struct AblationVariant {
+  std::string name;
+  TrainOptions train;              // out = OUT/<name>
+  std::optional<double> paper_25;  // the paper's IoU 0.25 accuracy (%), where it gives one
+  std::optional<double> paper_30;
+};
+
+struct AblationPlan {
+  std::string dataset;
+  std::string out;
+  std::string paper_note;  // which network the paper's figures are for
+  std::vector<AblationVariant> variants;
+};
+
+// Reads the plan; `base` keys apply to every variant and each variant may override them. Paths
+// are taken relative to the working directory. Throws Error naming file, line and key.
+AblationPlan loadAblationPlan(const std::string& path);
+
+struct AblationRow {
+  std::string name;
+  std::array<double, 3> test_accuracy{};  // IoU 0.25 / 0.30 / 0.50 on the test split
+  int test_images = 0;
+  int best_epoch = -1;
+  double best_val_loss = 0;
+  std::optional<double> paper_25, paper_30;
+};
+
+// Runs what is not done yet and returns every variant's row, in plan order. Writes
+// OUT/results.jsonl as it goes and OUT/table.md at the end.
+std::vector<AblationRow> runAblation(const AblationPlan& plan, bool progress = true);
+
+// The Markdown table of the rows (ours and the paper's).
+std::string ablationTable(const AblationPlan& plan, const std::vector<AblationRow>& rows);
+
+}  // namespace orangesim::orange
