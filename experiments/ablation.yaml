@@ -3,14 +3,14 @@
 # Each variant trains into out/<name> and is scored on the test split of the same object-wise
 # split; finished variants are kept in out/results.jsonl and not run again (rerun to resume).
 # The paper's rows are for its U-Net at width 64 on Jacquard; the default here is GG-CNN2 on the
-# analytic sample dataset, sized for a 2-core CPU (about 10 minutes per variant).
+# analytic sample dataset, sized for a 2-core CPU (about 5 minutes per variant, 50 minutes in all).
 dataset: results/sample_dataset
 out: results/ablation
 paper_note: "paper figures: U-Net (width 64) on Jacquard; ours: GG-CNN2 on the sample dataset"
 base:
   backbone: ggcnn2
   size: 320
-  epochs: 10
+  epochs: 6
   threads: 2
   seed: 1
 variants:

@@ -20,7 +20,7 @@ constexpr int kSize = 320;
 constexpr int kBatch = 8;
 double g_peak[3] = {0, 0, 0};  // FLOP/s at 1 and 2 threads
 
-NetworkSpec spec(Backbone b) { return {b, Heads::kOrange, 3, 16}; }
+NetworkSpec spec(Backbone b, int unet_width = 16) { return {b, Heads::kOrange, 3, unet_width}; }
 
 // Sets the FLOP rate and the ratio to the compute bound from the loop's own clock.
 class BoundCounters {
@@ -42,9 +42,9 @@ class BoundCounters {
   std::chrono::steady_clock::time_point start_;
 };
 
-void forward(benchmark::State& state, Backbone backbone, bool bf16 = false) {
+void forward(benchmark::State& state, Backbone backbone, bool bf16 = false, int width = 16) {
   torch::set_num_threads(int(state.range(0)));
-  auto net = internal::makeNetwork(spec(backbone));
+  auto net = internal::makeNetwork(spec(backbone, width));
   net->eval();
   torch::Tensor x = torch::randn({1, 1, kSize, kSize});
   if (bf16) {  // as the bf16 Predictor runs it (the bound stays the FP32 one)
@@ -53,20 +53,20 @@ void forward(benchmark::State& state, Backbone backbone, bool bf16 = false) {
   }
   c10::InferenceMode inference;
   net->forward(x);  // first-call setup
-  BoundCounters counters(state, 2 * spec(backbone).forwardMultiplyAdds(kSize));
+  BoundCounters counters(state, 2 * spec(backbone, width).forwardMultiplyAdds(kSize));
   for (auto _ : state) benchmark::DoNotOptimize(net->forward(x).quality);
 }
 
-void trainingStep(benchmark::State& state, Backbone backbone) {
+void trainingStep(benchmark::State& state, Backbone backbone, int width = 16) {
   torch::set_num_threads(int(state.range(0)));
-  auto net = internal::makeNetwork(spec(backbone));
+  auto net = internal::makeNetwork(spec(backbone, width));
   torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(0.002));
   const torch::Tensor x = torch::randn({kBatch, 1, kSize, kSize});
   internal::Targets t;
   for (torch::Tensor* p : {&t.quality, &t.cos, &t.sin, &t.width, &t.occupancy})
     *p = torch::rand({kBatch, 3, kSize, kSize});
   t.graspability = torch::rand({kBatch, 1, kSize, kSize});
-  BoundCounters counters(state, 3 * kBatch * 2 * spec(backbone).forwardMultiplyAdds(kSize));
+  BoundCounters counters(state, 3 * kBatch * 2 * spec(backbone, width).forwardMultiplyAdds(kSize));
   for (auto _ : state) {
     adam.zero_grad();
     const internal::LossTerms loss = internal::orangeLoss(net->forward(x), t, {});
@@ -91,6 +91,24 @@ void BM_UNet16Forward(benchmark::State& s) { forward(s, Backbone::kUNet); }
 void BM_GgCnn2ForwardBf16(benchmark::State& s) { forward(s, Backbone::kGgCnn2, true); }
 void BM_UNet16ForwardBf16(benchmark::State& s) { forward(s, Backbone::kUNet, true); }
 void BM_UNet16TrainingStep(benchmark::State& s) { trainingStep(s, Backbone::kUNet); }
+// The U-Net's cost against its base width (the second argument), at 2 threads: what the CPU-sized
+// default is chosen by (docs/RESULTS.md).
+void BM_UNetWidthForward(benchmark::State& s) {
+  forward(s, Backbone::kUNet, false, int(s.range(1)));
+}
+void BM_UNetWidthTrainingStep(benchmark::State& s) {
+  trainingStep(s, Backbone::kUNet, int(s.range(1)));
+}
+BENCHMARK(BM_UNetWidthForward)
+    ->ArgsProduct({{2}, {8, 16, 32, 64}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+BENCHMARK(BM_UNetWidthTrainingStep)
+    ->ArgsProduct({{2}, {8, 16, 32, 64}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK(BM_OneDnnConvolution)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GgCnn2Forward)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GgCnn2TrainingStep)
