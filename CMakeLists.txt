@@ -33,6 +33,8 @@ find_package(Torch REQUIRED)  # Debian's libtorch 1.13 (CPU), for orange/
 # libtorch's allocations are about 10x slower with glibc's malloc here (shared/DEPS.md): programs
 # that train or run networks link tcmalloc.
 find_library(TCMALLOC_LIBRARY NAMES tcmalloc REQUIRED)
+# oneDNN (libdnnl-dev, the same 2.6 libtorch runs on): orange/'s inference plans.
+find_library(DNNL_LIBRARY NAMES dnnl REQUIRED)
 
 add_subdirectory(src)
 

@@ -30,6 +30,8 @@ packages=(
   # orange/: libtorch (CPU); tcmalloc, without which its training runs 6-8x slower here; OpenBLAS,
   # without which Debian's libblas.so.3 is the reference BLAS and the networks run 2-3x slower
   libtorch-dev libgoogle-perftools-dev libopenblas0-openmp
+  # orange/: oneDNN's headers (the library itself comes with libtorch), for inference plans
+  libdnnl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -40,7 +40,7 @@ orangesim_test(render_test
 orangesim_test(orange_test
   SOURCES orange/network_test.cc orange/preprocess_test.cc orange/loss_test.cc
           orange/model_test.cc orange/predictor_test.cc orange/schedule_test.cc
-          orange/ablation_test.cc
+          orange/ablation_test.cc orange/onednn_test.cc
   LIBS orangesim::orange ${TCMALLOC_LIBRARY})
 
 orangesim_test(orange_training_test

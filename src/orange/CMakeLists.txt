@@ -2,6 +2,7 @@ add_library(orangesim_orange
   ablation.cc
   detail_loss.cc
   detail_networks.cc
+  detail_onednn.cc
   detail_tensors.cc
   evaluate.cc
   model.cc
@@ -14,5 +15,5 @@ add_library(orangesim_orange
 add_library(orangesim::orange ALIAS orangesim_orange)
 # libtorch stays behind the detail_ headers; its headers are system headers (no -Wall noise).
 target_link_libraries(orangesim_orange PUBLIC orangesim::grasp nlohmann_json::nlohmann_json
-                      ${TORCH_LIBRARIES})
+                      ${TORCH_LIBRARIES} PRIVATE ${DNNL_LIBRARY})
 target_include_directories(orangesim_orange SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})

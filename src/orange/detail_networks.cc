@@ -96,10 +96,17 @@ HeadLayersImpl::HeadLayersImpl(int features, const NetworkSpec& spec)
 }
 
 HeadOutputs HeadLayersImpl::forward(const torch::Tensor& f) {
-  const torch::Tensor all = maps->forward(f);
+  NetworkSpec spec;
+  spec.heads = orange ? Heads::kOrange : Heads::kGgCnn;
+  spec.bins = bins;
+  return splitHeads(maps->forward(f), spec);
+}
+
+HeadOutputs splitHeads(const torch::Tensor& all, const NetworkSpec& spec) {
+  const int bins = spec.heads == Heads::kOrange ? spec.bins : 1;
   auto map = [&](int index, int channels) { return all.narrow(1, index * bins, channels); };
   HeadOutputs o{map(0, bins), map(1, bins), map(2, bins), map(3, bins), {}, {}};
-  if (orange) {
+  if (spec.heads == Heads::kOrange) {
     o.graspability = map(4, 1);
     o.orientation = all.narrow(1, 4 * bins + 1, bins);
   }
@@ -140,25 +147,26 @@ SubpixelTransposedConvImpl::SubpixelTransposedConvImpl(int in, int out, int kern
   torch::nn::init::uniform_(bias, -bound, bound);
 }
 
-torch::Tensor SubpixelTransposedConvImpl::forward(const torch::Tensor& x) {
+torch::Tensor SubpixelTransposedConvImpl::kernel() const {
   const std::int64_t in = weight.size(0), out = weight.size(1);
   if (weight.size(2) == 2) {
     // Kernel 2, stride 2: the output pixel (2m + py, 2n + px) sees only input pixel (m, n)
     // through kernel tap (py, px), a 1x1 convolution per phase.
-    const torch::Tensor kernel = weight.permute({1, 2, 3, 0}).reshape({4 * out, in, 1, 1});
-    return torch::pixel_shuffle(torch::conv2d(x, kernel, bias.repeat_interleave(4)), 2);
+    return weight.permute({1, 2, 3, 0}).reshape({4 * out, in, 1, 1});
   }
   const torch::Tensor taps = subpixelTaps();  // built per call: a static would be an inference
                                               // tensor if made under InferenceMode
   const torch::Tensor padded_kernel =
       torch::cat({weight.reshape({in, out, 9}), torch::zeros({in, out, 1}, weight.options())}, 2);
-  const torch::Tensor kernel = padded_kernel.index_select(2, taps)
-                                   .view({in, out, 2, 2, 2, 2})
-                                   .permute({1, 2, 3, 0, 4, 5})
-                                   .reshape({4 * out, in, 2, 2});
-  const torch::Tensor phases =
-      torch::conv2d(torch::constant_pad_nd(x, {0, 1, 0, 1}), kernel, bias.repeat_interleave(4));
-  return torch::pixel_shuffle(phases, 2);
+  return padded_kernel.index_select(2, taps)
+      .view({in, out, 2, 2, 2, 2})
+      .permute({1, 2, 3, 0, 4, 5})
+      .reshape({4 * out, in, 2, 2});
+}
+
+torch::Tensor SubpixelTransposedConvImpl::forward(const torch::Tensor& x) {
+  const torch::Tensor padded = weight.size(2) == 2 ? x : torch::constant_pad_nd(x, {0, 1, 0, 1});
+  return torch::pixel_shuffle(torch::conv2d(padded, kernel(), bias.repeat_interleave(4)), 2);
 }
 
 torch::Tensor maxPool2(const torch::Tensor& x) {

@@ -29,6 +29,9 @@ struct HeadLayersImpl : torch::nn::Module {
 };
 TORCH_MODULE(HeadLayers);
 
+// The heads' output channels ([batch, spec.outputChannels(), S, S]) split into the maps.
+HeadOutputs splitHeads(const torch::Tensor& all, const NetworkSpec& spec);
+
 // A transposed convolution of stride 2 — 3x3 with padding 1 and output padding 1 (GG-CNN2's
 // decoder) or 2x2 (the U-Net's) — computed as the equivalent ordinary convolution to 4x the
 // channels (one set per output pixel phase; 2x2 and 1x1 kernels) and a pixel shuffle. The
@@ -39,6 +42,10 @@ TORCH_MODULE(HeadLayers);
 struct SubpixelTransposedConvImpl : torch::nn::Module {
   SubpixelTransposedConvImpl(int in, int out, int kernel);
   torch::Tensor forward(const torch::Tensor& x);
+  // The ordinary convolution's kernel, [4 * out, in, 2, 2] (from 3x3) or [4 * out, in, 1, 1]
+  // (from 2x2), output channel o * 4 + 2 * py + px for output pixel phase (py, px). A 3x3 one reads
+  // the input padded by one pixel on the bottom and right.
+  torch::Tensor kernel() const;
   torch::Tensor weight, bias;
 };
 TORCH_MODULE(SubpixelTransposedConv);

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "orange/detail_decode.h"
 #include "orange/detail_model.h"
+#include "orange/detail_onednn.h"
 #include "orange/detail_tensors.h"
 #include "orange/preprocess.h"
 
@@ -39,24 +40,21 @@ Precision parsePrecision(const std::string& name) {
   throw Error("unknown precision '" + name + "' (use fp32 or bf16)");
 }
 
-struct Predictor::Bf16Network {
-  std::shared_ptr<internal::NetworkImpl> network;
+struct Predictor::Plan {
+  std::unique_ptr<internal::OneDnnPlan> onednn;
 };
 
-Predictor::Predictor(const Model& model, int threads, Precision precision) : model_(model) {
+Predictor::Predictor(const Model& model, int threads, Precision precision, Backend backend)
+    : model_(model) {
   if (threads > 0) torch::set_num_threads(threads);
   model_.impl().network->eval();
-  if (precision == Precision::kBFloat16) {
-    bf16_ = std::make_shared<Bf16Network>();
-    bf16_->network = internal::makeNetwork(model.card().network);
-    torch::NoGradGuard no_grad;
-    auto to = bf16_->network->named_parameters();
-    for (const auto& p : model_.impl().network->named_parameters()) to[p.key()].copy_(p.value());
-    auto to_buffers = bf16_->network->named_buffers();
-    for (const auto& b : model_.impl().network->named_buffers())
-      to_buffers[b.key()].copy_(b.value());
-    bf16_->network->to(torch::kBFloat16);
-    bf16_->network->eval();
+  if (backend == Backend::kOneDnn) {
+    plan_ = std::make_shared<Plan>();
+    plan_->onednn = std::make_unique<internal::OneDnnPlan>(
+        *model_.impl().network, model.card().network, model.card().input_size,
+        precision == Precision::kBFloat16);
+  } else if (precision != Precision::kFloat32) {
+    throw Error("predictor: libtorch's forward pass runs in FP32 only (bf16 runs on oneDNN)");
   }
 }
 
@@ -69,14 +67,7 @@ Prediction Predictor::predict(const cv::Mat& depth, int crop) const {
   {
     c10::InferenceMode inference;
     const torch::Tensor x = internal::depthBatch({in.depth});
-    if (bf16_) {
-      out = bf16_->network->forward(x.to(torch::kBFloat16));
-      for (torch::Tensor* t :
-           {&out.quality, &out.cos, &out.sin, &out.width, &out.graspability, &out.orientation})
-        if (t->defined()) *t = t->to(torch::kFloat);
-    } else {
-      out = model_.impl().network->forward(x);
-    }
+    out = plan_ ? plan_->onednn->forward(x) : model_.impl().network->forward(x);
   }
   internal::DecodedOutputs d = internal::decodeOutputs(card, out, 0);
   Prediction p;

@@ -27,16 +27,21 @@ struct Prediction {
 };
 
 // The arithmetic of the forward pass. bf16 runs the convolutions on the CPU's bf16 dot products
-// through oneDNN (where the CPU has them) with a bf16 copy of the weights; the maps come back as
-// float. docs/RESULTS.md has its speed and what it changes in accuracy.
+// (where the CPU has them) with bf16 weights; biases and the maps out stay float.
+// docs/RESULTS.md has its speed and what it changes in accuracy.
 enum class Precision { kFloat32, kBFloat16 };
 Precision parsePrecision(const std::string& name);  // "fp32", "bf16"; throws Error otherwise
+
+// Who runs the forward pass: a chain of oneDNN primitives built once from the weights (the
+// default, orange/detail_onednn.h says why it is faster), or libtorch's modules (FP32 only; the
+// reference the tests hold the plan against).
+enum class Backend { kOneDnn, kTorch };
 
 class Predictor {
  public:
   // `threads` > 0 sets torch's intra-op threads (process-wide); 0 keeps torch's default.
-  explicit Predictor(const Model& model, int threads = 0,
-                     Precision precision = Precision::kFloat32);
+  explicit Predictor(const Model& model, int threads = 0, Precision precision = Precision::kFloat32,
+                     Backend backend = Backend::kOneDnn);
   ~Predictor();
 
   // `depth` in metres (CV_32F, NaN or 0 where unknown); `crop` as prepareDepth's. Throws
@@ -44,9 +49,9 @@ class Predictor {
   Prediction predict(const cv::Mat& depth, int crop = 0) const;
 
  private:
-  struct Bf16Network;  // the bf16 copy of the network (predictor.cc)
+  struct Plan;  // the oneDNN plan (predictor.cc)
   const Model& model_;
-  std::shared_ptr<Bf16Network> bf16_;
+  std::shared_ptr<Plan> plan_;
 };
 
 }  // namespace orangesim::orange

@@ -12,6 +12,7 @@
 #include "fp32_peak.h"
 #include "orange/detail_loss.h"
 #include "orange/detail_networks.h"
+#include "orange/detail_onednn.h"
 
 namespace orangesim::orange {
 namespace {
@@ -42,19 +43,29 @@ class BoundCounters {
   std::chrono::steady_clock::time_point start_;
 };
 
-void forward(benchmark::State& state, Backbone backbone, bool bf16 = false, int width = 16) {
+// libtorch's modules (the reference and the training path).
+void forward(benchmark::State& state, Backbone backbone, int width = 16) {
   torch::set_num_threads(int(state.range(0)));
   auto net = internal::makeNetwork(spec(backbone, width));
   net->eval();
-  torch::Tensor x = torch::randn({1, 1, kSize, kSize});
-  if (bf16) {  // as the bf16 Predictor runs it (the bound stays the FP32 one)
-    net->to(torch::kBFloat16);
-    x = x.to(torch::kBFloat16);
-  }
+  const torch::Tensor x = torch::randn({1, 1, kSize, kSize});
   c10::InferenceMode inference;
   net->forward(x);  // first-call setup
   BoundCounters counters(state, 2 * spec(backbone, width).forwardMultiplyAdds(kSize));
   for (auto _ : state) benchmark::DoNotOptimize(net->forward(x).quality);
+}
+
+// The oneDNN plan the predictor runs, FP32 or bf16 (the bound stays the FP32 one).
+void planForward(benchmark::State& state, Backbone backbone, bool bf16) {
+  torch::set_num_threads(int(state.range(0)));
+  auto net = internal::makeNetwork(spec(backbone));
+  net->eval();
+  internal::OneDnnPlan plan(*net, spec(backbone), kSize, bf16);
+  const torch::Tensor x = torch::randn({1, 1, kSize, kSize});
+  c10::InferenceMode inference;
+  plan.forward(x);  // first-call setup
+  BoundCounters counters(state, 2 * spec(backbone).forwardMultiplyAdds(kSize));
+  for (auto _ : state) benchmark::DoNotOptimize(plan.forward(x).quality);
 }
 
 void trainingStep(benchmark::State& state, Backbone backbone, int width = 16) {
@@ -88,14 +99,14 @@ void BM_OneDnnConvolution(benchmark::State& state) {
 void BM_GgCnn2Forward(benchmark::State& s) { forward(s, Backbone::kGgCnn2); }
 void BM_GgCnn2TrainingStep(benchmark::State& s) { trainingStep(s, Backbone::kGgCnn2); }
 void BM_UNet16Forward(benchmark::State& s) { forward(s, Backbone::kUNet); }
-void BM_GgCnn2ForwardBf16(benchmark::State& s) { forward(s, Backbone::kGgCnn2, true); }
-void BM_UNet16ForwardBf16(benchmark::State& s) { forward(s, Backbone::kUNet, true); }
+void BM_GgCnn2PlanFp32(benchmark::State& s) { planForward(s, Backbone::kGgCnn2, false); }
+void BM_GgCnn2PlanBf16(benchmark::State& s) { planForward(s, Backbone::kGgCnn2, true); }
+void BM_UNet16PlanFp32(benchmark::State& s) { planForward(s, Backbone::kUNet, false); }
+void BM_UNet16PlanBf16(benchmark::State& s) { planForward(s, Backbone::kUNet, true); }
 void BM_UNet16TrainingStep(benchmark::State& s) { trainingStep(s, Backbone::kUNet); }
 // The U-Net's cost against its base width (the second argument), at 2 threads: what the CPU-sized
 // default is chosen by (docs/RESULTS.md).
-void BM_UNetWidthForward(benchmark::State& s) {
-  forward(s, Backbone::kUNet, false, int(s.range(1)));
-}
+void BM_UNetWidthForward(benchmark::State& s) { forward(s, Backbone::kUNet, int(s.range(1))); }
 void BM_UNetWidthTrainingStep(benchmark::State& s) {
   trainingStep(s, Backbone::kUNet, int(s.range(1)));
 }
@@ -118,8 +129,10 @@ BENCHMARK(BM_GgCnn2TrainingStep)
     ->UseRealTime()
     ->Iterations(5);
 BENCHMARK(BM_UNet16Forward)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_GgCnn2ForwardBf16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_UNet16ForwardBf16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GgCnn2PlanFp32)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GgCnn2PlanBf16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_UNet16PlanFp32)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_UNet16PlanBf16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_UNet16TrainingStep)
     ->Arg(1)
     ->Arg(2)
