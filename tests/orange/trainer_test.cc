@@ -118,7 +118,11 @@ TEST_F(TrainerTest, ResumingGivesTheWeightsOfOneUninterruptedRun) {
 }
 
 TEST_F(TrainerTest, WarmStartNeedsAFittingModel) {
+  EXPECT_EQ(trainingState(out_ / "base", 1), TrainingState::kNone);
   train(options(out_ / "base", 1));
+  // What the ablation asks before it trains: over after its 1 epoch, resumable for 3.
+  EXPECT_EQ(trainingState(out_ / "base", 1), TrainingState::kFinished);
+  EXPECT_EQ(trainingState(out_ / "base", 3), TrainingState::kUnfinished);
   TrainOptions o = options(out_ / "other", 1);
   o.card.network.bins = 6;
   o.init_from = out_ / "base";
