@@ -170,9 +170,11 @@ std::vector<AblationRow> runAblation(const AblationPlan& plan, bool progress) {
       log().info("ablation: {} done already ({})", v.name, results);
     } else {
       r = runVariant(v, progress);
+      r.paper_25 = v.paper_25;
+      r.paper_30 = v.paper_30;
       std::ofstream(results, std::ios::app) << toJson(r).dump() << "\n";
     }
-    r.paper_25 = v.paper_25;
+    r.paper_25 = v.paper_25;  // the plan's figures, also for lines written before
     r.paper_30 = v.paper_30;
     rows.push_back(r);
   }
