@@ -91,6 +91,10 @@ std::vector<int> spread(const std::vector<int>& all, int count) {
 struct Batch {
   torch::Tensor depth;
   internal::Targets targets;
+  // Each item's view and annotations (image pixels), for scoring its decoded grasp without
+  // asking the cache again (past its budget that would prepare the image twice).
+  std::vector<grasp::ImageView> views;
+  std::vector<std::vector<grasp::GraspRect>> grasps;
 };
 
 Batch makeBatch(ImageCache& cache, grasp::MapBuilder& builder, const ModelCard& card,
@@ -98,9 +102,12 @@ Batch makeBatch(ImageCache& cache, grasp::MapBuilder& builder, const ModelCard& 
   std::vector<cv::Mat> depths;
   std::vector<grasp::OrangeMaps> orange;
   std::vector<grasp::GgcnnMaps> ggcnn;
+  Batch b;
   for (std::size_t k = begin; k < end; ++k) {
     const PreparedImage& image = cache.get(indices[k]);
     depths.push_back(image.depth);
+    b.views.push_back(image.view);
+    b.grasps.push_back(image.grasps);
     std::vector<grasp::GraspRect> in_map;
     for (const grasp::GraspRect& g : image.grasps) in_map.push_back(image.view.toMap(g));
     if (card.network.heads == Heads::kOrange) {
@@ -109,7 +116,6 @@ Batch makeBatch(ImageCache& cache, grasp::MapBuilder& builder, const ModelCard& 
       builder.buildGgcnn(in_map, ggcnn.emplace_back());
     }
   }
-  Batch b;
   b.depth = internal::depthBatch(depths);
   b.targets = card.network.heads == Heads::kOrange ? internal::orangeTargets(orange)
                                                    : internal::ggcnnTargets(ggcnn);
@@ -394,12 +400,10 @@ class Trainer {
       const Batch b = makeBatch(cache_, builder_, model_.card(), val_, begin, end);
       const internal::HeadOutputs out = net.forward(b.depth);
       loss_sum += lossOf(model_.card(), out, b.targets).total.item<double>() * double(end - begin);
-      for (std::size_t k = begin; k < end; ++k) {
-        const PreparedImage& image = cache_.get(val_[k]);
-        const internal::DecodedOutputs d =
-            internal::decodeOutputs(model_.card(), out, int(k - begin));
+      for (std::size_t i = 0; i < end - begin; ++i) {
+        const internal::DecodedOutputs d = internal::decodeOutputs(model_.card(), out, int(i));
         double iou = 0;
-        if (d.best) iou = grasp::bestMatch(image.view.toImage(d.best->rect), image.grasps).best_iou;
+        if (d.best) iou = grasp::bestMatch(b.views[i].toImage(d.best->rect), b.grasps[i]).best_iou;
         accuracy.add(iou);
       }
     }
