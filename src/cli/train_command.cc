@@ -15,7 +15,7 @@ namespace {
 
 struct TrainArgs {
   orange::TrainOptions o;
-  std::string backbone = "ggcnn2", maps = "orange", schedule = "plateau";
+  std::string backbone = "ggcnn2", maps = "orange", schedule = "plateau", precision = "fp32";
   double width_scale = 0;  // 0: 150 px at S = 320, scaled to S (ORANGE.md)
   std::vector<double> split{0.8, 0.1};
   bool no_regression = false, no_orientation = false, no_graspability = false, no_attention = false,
@@ -37,6 +37,7 @@ void runTrain(TrainArgs& a) {
         "loss terms; GG-CNN maps have only the regression");
   }
   o.schedule.kind = orange::parseSchedule(a.schedule);
+  o.precision = orange::parsePrecision(a.precision);
   if (a.split.size() != 2) throw Error("train: --split takes TRAIN,VAL fractions");
   o.split.train = a.split[0];
   o.split.val = a.split[1];
@@ -109,6 +110,11 @@ void addTrainCommand(CLI::App& app) {
   sub->add_option("--max-val-images", o.max_val_images, "the same for validation (0: all)");
   sub->add_option("--threads", o.threads, "torch threads (0: torch's default, all cores)");
   sub->add_option("--seed", o.seed, "initial weights and image order")->capture_default_str();
+  sub->add_option("--precision", args->precision,
+                  "fp32, or bf16 (about 1.5x faster where the CPU has AVX512-BF16; the weights "
+                  "and Adam stay fp32)")
+      ->check(CLI::IsMember({"fp32", "bf16"}))
+      ->capture_default_str();
   sub->add_option("--init-from", o.init_from, "start from this model's weights")
       ->check(CLI::ExistingDirectory);
   sub->add_flag("--resume", o.resume, "continue the training in --out from its checkpoint");

@@ -9,6 +9,15 @@
 #include "core/error.h"
 
 namespace orangesim::grasp {
+
+JawChoice parseJawChoice(const std::string& name) {
+  if (name == "smallest") return JawChoice::kSmallest;
+  if (name == "largest") return JawChoice::kLargest;
+  throw Error("use smallest or largest, not '" + name + "'");
+}
+
+std::string toString(JawChoice jaw) { return jaw == JawChoice::kSmallest ? "smallest" : "largest"; }
+
 namespace {
 
 // exp(-(u^2 + v^2) / 2) is above the 0.9 floor only inside this radius squared.

@@ -3,6 +3,7 @@
 // paper's ablation needs. Maps are CV_32F images of S x S, one per channel.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -14,6 +15,8 @@ namespace orangesim::grasp {
 
 // Of the annotation lines that share a grasp (centre, angle, opening), which jaw size to draw.
 enum class JawChoice { kSmallest, kLargest };
+JawChoice parseJawChoice(const std::string& name);  // "smallest", "largest"; throws Error
+std::string toString(JawChoice jaw);
 
 struct MapOptions {
   int size = 320;            // S: maps are size x size pixels

@@ -7,6 +7,7 @@ add_library(orangesim_orange
   evaluate.cc
   model.cc
   network.cc
+  precision.cc
   predictor.cc
   preprocess.cc
   schedule.cc

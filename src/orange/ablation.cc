@@ -26,7 +26,7 @@ void applyKeys(const Config& c, AblationVariant& v) {
                "max_val_images", "threads",      "seed",
                "regression",     "orientation",  "graspability",
                "attention",      "soft_quality", "jaw",
-               "paper_iou_25",   "paper_iou_30"});
+               "precision",      "paper_iou_25", "paper_iou_30"});
   TrainOptions& o = v.train;
   ModelCard& card = o.card;
   try {
@@ -57,11 +57,16 @@ void applyKeys(const Config& c, AblationVariant& v) {
   card.loss.graspability = c.flag("graspability", card.loss.graspability);
   card.loss.attention = c.flag("attention", card.loss.attention);
   card.soft_quality = c.flag("soft_quality", card.soft_quality);
-  if (c.has("jaw")) {
-    const std::string jaw = c.text("jaw");
-    if (jaw != "smallest" && jaw != "largest")
-      throw Error(c.where("jaw") + ": use smallest or largest, not '" + jaw + "'");
-    card.jaw = jaw == "smallest" ? grasp::JawChoice::kSmallest : grasp::JawChoice::kLargest;
+  for (const char* key : {"jaw", "precision"}) {
+    if (!c.has(key)) continue;
+    try {
+      if (key == std::string("jaw"))
+        card.jaw = grasp::parseJawChoice(c.text(key));
+      else
+        o.precision = parsePrecision(c.text(key));
+    } catch (const Error& e) {
+      throw Error(c.where(key) + ": " + e.what());
+    }
   }
   if (c.has("paper_iou_25")) v.paper_25 = c.number("paper_iou_25");
   if (c.has("paper_iou_30")) v.paper_30 = c.number("paper_iou_30");

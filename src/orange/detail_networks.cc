@@ -1,5 +1,7 @@
 #include "orange/detail_networks.h"
 
+#include <ATen/autocast_mode.h>
+
 #include "core/error.h"
 
 namespace orangesim::orange::internal {
@@ -32,7 +34,7 @@ struct GgCnn2Impl : NetworkImpl {
     }
   }
   HeadOutputs forward(const torch::Tensor& depth) override {
-    return heads->forward(decoder->forward(encoder->forward(depth)));
+    return heads->forward(decoder->forward(encoder->forward(inLayout(depth))));
   }
   torch::nn::Sequential encoder{nullptr}, decoder{nullptr};
   HeadLayers heads{nullptr};
@@ -71,7 +73,7 @@ struct UNetImpl : NetworkImpl {
   }
   HeadOutputs forward(const torch::Tensor& depth) override {
     std::vector<torch::Tensor> skips;
-    torch::Tensor x = depth;
+    torch::Tensor x = inLayout(depth);
     for (std::size_t i = 0; i < down.size(); ++i) {
       if (i > 0) x = maxPool2(x);
       x = down[i]->forward(x);
@@ -99,7 +101,8 @@ HeadOutputs HeadLayersImpl::forward(const torch::Tensor& f) {
   NetworkSpec spec;
   spec.heads = orange ? Heads::kOrange : Heads::kGgCnn;
   spec.bins = bins;
-  return splitHeads(maps->forward(f), spec);
+  // One conversion of all maps (a no-op for float NCHW) rather than one per map.
+  return splitHeads(maps->forward(f).to(torch::kFloat).contiguous(), spec);
 }
 
 HeadOutputs splitHeads(const torch::Tensor& all, const NetworkSpec& spec) {
@@ -166,7 +169,25 @@ torch::Tensor SubpixelTransposedConvImpl::kernel() const {
 
 torch::Tensor SubpixelTransposedConvImpl::forward(const torch::Tensor& x) {
   const torch::Tensor padded = weight.size(2) == 2 ? x : torch::constant_pad_nd(x, {0, 1, 0, 1});
-  return torch::pixel_shuffle(torch::conv2d(padded, kernel(), bias.repeat_interleave(4)), 2);
+  if (!x.is_contiguous(c10::MemoryFormat::ChannelsLast) || x.size(1) == 1)
+    return torch::pixel_shuffle(torch::conv2d(padded, kernel(), bias.repeat_interleave(4)), 2);
+  // Channels last: phase-major output channels (phase * out + o), so that in NHWC memory the
+  // shuffle moves whole runs of 2 * out values, and the gradient comes back channels last too
+  // (libtorch's pixel_shuffle backward returns NCHW, which then costs a layout change and a slow
+  // mixed-layout ReLU backward at every layer).
+  const std::int64_t out = weight.size(1), k = kernel().size(2);
+  const torch::Tensor phase_major =
+      kernel().reshape({out, 4, -1}).transpose(0, 1).reshape({4 * out, x.size(1), k, k});
+  const torch::Tensor y =
+      torch::conv2d(padded.contiguous(c10::MemoryFormat::ChannelsLast),
+                    phase_major.contiguous(c10::MemoryFormat::ChannelsLast), bias.repeat(4));
+  const std::int64_t n = y.size(0), h = y.size(2), w = y.size(3);
+  return y
+      .permute({0, 2, 3, 1})  // NHWC
+      .reshape({n, h, w, 2, 2, out})
+      .permute({0, 1, 3, 2, 4, 5})
+      .reshape({n, 2 * h, 2 * w, out})
+      .permute({0, 3, 1, 2});
 }
 
 torch::Tensor maxPool2(const torch::Tensor& x) {
@@ -181,10 +202,47 @@ torch::Tensor maxPool2(const torch::Tensor& x) {
                         torch::maximum(corner(1, 0), corner(1, 1)));
 }
 
+void NetworkImpl::useChannelsLast() {
+  torch::NoGradGuard no_grad;
+  for (torch::Tensor& p : parameters())
+    if (p.dim() == 4) p.set_data(p.contiguous(c10::MemoryFormat::ChannelsLast));
+  channels_last_ = true;
+}
+
+torch::Tensor NetworkImpl::inLayout(const torch::Tensor& x) const {
+  if (!channels_last_) return x;
+  const torch::Tensor nhwc = x.contiguous(c10::MemoryFormat::ChannelsLast);
+  if (nhwc.size(1) != 1) return nhwc;
+  // One channel: contiguous(ChannelsLast) keeps the NCHW strides (both describe the same memory),
+  // from which libtorch infers NCHW; a channel stride of 1 makes it infer NHWC.
+  return nhwc.as_strided(nhwc.sizes(), {nhwc.stride(0), 1, nhwc.stride(2), nhwc.stride(3)});
+}
+
 std::shared_ptr<NetworkImpl> makeNetwork(const NetworkSpec& spec) {
   spec.check();
   if (spec.backbone == Backbone::kGgCnn2) return std::make_shared<GgCnn2Impl>(spec);
   return std::make_shared<UNetImpl>(spec);
+}
+
+HeadOutputs forwardIn(NetworkImpl& network, const torch::Tensor& depth, Precision precision) {
+  if (precision == Precision::kFloat32) return network.forward(depth);
+  // Autocast is thread-local state; the guard restores it even when forward throws.
+  struct Bf16Autocast {
+    Bf16Autocast()
+        : was_enabled(at::autocast::is_cpu_enabled()), was(at::autocast::get_autocast_cpu_dtype()) {
+      at::autocast::set_cpu_enabled(true);
+      at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
+    }
+    ~Bf16Autocast() {
+      at::autocast::set_cpu_enabled(was_enabled);
+      at::autocast::set_autocast_cpu_dtype(was);
+      // The bf16 weight copies are cached per forward pass; the weights change between passes.
+      at::autocast::clear_cache();
+    }
+    bool was_enabled;
+    at::ScalarType was;
+  } autocast;
+  return network.forward(depth);
 }
 
 std::int64_t parameterCount(torch::nn::Module& module) {

@@ -6,6 +6,7 @@
 #include <torch/torch.h>
 
 #include "orange/network.h"
+#include "orange/precision.h"
 
 namespace orangesim::orange::internal {
 
@@ -19,7 +20,8 @@ struct HeadOutputs {
 
 // The 1x1 heads from the backbone's features to the maps, as one convolution whose output channels
 // are split into the maps (NetworkSpec::outputChannels: Q, cos, sin, W per bin, then Γ and O for
-// ORANGE). The same weights as one 1x1 convolution per map, in one pass over the features.
+// ORANGE). The same weights as one 1x1 convolution per map, in one pass over the features. The
+// maps come out float and NCHW whatever the backbone ran in.
 struct HeadLayersImpl : torch::nn::Module {
   HeadLayersImpl(int features, const NetworkSpec& spec);
   HeadOutputs forward(const torch::Tensor& features);
@@ -57,9 +59,24 @@ torch::Tensor maxPool2(const torch::Tensor& x);
 // A network: input [batch, 1, S, S] depth (S divisible by 4 for GG-CNN2, by 16 for the U-Net).
 struct NetworkImpl : torch::nn::Module {
   virtual HeadOutputs forward(const torch::Tensor& depth) = 0;
+  // Channels-last (NHWC) weights and activations, the layout oneDNN's training kernels run
+  // fastest in: converts the 4-D parameters, and forward() its input. Mixing layouts costs more
+  // than either (a mixed-layout ReLU or batch-norm backward is 5-10x slower), so every
+  // activation, and every gradient, stays in this one.
+  void useChannelsLast();
+  bool channelsLast() const { return channels_last_; }
+
+ protected:
+  // The input in the network's layout.
+  torch::Tensor inLayout(const torch::Tensor& x) const;
+  bool channels_last_ = false;
 };
 
 std::shared_ptr<NetworkImpl> makeNetwork(const NetworkSpec& spec);
+
+// The forward pass in `precision`: bf16 under libtorch's CPU autocast (convolutions on bf16
+// copies of the float weights, so gradients and Adam stay float). The outputs are float either way.
+HeadOutputs forwardIn(NetworkImpl& network, const torch::Tensor& depth, Precision precision);
 
 // Trainable parameters (all of them: the count the paper and GG-CNN quote).
 std::int64_t parameterCount(torch::nn::Module& module);

@@ -30,7 +30,7 @@ nlohmann::json ModelCard::toJson() const {
           {"input_size", input_size},
           {"width_scale", width_scale},
           {"soft_quality", soft_quality},
-          {"jaw", jaw == grasp::JawChoice::kSmallest ? "smallest" : "largest"},
+          {"jaw", grasp::toString(jaw)},
           {"loss",
            {{"regression", loss.regression},
             {"orientation", loss.orientation},
@@ -55,10 +55,7 @@ ModelCard ModelCard::fromJson(const nlohmann::json& j, const std::string& origin
     c.input_size = field("input_size").get<int>();
     c.width_scale = j.value("width_scale", c.width_scale);
     c.soft_quality = j.value("soft_quality", c.soft_quality);
-    const std::string jaw = j.value("jaw", std::string("smallest"));
-    if (jaw != "smallest" && jaw != "largest")
-      throw Error("jaw '" + jaw + "' is neither smallest nor largest");
-    c.jaw = jaw == "smallest" ? grasp::JawChoice::kSmallest : grasp::JawChoice::kLargest;
+    c.jaw = grasp::parseJawChoice(j.value("jaw", std::string("smallest")));
     const nlohmann::json loss = j.value("loss", nlohmann::json::object());
     c.loss.regression = loss.value("regression", true);
     c.loss.orientation = loss.value("orientation", true);
@@ -104,9 +101,13 @@ void Model::save(const std::string& dir) const {
     if (!card) throw Error(dir + "/card.json: cannot write");
   }
   // One flat archive of dotted names ("encoder.0.weight"), which load() checks one by one.
+  // NCHW whatever layout the network trains in, so that the files do not depend on it.
+  torch::NoGradGuard no_grad;
   torch::serialize::OutputArchive archive;
-  for (const auto& p : impl_->network->named_parameters()) archive.write(p.key(), p.value());
-  for (const auto& b : impl_->network->named_buffers()) archive.write(b.key(), b.value(), true);
+  for (const auto& p : impl_->network->named_parameters())
+    archive.write(p.key(), p.value().contiguous());
+  for (const auto& b : impl_->network->named_buffers())
+    archive.write(b.key(), b.value().contiguous(), true);
   try {
     archive.save_to(dir + "/model.pt.tmp");
   } catch (const c10::Error& e) {

@@ -34,12 +34,6 @@ DecodedOutputs decodeOutputs(const ModelCard& card, const HeadOutputs& out, int 
 
 }  // namespace internal
 
-Precision parsePrecision(const std::string& name) {
-  if (name == "fp32") return Precision::kFloat32;
-  if (name == "bf16") return Precision::kBFloat16;
-  throw Error("unknown precision '" + name + "' (use fp32 or bf16)");
-}
-
 struct Predictor::Plan {
   std::unique_ptr<internal::OneDnnPlan> onednn;
 };

@@ -15,6 +15,7 @@
 #include "grasp/maps.h"
 #include "grasp/view.h"
 #include "orange/model.h"
+#include "orange/precision.h"
 
 namespace orangesim::orange {
 
@@ -25,12 +26,6 @@ struct Prediction {
   std::optional<grasp::DecodedGrasp> best;  // camera pixels; empty when GG-CNN finds no peak
   std::vector<grasp::DecodedGrasp> per_bin;  // camera pixels, one per bin; ORANGE only
 };
-
-// The arithmetic of the forward pass. bf16 runs the convolutions on the CPU's bf16 dot products
-// (where the CPU has them) with bf16 weights; biases and the maps out stay float.
-// docs/RESULTS.md has its speed and what it changes in accuracy.
-enum class Precision { kFloat32, kBFloat16 };
-Precision parsePrecision(const std::string& name);  // "fp32", "bf16"; throws Error otherwise
 
 // Who runs the forward pass: a chain of oneDNN primitives built once from the weights (the
 // default, orange/detail_onednn.h says why it is faster), or libtorch's modules (FP32 only; the

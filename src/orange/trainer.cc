@@ -209,6 +209,9 @@ class Trainer {
       }
       describeTraining();
     }
+    // NHWC trains faster than NCHW, in bf16 much faster (docs/RESULTS.md); the weights are saved
+    // NCHW all the same.
+    model_.impl().network->useChannelsLast();
     adam_ = std::make_unique<torch::optim::Adam>(model_.impl().network->parameters(),
                                                  torch::optim::AdamOptions(schedule_.rate()));
     if (o.resume) {
@@ -270,11 +273,17 @@ class Trainer {
     c.options["batch"] = o_.batch;
     c.options["epochs"] = o_.schedule.epochs;
     c.options["seed"] = o_.seed;
+    c.options["precision"] = toString(o_.precision);
   }
 
   void resumeFromCheckpoint() {
     const nlohmann::json state = readJsonFile(checkpointDir() + "/state.json");
     model_ = Model::load(checkpointDir());
+    const std::string precision =
+        model_.card().options.value("precision", toString(Precision::kFloat32));
+    if (precision != toString(o_.precision))
+      throw Error(fmt::format("{}: its training ran in {}; resume it with --precision {}", o_.out,
+                              precision, precision));
     try {
       first_epoch_ = state.at("epoch").get<int>() + 1;
       if (state.value("stopped", false)) {
@@ -320,7 +329,8 @@ class Trainer {
       const std::size_t end = std::min(order.size(), begin + std::size_t(o_.batch));
       const Batch b = makeBatch(cache_, builder_, model_.card(), order, begin, end);
       adam_->zero_grad();
-      const internal::LossTerms loss = lossOf(model_.card(), net.forward(b.depth), b.targets);
+      const internal::LossTerms loss =
+          lossOf(model_.card(), internal::forwardIn(net, b.depth, o_.precision), b.targets);
       const double value = loss.total.item<double>();
       if (!std::isfinite(value)) {
         throw Error(fmt::format(
@@ -398,7 +408,7 @@ class Trainer {
     for (std::size_t begin = 0; begin < val_.size(); begin += std::size_t(o_.batch)) {
       const std::size_t end = std::min(val_.size(), begin + std::size_t(o_.batch));
       const Batch b = makeBatch(cache_, builder_, model_.card(), val_, begin, end);
-      const internal::HeadOutputs out = net.forward(b.depth);
+      const internal::HeadOutputs out = internal::forwardIn(net, b.depth, o_.precision);
       loss_sum += lossOf(model_.card(), out, b.targets).total.item<double>() * double(end - begin);
       for (std::size_t i = 0; i < end - begin; ++i) {
         const internal::DecodedOutputs d = internal::decodeOutputs(model_.card(), out, int(i));

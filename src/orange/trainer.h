@@ -14,6 +14,7 @@
 
 #include "grasp/split.h"
 #include "orange/model.h"
+#include "orange/precision.h"
 #include "orange/schedule.h"
 
 namespace orangesim::orange {
@@ -26,6 +27,10 @@ struct TrainOptions {
   int batch = 8;
   grasp::SplitOptions split;
   int threads = 0;  // torch intra-op threads; 0 keeps torch's default
+  // The forward and backward passes' arithmetic (the weights and Adam stay float). bf16 is about
+  // 1.5x faster on a CPU with AVX512-BF16 (docs/RESULTS.md); FP32 gives the same numbers on any
+  // CPU.
+  Precision precision = Precision::kFloat32;
   std::uint64_t seed = 1;
   std::string init_from;  // a model folder to warm-start from
   bool resume = false;    // continue from out/checkpoint

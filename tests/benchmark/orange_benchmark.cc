@@ -1,6 +1,7 @@
 // The networks' speed on the CPU (Debian's libtorch 1.13, tcmalloc, OpenBLAS): a forward pass of
-// one 320 x 320 depth image and a batch-8 training step (forward, ORANGE loss, backward, Adam), for
-// GG-CNN2 and the CPU-sized U-Net, at 1 and 2 threads (the argument). Each reports its FLOP rate
+// one 320 x 320 depth image and a batch-8 training step (forward, ORANGE loss, backward, Adam; in
+// FP32 or bf16, channels last as the trainer runs it or NCHW as before), for GG-CNN2 and the
+// CPU-sized U-Net, at 1 and 2 threads (the argument). Each reports its FLOP rate
 // and x_bound, its time over the compute bound: the network's FLOPs (NetworkSpec::
 // forwardMultiplyAdds; a training step counts 3x the forward's per image) at the FP32 peak that
 // main() measures first. Run: scripts/bench.sh orange.
@@ -68,9 +69,16 @@ void planForward(benchmark::State& state, Backbone backbone, bool bf16) {
   for (auto _ : state) benchmark::DoNotOptimize(plan.forward(x).quality);
 }
 
-void trainingStep(benchmark::State& state, Backbone backbone, int width = 16) {
+// As the trainer runs it (channels last), or NCHW as it ran before (the layout alone is worth
+// 1.2x in FP32 and 1.7x in bf16).
+enum class Layout { kNchw, kChannelsLast };
+
+void trainingStep(benchmark::State& state, Backbone backbone, int width = 16,
+                  Precision precision = Precision::kFloat32,
+                  Layout layout = Layout::kChannelsLast) {
   torch::set_num_threads(int(state.range(0)));
   auto net = internal::makeNetwork(spec(backbone, width));
+  if (layout == Layout::kChannelsLast) net->useChannelsLast();
   torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(0.002));
   const torch::Tensor x = torch::randn({kBatch, 1, kSize, kSize});
   internal::Targets t;
@@ -80,7 +88,8 @@ void trainingStep(benchmark::State& state, Backbone backbone, int width = 16) {
   BoundCounters counters(state, 3 * kBatch * 2 * spec(backbone, width).forwardMultiplyAdds(kSize));
   for (auto _ : state) {
     adam.zero_grad();
-    const internal::LossTerms loss = internal::orangeLoss(net->forward(x), t, {});
+    const internal::LossTerms loss =
+        internal::orangeLoss(internal::forwardIn(*net, x, precision), t, {});
     loss.total.backward();
     adam.step();
   }
@@ -97,13 +106,25 @@ void BM_OneDnnConvolution(benchmark::State& state) {
 }
 
 void BM_GgCnn2Forward(benchmark::State& s) { forward(s, Backbone::kGgCnn2); }
+void BM_GgCnn2TrainingStepNchw(benchmark::State& s) {
+  trainingStep(s, Backbone::kGgCnn2, 16, Precision::kFloat32, Layout::kNchw);
+}
 void BM_GgCnn2TrainingStep(benchmark::State& s) { trainingStep(s, Backbone::kGgCnn2); }
+void BM_GgCnn2TrainingStepBf16(benchmark::State& s) {
+  trainingStep(s, Backbone::kGgCnn2, 16, Precision::kBFloat16);
+}
 void BM_UNet16Forward(benchmark::State& s) { forward(s, Backbone::kUNet); }
 void BM_GgCnn2PlanFp32(benchmark::State& s) { planForward(s, Backbone::kGgCnn2, false); }
 void BM_GgCnn2PlanBf16(benchmark::State& s) { planForward(s, Backbone::kGgCnn2, true); }
 void BM_UNet16PlanFp32(benchmark::State& s) { planForward(s, Backbone::kUNet, false); }
 void BM_UNet16PlanBf16(benchmark::State& s) { planForward(s, Backbone::kUNet, true); }
+void BM_UNet16TrainingStepNchw(benchmark::State& s) {
+  trainingStep(s, Backbone::kUNet, 16, Precision::kFloat32, Layout::kNchw);
+}
 void BM_UNet16TrainingStep(benchmark::State& s) { trainingStep(s, Backbone::kUNet); }
+void BM_UNet16TrainingStepBf16(benchmark::State& s) {
+  trainingStep(s, Backbone::kUNet, 16, Precision::kBFloat16);
+}
 // The U-Net's cost against its base width (the second argument), at 2 threads: what the CPU-sized
 // default is chosen by (docs/RESULTS.md).
 void BM_UNetWidthForward(benchmark::State& s) { forward(s, Backbone::kUNet, int(s.range(1))); }
@@ -122,7 +143,19 @@ BENCHMARK(BM_UNetWidthTrainingStep)
     ->Iterations(1);
 BENCHMARK(BM_OneDnnConvolution)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GgCnn2Forward)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GgCnn2TrainingStepNchw)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(5);
 BENCHMARK(BM_GgCnn2TrainingStep)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(5);
+BENCHMARK(BM_GgCnn2TrainingStepBf16)
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
@@ -133,7 +166,19 @@ BENCHMARK(BM_GgCnn2PlanFp32)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Use
 BENCHMARK(BM_GgCnn2PlanBf16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_UNet16PlanFp32)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_UNet16PlanBf16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_UNet16TrainingStepNchw)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 BENCHMARK(BM_UNet16TrainingStep)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+BENCHMARK(BM_UNet16TrainingStepBf16)
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)

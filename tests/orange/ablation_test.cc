@@ -15,7 +15,7 @@ TEST(Ablation, VariantsOverrideTheBase) {
   testing::TempDir dir;
   testing::writeFile(dir / "plan.yaml", R"(dataset: data
 out: results/ablation
-base: {backbone: unet, size: 160, epochs: 4, split: [0.7, 0.15]}
+base: {backbone: unet, size: 160, epochs: 4, split: [0.7, 0.15], precision: bf16}
 variants:
   full: {paper_iou_25: 94.71, paper_iou_30: 92.65}
   regression_only: {orientation: false, graspability: false, attention: false}
@@ -25,6 +25,7 @@ variants:
   const AblationPlan plan = loadAblationPlan(dir / "plan.yaml");
   ASSERT_EQ(plan.variants.size(), 4u);
   const AblationVariant& full = plan.variants[0];
+  EXPECT_EQ(full.train.precision, Precision::kBFloat16);
   EXPECT_EQ(full.name, "full");
   EXPECT_EQ(full.train.out, "results/ablation/full");
   EXPECT_EQ(full.train.card.network.backbone, Backbone::kUNet);
@@ -53,6 +54,10 @@ TEST(Ablation, TyposAndBadValuesAreNamed) {
   testing::writeFile(dir / "b.yaml", "dataset: d\nout: o\nvariants:\n  x: {jaw: medium}\n");
   EXPECT_THAT(testing::errorOf([&] { loadAblationPlan(dir / "b.yaml"); }),
               ::testing::HasSubstr("use smallest or largest, not 'medium'"));
+  testing::writeFile(dir / "p.yaml",
+                     "dataset: d\nout: o\nbase: {precision: fp16}\nvariants:\n  x: {}\n");
+  EXPECT_THAT(testing::errorOf([&] { loadAblationPlan(dir / "p.yaml"); }),
+              ::testing::HasSubstr("unknown precision 'fp16'"));
   testing::writeFile(dir / "c.yaml", "dataset: d\nout: o\n");
   EXPECT_THAT(testing::errorOf([&] { loadAblationPlan(dir / "c.yaml"); }),
               ::testing::HasSubstr("no variants"));

@@ -23,31 +23,43 @@ ModelCard card(Backbone backbone, int bins) {
   return c;
 }
 
+// A network trained channels last (as the trainer does) is saved NCHW and loads the same.
 TEST(Model, SaveAndLoadRoundTripBitExactly) {
-  for (Backbone b : {Backbone::kGgCnn2, Backbone::kUNet}) {
-    testing::TempDir dir;
-    torch::manual_seed(3);
-    Model original(card(b, 3));
-    // Move the batch-norm running statistics away from their initial values.
-    original.impl().network->train();
-    original.impl().network->forward(torch::randn({2, 1, 64, 64}));
-    original.save(dir / "m");
-    const Model loaded = Model::load(dir / "m");
-    EXPECT_EQ(loaded.card().toJson(), original.card().toJson());
-    auto a = original.impl().network->named_parameters();
-    auto c = loaded.impl().network->named_parameters();
-    ASSERT_EQ(a.size(), c.size());
-    for (const auto& p : a) EXPECT_TRUE(torch::equal(p.value(), c[p.key()])) << p.key();
-    auto ab = original.impl().network->named_buffers();
-    auto cb = loaded.impl().network->named_buffers();
-    for (const auto& p : ab) EXPECT_TRUE(torch::equal(p.value(), cb[p.key()])) << p.key();
-    original.impl().network->eval();
-    loaded.impl().network->eval();
-    torch::NoGradGuard no_grad;
-    const torch::Tensor x = torch::randn({1, 1, 64, 64});
-    EXPECT_TRUE(torch::equal(original.impl().network->forward(x).quality,
-                             loaded.impl().network->forward(x).quality));
-  }
+  for (Backbone b : {Backbone::kGgCnn2, Backbone::kUNet})
+    for (bool channels_last : {false, true}) {
+      SCOPED_TRACE(channels_last ? "channels last" : "NCHW");
+      testing::TempDir dir;
+      torch::manual_seed(3);
+      Model original(card(b, 3));
+      if (channels_last) original.impl().network->useChannelsLast();
+      // Move the batch-norm running statistics away from their initial values.
+      original.impl().network->train();
+      original.impl().network->forward(torch::randn({2, 1, 64, 64}));
+      original.save(dir / "m");
+      const Model loaded = Model::load(dir / "m");
+      EXPECT_EQ(loaded.card().toJson(), original.card().toJson());
+      auto a = original.impl().network->named_parameters();
+      auto c = loaded.impl().network->named_parameters();
+      ASSERT_EQ(a.size(), c.size());
+      for (const auto& p : a) {
+        EXPECT_TRUE(torch::equal(p.value(), c[p.key()])) << p.key();
+        EXPECT_TRUE(c[p.key()].is_contiguous()) << p.key();
+      }
+      auto ab = original.impl().network->named_buffers();
+      auto cb = loaded.impl().network->named_buffers();
+      for (const auto& p : ab) EXPECT_TRUE(torch::equal(p.value(), cb[p.key()])) << p.key();
+      original.impl().network->eval();
+      loaded.impl().network->eval();
+      torch::NoGradGuard no_grad;
+      const torch::Tensor x = torch::randn({1, 1, 64, 64});
+      const torch::Tensor q = original.impl().network->forward(x).quality;
+      const torch::Tensor q_loaded = loaded.impl().network->forward(x).quality;
+      // The same arithmetic in another order where the layouts differ.
+      if (channels_last)
+        EXPECT_LT((q - q_loaded).abs().max().item<float>(), 1e-4 * q.abs().max().item<float>());
+      else
+        EXPECT_TRUE(torch::equal(q, q_loaded));
+    }
 }
 
 TEST(Model, CardThatDoesNotFitTheWeightsIsNamed) {

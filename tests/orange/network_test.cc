@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "testutil/error_of.h"
 
 namespace orangesim::orange {
@@ -64,24 +66,75 @@ TEST(Networks, ForwardMultiplyAddsAreTheLayersSums) {
   EXPECT_LT(ratio, 4.0);
 }
 
+// In either layout: channels-last inputs take a phase-major path of their own.
 TEST(Networks, SubpixelTransposedConvIsTheTransposedConvolution) {
   torch::manual_seed(3);
-  for (int kernel : {3, 2}) {
-    internal::SubpixelTransposedConv sub(5, 7, kernel);
-    const torch::Tensor x = torch::randn({2, 5, 6, 8});
-    const int padding = kernel == 3 ? 1 : 0;
-    const torch::Tensor reference =
-        torch::conv_transpose2d(x, sub->weight, sub->bias, 2, padding, padding);
-    const torch::Tensor y = sub->forward(x);
-    EXPECT_EQ(shape(y), (std::vector<std::int64_t>{2, 7, 12, 16}));
-    EXPECT_LT((y - reference).abs().max().item<float>(), 1e-5) << kernel;
-    // The gradients reach the transposed kernel's own parameters.
-    const torch::Tensor g = torch::randn_like(y);
-    auto grad = [&](const torch::Tensor& out) {
-      return torch::autograd::grad({out}, {sub->weight, sub->bias}, {g});
+  for (int kernel : {3, 2})
+    for (bool channels_last : {false, true}) {
+      SCOPED_TRACE(channels_last ? "channels last" : "NCHW");
+      internal::SubpixelTransposedConv sub(5, 7, kernel);
+      torch::Tensor x = torch::randn({2, 5, 6, 8});
+      if (channels_last) x = x.contiguous(c10::MemoryFormat::ChannelsLast);
+      const int padding = kernel == 3 ? 1 : 0;
+      const torch::Tensor reference =
+          torch::conv_transpose2d(x, sub->weight, sub->bias, 2, padding, padding);
+      const torch::Tensor y = sub->forward(x);
+      EXPECT_EQ(shape(y), (std::vector<std::int64_t>{2, 7, 12, 16}));
+      EXPECT_EQ(y.is_contiguous(c10::MemoryFormat::ChannelsLast), channels_last);
+      EXPECT_LT((y - reference).abs().max().item<float>(), 1e-5) << kernel;
+      // The gradients reach the transposed kernel's own parameters.
+      const torch::Tensor g = torch::randn_like(y);
+      auto grad = [&](const torch::Tensor& out) {
+        return torch::autograd::grad({out}, {sub->weight, sub->bias}, {g});
+      };
+      const auto a = grad(y), b = grad(reference);
+      for (int i = 0; i < 2; ++i)
+        EXPECT_LT((a[i] - b[i]).abs().max().item<float>(), 1e-4) << kernel;
+    }
+}
+
+// Channels-last training computes what NCHW does, in value and gradient; bf16 autocast gives
+// float maps close to FP32's and float gradients of the float weights.
+TEST(Networks, ChannelsLastAndBf16ComputeTheSameNetwork) {
+  for (Backbone b : {Backbone::kGgCnn2, Backbone::kUNet}) {
+    SCOPED_TRACE(toString(b));
+    const NetworkSpec spec{b, Heads::kOrange, 3, 8};
+    torch::manual_seed(5);
+    auto nchw = makeNetwork(spec);
+    auto nhwc = makeNetwork(spec);
+    {
+      torch::NoGradGuard no_grad;
+      auto from = nchw->named_parameters();
+      for (auto& p : nhwc->named_parameters()) p.value().copy_(from[p.key()]);
+    }
+    nhwc->useChannelsLast();
+    EXPECT_TRUE(nhwc->named_parameters()["heads.maps.weight"].is_contiguous(
+        c10::MemoryFormat::ChannelsLast));
+    const torch::Tensor x = torch::randn({2, 1, 64, 64});
+    auto run = [&](internal::NetworkImpl& net, Precision precision) {
+      net.zero_grad();
+      const internal::HeadOutputs out = internal::forwardIn(net, x, precision);
+      EXPECT_EQ(out.quality.scalar_type(), torch::kFloat);
+      (out.quality.square().sum() + out.orientation.sum()).backward();
+      std::map<std::string, torch::Tensor> grads;
+      for (auto& p : net.named_parameters()) {
+        EXPECT_EQ(p.value().grad().scalar_type(), torch::kFloat) << p.key();
+        grads[p.key()] = p.value().grad().clone();
+      }
+      return std::make_pair(out.quality.detach(), grads);
     };
-    const auto a = grad(y), b = grad(reference);
-    for (int i = 0; i < 2; ++i) EXPECT_LT((a[i] - b[i]).abs().max().item<float>(), 1e-4) << kernel;
+    const auto [q, g] = run(*nchw, Precision::kFloat32);
+    const auto [q_nhwc, g_nhwc] = run(*nhwc, Precision::kFloat32);
+    const float scale = q.abs().max().item<float>();
+    EXPECT_LT((q - q_nhwc).abs().max().item<float>(), 1e-4 * scale);
+    for (const auto& [name, grad] : g) {
+      const float grad_scale = grad.abs().max().item<float>() + 1e-12f;
+      EXPECT_LT((grad - g_nhwc.at(name)).abs().max().item<float>(), 1e-3 * grad_scale) << name;
+    }
+    const auto [q_bf16, g_bf16] = run(*nhwc, Precision::kBFloat16);
+    EXPECT_LT((q - q_bf16).abs().max().item<float>(), 0.05 * scale);
+    const torch::Tensor w = g.at("heads.maps.weight"), w_bf16 = g_bf16.at("heads.maps.weight");
+    EXPECT_LT((w - w_bf16).abs().max().item<float>(), 0.05 * w.abs().max().item<float>());
   }
 }
 

@@ -117,6 +117,36 @@ TEST_F(TrainerTest, ResumingGivesTheWeightsOfOneUninterruptedRun) {
               ::testing::HasSubstr("nothing to resume"));
 }
 
+// bf16 training (autocast over float weights) resumes bit-exactly too, learns, records its
+// precision in the card, and is not resumed in another precision by mistake.
+TEST_F(TrainerTest, Bf16TrainingResumesInBf16Only) {
+  TrainOptions straight = options(out_ / "straight", 2);
+  straight.precision = Precision::kBFloat16;
+  train(straight);
+  TrainOptions first = options(out_ / "resumed", 1);
+  first.precision = Precision::kBFloat16;
+  train(first);
+  TrainOptions more = options(out_ / "resumed", 2);
+  more.resume = true;
+  EXPECT_THAT(testing::errorOf([&] { train(more); }),
+              ::testing::HasSubstr("its training ran in bf16; resume it with --precision bf16"));
+  more.precision = Precision::kBFloat16;
+  train(more);
+  const Model a = Model::load(out_ / "straight/checkpoint");
+  const Model b = Model::load(out_ / "resumed/checkpoint");
+  EXPECT_EQ(a.card().options.at("precision"), "bf16");
+  auto pa = a.impl().network->named_parameters();
+  auto pb = b.impl().network->named_parameters();
+  for (const auto& p : pa) {
+    EXPECT_EQ(p.value().scalar_type(), torch::kFloat) << p.key();
+    EXPECT_TRUE(torch::equal(p.value(), pb[p.key()])) << p.key();
+  }
+  const auto log = lines(out_ / "straight/train_log.jsonl");
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_LT(nlohmann::json::parse(log[1]).at("train_loss").get<double>(),
+            nlohmann::json::parse(log[0]).at("train_loss").get<double>());
+}
+
 TEST_F(TrainerTest, WarmStartNeedsAFittingModel) {
   EXPECT_EQ(trainingState(out_ / "base", 1), TrainingState::kNone);
   train(options(out_ / "base", 1));

@@ -1,0 +1,17 @@
+#include "orange/precision.h"
+
+#include "core/error.h"
+
+namespace orangesim::orange {
+
+Precision parsePrecision(const std::string& name) {
+  if (name == "fp32") return Precision::kFloat32;
+  if (name == "bf16") return Precision::kBFloat16;
+  throw Error("unknown precision '" + name + "' (use fp32 or bf16)");
+}
+
+std::string toString(Precision precision) {
+  return precision == Precision::kBFloat16 ? "bf16" : "fp32";
+}
+
+}  // namespace orangesim::orange
