@@ -85,14 +85,16 @@ void trainingStep(benchmark::State& state, Backbone backbone, int width = 16,
   for (torch::Tensor* p : {&t.quality, &t.cos, &t.sin, &t.width, &t.occupancy})
     *p = torch::rand({kBatch, 3, kSize, kSize});
   t.graspability = torch::rand({kBatch, 1, kSize, kSize});
-  BoundCounters counters(state, 3 * kBatch * 2 * spec(backbone, width).forwardMultiplyAdds(kSize));
-  for (auto _ : state) {
+  auto step = [&] {
     adam.zero_grad();
     const internal::LossTerms loss =
         internal::orangeLoss(internal::forwardIn(*net, x, precision), t, {});
     loss.total.backward();
     adam.step();
-  }
+  };
+  step();  // first-call setup (oneDNN builds its primitives for each new shape)
+  BoundCounters counters(state, 3 * kBatch * 2 * spec(backbone, width).forwardMultiplyAdds(kSize));
+  for (auto _ : state) step();
 }
 
 // What oneDNN attains on a convolution it runs at its best (64 -> 64 channels, 3x3, 128 x 128):
@@ -140,7 +142,7 @@ BENCHMARK(BM_UNetWidthTrainingStep)
     ->ArgsProduct({{2}, {8, 16, 32, 64}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
-    ->Iterations(1);
+    ->Iterations(2);
 BENCHMARK(BM_OneDnnConvolution)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GgCnn2Forward)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GgCnn2TrainingStepNchw)
