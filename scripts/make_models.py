@@ -229,10 +229,11 @@ def ycb_objects():
 
 
 # ---------------------------------------------------------------- end effectors
-def parallel_gripper(p, parent, xyz=(0, 0, 0), rpy=(0, 0, 0)):
+def parallel_gripper(p, parent, xyz=(0, 0, 0), rpy=(0, 0, 0), jaw=0.05):
     """PAL-gripper-like: body 0.603 kg, two prismatic fingers 0..0.045 m, 16 N, 0.05 m/s, pads
     10 x 50 x 110 mm centred 0.165 m along the approach axis (+x of gripper_link), closing
-    along y. The grasp frame sits at the pads' centre."""
+    along y. The grasp frame sits at the pads' centre. `jaw` is the pads' width along z (the
+    jaw size of a Jacquard rectangle); the pads' mass scales with it."""
     out = joint(p + "gripper_mount_joint", "fixed", parent, p + "gripper_link", xyz, rpy)
     out += link(p + "gripper_link", inertial(0.603, box_inertia(0.603, 0.1, 0.12, 0.07), (0.05, 0, 0)) +
                 shape("box", (0.1, 0.12, 0.07), (0.05, 0, 0), color=(0.25, 0.25, 0.28, 1)) + contact(1.0))
@@ -241,8 +242,9 @@ def parallel_gripper(p, parent, xyz=(0, 0, 0), rpy=(0, 0, 0)):
         out += joint(p + "gripper_%s_finger_joint" % side, "prismatic", p + "gripper_link", finger,
                      axis=(0, sign, 0), limit=(0, 0.045, 16, 0.05), damping=0.5)
         # The pad's inner face sits at y = +-q: closed fingers touch at the centre.
-        out += link(finger, inertial(0.110, box_inertia(0.110, 0.11, 0.01, 0.05), (0.165, sign * 0.005, 0)) +
-                    shape("box", (0.11, 0.01, 0.05), (0.165, sign * 0.005, 0), color=(0.1, 0.1, 0.1, 1)) + contact(1.0))
+        m = 0.110 * jaw / 0.05
+        out += link(finger, inertial(m, box_inertia(m, 0.11, 0.01, jaw), (0.165, sign * 0.005, 0)) +
+                    shape("box", (0.11, 0.01, jaw), (0.165, sign * 0.005, 0), color=(0.1, 0.1, 0.1, 1)) + contact(1.0))
     out += joint(p + "gripper_grasping_frame_joint", "fixed", p + "gripper_link", p + "gripper_grasping_frame",
                  xyz=(0.165, 0, 0))
     out += link(p + "gripper_grasping_frame")
@@ -381,6 +383,11 @@ def main():
     ycb_objects()
     write("robots/gripper/gripper.urdf", robot("gripper", link("base") + parallel_gripper("", "base")))
     write("robots/gripper/gripper_free.urdf", robot("gripper_free", free_mount(lambda parent: parallel_gripper("", parent))))
+    # Jacquard's jaw sizes, for dataset annotation and the simulated grasp test.
+    for cm in (1, 2, 3, 4, 6):
+        write("robots/gripper/gripper_free_jaw_%dcm.urdf" % cm,
+              robot("gripper_free_jaw_%dcm" % cm,
+                    free_mount(lambda parent: parallel_gripper("", parent, jaw=cm / 100.0))))
     write("robots/hand/hand.urdf", robot("hand", link("base") + five_finger_hand("", "base")))
     write("robots/hand/hand_free.urdf", robot("hand_free", free_mount(lambda parent: five_finger_hand("", parent))))
     write("robots/tiago_dual/tiago_dual.urdf", tiago_dual())

@@ -1,10 +1,14 @@
-// cli: `orangesim dataset ...` — making datasets (for now the analytic sample, `synth`).
+// cli: `orangesim dataset ...` — making datasets: `generate` in the simulator (Jacquard's way:
+// every grasp executed), `synth` the analytic sample.
 #include <iostream>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/options.h"
+#include "core/error.h"
+#include "experiment/dataset_generation.h"
 #include "grasp/synthetic_dataset.h"
 
 namespace orangesim::cli {
@@ -20,6 +24,32 @@ void runSynth(const SynthArgs& a) {
   const auto s = grasp::writeSyntheticDataset(a.out, a.options, !a.no_progress);
   std::cout << fmt::format("wrote {} images, {} grasp lines ({:.1f} per image) to {} in {:.1f} s\n",
                            s.images, s.grasps, double(s.grasps) / s.images, a.out, s.seconds);
+}
+
+struct GenerateArgs {
+  experiment::DatasetOptions o;
+  std::string objects = "all";
+  std::string root = defaultProjectRoot();
+  bool no_progress = false;
+};
+
+void runGenerate(GenerateArgs& a) {
+  if (a.objects == "ycb") {
+    a.o.ycb = true;
+  } else {
+    a.o.families = experiment::parseObjectFamilies(a.objects);
+  }
+  a.o.progress = !a.no_progress;
+  const experiment::DatasetSummary s = experiment::generateDataset(a.o, a.root);
+  const int made = s.images - s.resumed;
+  std::cout << fmt::format(
+      "{}: {} images of {} objects ({} made now, {} before) in {:.1f} s\n"
+      "  {} candidates, {} executed grasps ({:.1f} per second of trial time, summed over "
+      "processes), {:.1f} % of candidates succeeded, {:.1f} grasp lines per image\n",
+      a.o.out, s.images, s.objects, made, s.resumed, s.seconds, s.candidates, s.trials,
+      double(s.trials) / std::max(1e-9, s.trial_seconds),
+      100.0 * double(s.successes) / std::max(1L, s.candidates),
+      double(s.lines) / std::max(1, made));
 }
 
 }  // namespace
@@ -49,6 +79,56 @@ void addDatasetCommand(CLI::App& app) {
                   "also write _stereo_depth.tiff (depth + noise)");
   synth->add_flag("--no-progress", args->no_progress, "no progress bar");
   synth->callback([args] { runSynth(*args); });
+
+  auto gen = std::make_shared<GenerateArgs>();
+  experiment::DatasetOptions& o = gen->o;
+  CLI::App* g = dataset->add_subcommand(
+      "generate",
+      "Jacquard's way in the simulator: drop objects, render, execute candidate grasps with the "
+      "free gripper, keep the successful ones");
+  g->add_option("--out", o.out, "dataset folder")->required();
+  g->add_option("--images", o.images, "number of images")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  g->add_option("--objects", gen->objects,
+                "all, a comma-separated list of families (box, cylinder, sphere, ellipsoid, pear, "
+                "bottle, vase, mug, bowl, l_bar, t_bar, torus), or ycb (the five YCB objects: a "
+                "test set of their own)")
+      ->capture_default_str();
+  g->add_option("--views", o.views, "images per object")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  g->add_option("--seed", o.seed, "random seed (the same seed gives the same dataset)")
+      ->capture_default_str();
+  g->add_option("--jobs", o.jobs, "worker processes")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  g->add_flag("--resume", o.resume, "go on with a dataset that was stopped");
+  g->add_option("--size", o.image_size, "image size in pixels (square)")
+      ->check(CLI::Range(64, 4096))
+      ->capture_default_str();
+  g->add_option("--fov", o.fov_deg, "camera field of view, degrees")
+      ->check(CLI::Range(10.0, 120.0))
+      ->capture_default_str();
+  g->add_option("--max-tilt", o.max_tilt_deg,
+                "camera tilt from straight down, drawn up to this many degrees (the robot's "
+                "head camera looks down at about 40)")
+      ->capture_default_str();
+  g->add_option("--centers", o.candidates.centers, "grasp centres drawn per image")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  g->add_option("--angles", o.candidates.angles, "grasp angles per centre")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  g->add_option("--jaws", o.jaws,
+                "jaw sizes in cm: every candidate is tried with the first, a success with the "
+                "others too")
+      ->delimiter(',')
+      ->check(CLI::IsMember({1, 2, 3, 4, 6}))
+      ->capture_default_str();
+  g->add_option("--root", gen->root, "project folder holding robots/ and objects/");
+  g->add_flag("--no-progress", gen->no_progress, "no progress bar");
+  g->callback([gen] { runGenerate(*gen); });
 }
 
 }  // namespace orangesim::cli

@@ -7,17 +7,13 @@
 #include <vector>
 
 #include "core/pose.h"
+#include "experiment/free_effector.h"
 #include "experiment/judge.h"
 #include "sim/hand_controller.h"
 #include "sim/scene.h"
 #include "sim/world_settings.h"
 
 namespace orangesim::experiment {
-
-enum class Effector { kGripper, kHand };
-
-std::string toString(Effector e);
-Effector parseEffector(const std::string& name);  // "gripper" or "hand"; throws Error otherwise
 
 struct HoldScenario {
   std::string name;
@@ -50,9 +46,6 @@ struct HoldScenario {
 
 // The URDF of object `id` (a folder of project_root/objects/).
 std::string objectUrdfPath(const std::string& project_root, const std::string& id);
-
-// The six joints of a free end effector's mount (x, y, z, roll, pitch, yaw), by name.
-const std::vector<std::string>& mountJointNames();
 
 // The scene of a hold at its start: the table, the object, and the end effector on its mount at
 // the pre-grasp pose with the gripper open. The camera and the planner can build the same one.

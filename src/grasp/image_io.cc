@@ -100,9 +100,12 @@ void writeDepthTiff(const std::string& path, const cv::Mat& depth) {
   TIFFSetField(tif, TIFFTAG_PREDICTOR, std::uint16_t(PREDICTOR_FLOATINGPOINT));
   TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, TIFFDefaultStripSize(tif, 0));
   bool ok = true;
+  // libtiff's floating-point predictor rewrites the buffer it is given, so each row goes through
+  // a copy: the caller's image stays as it was.
+  std::vector<float> row(std::size_t(d.cols));
   for (int r = 0; r < d.rows && ok; ++r) {
-    // TIFFWriteScanline takes a non-const buffer (the predictor works on a copy).
-    ok = TIFFWriteScanline(tif, const_cast<float*>(d.ptr<float>(r)), std::uint32_t(r), 0) == 1;
+    std::copy(d.ptr<float>(r), d.ptr<float>(r) + d.cols, row.begin());
+    ok = TIFFWriteScanline(tif, row.data(), std::uint32_t(r), 0) == 1;
   }
   TIFFClose(tif);
   if (!ok) throw fileError(path, 0, "failed writing depth image");

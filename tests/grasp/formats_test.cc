@@ -179,5 +179,17 @@ TEST(ImageIo, SizesFromHeadersAndDepthChecks) {
   EXPECT_THAT(errorOf([&] { readImageSize(dir / "absent.png"); }), HasSubstr("cannot open"));
 }
 
+// libtiff's floating-point predictor rewrites the rows it is handed: the writer must not let it
+// rewrite the caller's image (a dataset generator goes on using the depth it has just written).
+TEST(ImageIo, WritingADepthLeavesTheImageAsItWas) {
+  TempDir dir;
+  cv::Mat depth(20, 30, CV_32F);
+  cv::randu(depth, 0.4, 1.2);
+  const cv::Mat before = depth.clone();
+  writeDepthTiff(dir / "d.tiff", depth);
+  EXPECT_EQ(cv::norm(depth, before, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(readDepth(dir / "d.tiff"), before, cv::NORM_INF), 0.0);
+}
+
 }  // namespace
 }  // namespace orangesim::grasp

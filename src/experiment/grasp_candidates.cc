@@ -1,0 +1,120 @@
+#include "experiment/grasp_candidates.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace orangesim::experiment {
+namespace {
+
+// The image direction (column, row) of a rectangle's opening axis (grasp/rectangle.h: the angle
+// runs from the column axis towards negative rows).
+Eigen::Vector2d openingDirection(double angle) {
+  return Eigen::Vector2d(std::cos(angle), -std::sin(angle));
+}
+
+float valueAt(const cv::Mat& depth, int row, int col) {
+  if (row < 0 || col < 0 || row >= depth.rows || col >= depth.cols) return 0;
+  return depth.at<float>(row, col);
+}
+
+// The median of the valid depths within 2 pixels of (row, col); 0 if none.
+double centreDepth(const cv::Mat& depth, double row, double col) {
+  std::vector<float> values;
+  const int r0 = int(std::lround(row)), c0 = int(std::lround(col));
+  for (int r = r0 - 2; r <= r0 + 2; ++r)
+    for (int c = c0 - 2; c <= c0 + 2; ++c) {
+      const float d = valueAt(depth, r, c);
+      if (d > 0 && std::isfinite(d)) values.push_back(d);
+    }
+  if (values.empty()) return 0;
+  std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+
+}  // namespace
+
+bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
+                   const CandidateOptions& o, GraspCandidate& out) {
+  const double d = centreDepth(depth, rect.center.row, rect.center.col);
+  if (d <= 0) return false;
+  const render::CameraIntrinsics& k = camera.intrinsics();
+  const Eigen::Matrix3d r = camera.worldFromOptical().rotation();
+  const Eigen::Vector3d approach = r.col(2);
+  const Eigen::Vector2d dir = openingDirection(rect.angle);
+  const Eigen::Vector3d closing = (r * Eigen::Vector3d(dir.x(), dir.y(), 0)).normalized();
+  // Pixel (c, r) has its centre at (c + 0.5, r + 0.5) in the camera's image coordinates.
+  const Eigen::Vector3d surface = camera.deproject(rect.center.col + 0.5, rect.center.row + 0.5, d);
+  out.opening = std::clamp(rect.opening * d / k.fx, 0.0, o.max_opening);
+  Eigen::Vector3d tcp = surface + o.descent * approach;
+  // The pads' lowest tip (10 mm pads outside the opening) stays above the plane.
+  double lowest = 1e300;
+  for (double side : {-1.0, 1.0})
+    lowest = std::min(
+        lowest, (tcp + o.pad_reach * approach + side * (out.opening / 2 + 0.01) * closing).z());
+  if (lowest < o.plane_clearance && approach.z() < -1e-6)
+    tcp -= approach * ((o.plane_clearance - lowest) / -approach.z());
+  Eigen::Matrix3d frame;
+  frame.col(0) = approach;
+  frame.col(1) = closing;
+  frame.col(2) = approach.cross(closing);
+  out.tcp = Pose::Identity();
+  out.tcp.linear() = frame;
+  out.tcp.translation() = tcp;
+  return true;
+}
+
+std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mask,
+                                        const render::Camera& camera, const CandidateOptions& o,
+                                        Rng& rng) {
+  std::vector<cv::Point> on_object;
+  cv::findNonZero(mask, on_object);
+  std::vector<Candidate> out;
+  if (on_object.empty()) return out;
+  const double fx = camera.intrinsics().fx;
+  for (int k = 0; k < o.centers; ++k) {
+    const cv::Point p = on_object[std::size_t(uniformInt(rng, 0, int(on_object.size()) - 1))];
+    const double offset = uniform(rng, 0, 1);
+    const double d = valueAt(depth, p.y, p.x);
+    if (!(d > 0)) continue;
+    const double px_per_m = fx / d;
+    // Material the pads must enclose: on the object and above the TCP's depth.
+    auto occupied = [&](const Eigen::Vector2d& q) {
+      const int c = int(std::floor(q.x())), r = int(std::floor(q.y()));
+      if (r < 0 || c < 0 || r >= mask.rows || c >= mask.cols || !mask.at<std::uint8_t>(r, c))
+        return false;
+      const float z = depth.at<float>(r, c);
+      return z > 0 && z < d + o.descent;
+    };
+    const double reach = o.max_opening * px_per_m;
+    const Eigen::Vector2d centre(p.x + 0.5, p.y + 0.5);
+    for (int j = 0; j < o.angles; ++j) {
+      const double angle = grasp::wrapAngle(-grasp::kPi / 2 + grasp::kPi * (j + offset) / o.angles);
+      const Eigen::Vector2d dir = openingDirection(angle);
+      double extent[2] = {0, 0};
+      bool bounded = true;
+      for (int s = 0; s < 2 && bounded; ++s) {
+        const double sign = s == 0 ? 1.0 : -1.0;
+        double t = 0;
+        while (t < reach && occupied(centre + sign * t * dir)) t += 0.5;
+        bounded = t < reach;
+        extent[s] = t;
+      }
+      if (!bounded) continue;
+      const double width = (extent[0] + extent[1]) / px_per_m;
+      const double opening = width + 2 * o.margin;
+      if (width < o.min_width || opening > o.max_opening) continue;
+      // Centred on the material along the closing line.
+      const Eigen::Vector2d mid = centre + dir * (extent[0] - extent[1]) / 2;
+      Candidate c;
+      c.rect.center = {mid.y() - 0.5, mid.x() - 0.5};
+      c.rect.angle = angle;
+      c.rect.opening = opening * px_per_m;
+      c.depth = d;
+      if (!graspFromRect(c.rect, depth, camera, o, c.trial)) continue;
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace orangesim::experiment

@@ -1,0 +1,50 @@
+// experiment: grasp candidates drawn from a rendered image for dataset annotation: centres on the
+// object's mask, a grid of angles, an opening from the material that stands above the grasp
+// height along the closing line, the approach along the camera's optical axis to a fixed depth
+// below the surface at the centre. Each comes as a Jacquard rectangle (image pixels) and as the
+// gripper pose that executes it (world). A pre-filter drops only what the 9 cm stroke cannot
+// span; the trials decide the rest.
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/rng.h"
+#include "experiment/grasp_trial.h"
+#include "grasp/rectangle.h"
+#include "render/camera.h"
+
+namespace orangesim::experiment {
+
+struct CandidateOptions {
+  int centers = 24;                // mask pixels drawn as grasp centres
+  int angles = 6;                  // evenly spaced over 180 degrees
+  double margin = 0.01;            // m of opening beyond the material on each side
+  double max_opening = 0.09;       // m, the gripper's stroke
+  double min_width = 0.003;        // m: thinner material is not a grasp
+  double descent = 0.02;           // m: the TCP goes this far beyond the surface at the centre
+  double pad_reach = 0.055;        // m: the pads reach this far beyond the TCP along the approach
+  double plane_clearance = 0.003;  // m: the pads' tips stay this far above the plane z = 0
+};
+
+struct Candidate {
+  grasp::GraspRect rect;  // image pixels; jaw left 0 (it depends on the pads)
+  GraspCandidate trial;   // world; jaw_cm left to the caller
+  double depth = 0;       // m at the centre pixel (the image scale: pixels per metre = fx / depth)
+};
+
+// `depth` CV_32F metres (0 = nothing), `mask` CV_8U (non-zero on the object), both the camera's
+// size. Deterministic for a given rng state.
+std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mask,
+                                        const render::Camera& camera,
+                                        const CandidateOptions& options, Rng& rng);
+
+// The world pose and opening that execute an image rectangle (a prediction or an annotation)
+// seen by `camera` over `depth`: the approach along the optical axis to `options.descent` beyond
+// the depth at the centre (the median of the valid depths around it), kept clear of the plane.
+// Returns false when the centre has no valid depth.
+bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
+                   const CandidateOptions& options, GraspCandidate& out);
+
+}  // namespace orangesim::experiment
