@@ -9,6 +9,7 @@ add_executable(orangesim
   predict_command.cc
   ablation_command.cc
   options.cc
+  sgt_command.cc
 )
 # orangesim runs networks: tcmalloc (CMakeLists.txt says why).
 target_link_libraries(orangesim PRIVATE orangesim::grasp orangesim::experiment orangesim::orange

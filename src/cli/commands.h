@@ -14,5 +14,6 @@ void addRenderCommand(CLI::App& app);
 void addTrainCommand(CLI::App& app);
 void addPredictCommand(CLI::App& app);
 void addAblationCommand(CLI::App& app);
+void addSgtCommand(CLI::App& app);
 
 }  // namespace orangesim::cli

@@ -52,16 +52,6 @@ Table accuracyTable(const grasp::Accuracy& accuracy, double custom_iou, long cus
   return t;
 }
 
-// The split the model was trained with (its card), so "test" is what it never saw.
-grasp::SplitOptions trainingSplit(const orange::ModelCard& card) {
-  grasp::SplitOptions s;
-  const nlohmann::json split = card.options.value("split", nlohmann::json::object());
-  s.train = split.value("train", s.train);
-  s.val = split.value("val", s.val);
-  s.val_is_test = split.value("val_is_test", s.val_is_test);
-  return s;
-}
-
 void runModelEval(const EvalArgs& a) {
   const grasp::Dataset dataset = a.dataset.open();
   const orange::Model model = orange::Model::load(a.model);
@@ -69,7 +59,7 @@ void runModelEval(const EvalArgs& a) {
   std::vector<int> indices(dataset.size());
   std::iota(indices.begin(), indices.end(), 0);
   if (a.split != "all")
-    indices = grasp::splitByObject(dataset, trainingSplit(model.card())).part(a.split);
+    indices = grasp::splitByObject(dataset, model.card().trainingSplit()).part(a.split);
   orange::EvaluateOptions options;
   options.match = a.metric.matchOptions();
   options.rule = a.metric.hitRule();

@@ -11,6 +11,7 @@ add_library(orangesim_experiment
   render_scene.cc
   robot_view.cc
   scenario_io.cc
+  sgt.cc
   solids.cc
 )
 add_library(orangesim::experiment ALIAS orangesim_experiment)

@@ -149,11 +149,17 @@ struct View {
   Eigen::Vector3d target;
 };
 
+// The process that made the GL context (0: none yet). A child forked after Mesa has started its
+// threads would deadlock in its first draw, so workers are forked only before any rendering.
+pid_t g_gl_process = 0;
+
 render::DepthCamera& cameraFor(const render::CameraIntrinsics& k) {
   // One GL context per process, made on first use (after any fork).
   static std::unique_ptr<render::DepthCamera> camera;
-  if (!camera || camera->intrinsics().width != k.width || camera->intrinsics().fx != k.fx)
+  if (!camera || camera->intrinsics().width != k.width || camera->intrinsics().fx != k.fx) {
     camera = std::make_unique<render::DepthCamera>(k);
+    g_gl_process = getpid();
+  }
   return *camera;
 }
 
@@ -262,6 +268,35 @@ void checkOptions(const DatasetOptions& o) {
     throw Error("dataset generate: --max-tilt must be within 0 to 60 degrees");
 }
 
+SceneFile sceneFromJson(const json& j, const std::string& dir) {
+  SceneFile s;
+  {
+    s.object = j.at("object").at("name");
+    s.family = j.at("object").at("family");
+    s.scene.object_urdf = (fs::path(dir) / j.at("object").at("urdf").get<std::string>()).string();
+    s.scene.object_pose = poseFromJson(j.at("object_pose"));
+    s.scene.plane_friction = j.at("plane_friction");
+    s.camera_pose = poseFromJson(j.at("camera").at("pose"));
+    const json& k = j.at("camera").at("intrinsics");
+    s.intrinsics.width = k.at("width");
+    s.intrinsics.height = k.at("height");
+    s.intrinsics.fx = k.at("fx");
+    s.intrinsics.fy = k.at("fy");
+    s.intrinsics.cx = k.at("cx");
+    s.intrinsics.cy = k.at("cy");
+    s.intrinsics.near = k.at("near");
+    s.intrinsics.far = k.at("far");
+    s.trial = trialFromJson(j.at("trial"));
+    const json& c = j.at("candidate");
+    s.candidates.descent = c.at("descent");
+    s.candidates.pad_reach = c.at("pad_reach");
+    s.candidates.plane_clearance = c.at("plane_clearance");
+    s.candidates.margin = c.at("margin");
+    s.candidates.max_opening = c.at("max_opening");
+  }
+  return s;
+}
+
 }  // namespace
 
 ImageRecord generateImage(const DatasetOptions& o, const std::string& root, int index) {
@@ -304,34 +339,6 @@ ImageRecord generateImage(const DatasetOptions& o, const std::string& root, int 
   grasp::writeImage(stem + "_RGB.png", bgr);
   grasp::writeImage(stem + "_mask.png", mask);
 
-  // Candidates, each executed; a success is tried with the other jaws too.
-  const std::vector<Candidate> candidates =
-      sampleCandidates(perfect, mask, view.camera, o.candidates, rng);
-  r.candidates = int(candidates.size());
-  const GraspTrials trials(scene, root, o.trial, o.jaws);
-  const auto trial_start = std::chrono::steady_clock::now();
-  std::vector<grasp::GraspRect> lines;
-  const double fx = view.camera.intrinsics().fx;
-  for (const Candidate& c : candidates) {
-    for (std::size_t j = 0; j < o.jaws.size(); ++j) {
-      GraspCandidate g = c.trial;
-      g.jaw_cm = o.jaws[j];
-      const TrialOutcome t = trials.run(g);
-      ++r.trials;
-      if (!t.success) {
-        if (j == 0) break;
-        continue;
-      }
-      if (j == 0) ++r.successes;
-      grasp::GraspRect rect = c.rect;
-      rect.jaw = 0.01 * g.jaw_cm * fx / c.depth;
-      lines.push_back(rect);
-    }
-  }
-  r.trial_seconds = secondsSince(trial_start);
-  r.lines = int(lines.size());
-  r.seconds = secondsSince(start);
-
   scene_json["camera"] = {{"pose", poseJson(view.camera.worldFromOptical())},
                           {"intrinsics", intrinsicsJson(view.camera.intrinsics())}};
   scene_json["trial"] = trialJson(o.trial);
@@ -340,6 +347,47 @@ ImageRecord generateImage(const DatasetOptions& o, const std::string& root, int 
                              {"plane_clearance", o.candidates.plane_clearance},
                              {"margin", o.candidates.margin},
                              {"max_opening", o.candidates.max_opening}};
+  // Everything below runs on the scene as read back from its file, and each grasp is executed
+  // from its rectangle as read back from the grasps file: a replay computes the same numbers.
+  const SceneFile sf = sceneFromJson(json::parse(scene_json.dump()), fs::path(stem).parent_path());
+  const render::Camera camera(sf.intrinsics, sf.camera_pose);
+  CandidateOptions candidate_options = o.candidates;
+  candidate_options.descent = sf.candidates.descent;
+  candidate_options.pad_reach = sf.candidates.pad_reach;
+  candidate_options.plane_clearance = sf.candidates.plane_clearance;
+  candidate_options.margin = sf.candidates.margin;
+  candidate_options.max_opening = sf.candidates.max_opening;
+
+  // Candidates, each executed; a success is tried with the other jaws too.
+  const std::vector<Candidate> candidates =
+      sampleCandidates(perfect, mask, camera, candidate_options, rng);
+  r.candidates = int(candidates.size());
+  const GraspTrials trials(sf.scene, root, sf.trial, o.jaws);
+  const auto trial_start = std::chrono::steady_clock::now();
+  std::vector<grasp::GraspRect> lines;
+  const double fx = camera.intrinsics().fx;
+  for (const Candidate& c : candidates) {
+    for (std::size_t j = 0; j < o.jaws.size(); ++j) {
+      grasp::GraspRect rect = c.rect;
+      rect.jaw = 0.01 * o.jaws[j] * fx / c.depth;
+      rect = grasp::parseJacquardLine(grasp::toJacquardLine(rect), stem, 0);
+      GraspCandidate g;
+      if (!graspFromRect(rect, perfect, camera, candidate_options, g)) break;
+      g.jaw_cm = o.jaws[j];
+      const TrialOutcome t = trials.run(g);
+      ++r.trials;
+      if (!t.success) {
+        if (j == 0) break;
+        continue;
+      }
+      if (j == 0) ++r.successes;
+      lines.push_back(rect);
+    }
+  }
+  r.trial_seconds = secondsSince(trial_start);
+  r.lines = int(lines.size());
+  r.seconds = secondsSince(start);
+
   scene_json["jaws_cm"] = o.jaws;
   scene_json["seed"] = o.seed;
   scene_json["index"] = index;
@@ -354,38 +402,13 @@ ImageRecord generateImage(const DatasetOptions& o, const std::string& root, int 
 SceneFile readSceneFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot read the scene file");
-  SceneFile s;
   try {
-    const json j = json::parse(in);
-    s.object = j.at("object").at("name");
-    s.family = j.at("object").at("family");
-    s.scene.object_urdf =
-        (fs::path(path).parent_path() / j.at("object").at("urdf").get<std::string>()).string();
-    s.scene.object_pose = poseFromJson(j.at("object_pose"));
-    s.scene.plane_friction = j.at("plane_friction");
-    s.camera_pose = poseFromJson(j.at("camera").at("pose"));
-    const json& k = j.at("camera").at("intrinsics");
-    s.intrinsics.width = k.at("width");
-    s.intrinsics.height = k.at("height");
-    s.intrinsics.fx = k.at("fx");
-    s.intrinsics.fy = k.at("fy");
-    s.intrinsics.cx = k.at("cx");
-    s.intrinsics.cy = k.at("cy");
-    s.intrinsics.near = k.at("near");
-    s.intrinsics.far = k.at("far");
-    s.trial = trialFromJson(j.at("trial"));
-    const json& c = j.at("candidate");
-    s.candidates.descent = c.at("descent");
-    s.candidates.pad_reach = c.at("pad_reach");
-    s.candidates.plane_clearance = c.at("plane_clearance");
-    s.candidates.margin = c.at("margin");
-    s.candidates.max_opening = c.at("max_opening");
+    return sceneFromJson(json::parse(in), fs::path(path).parent_path().string());
   } catch (const json::exception& e) {
     throw Error(path + ": not a scene file (" + e.what() + ")");
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   }
-  return s;
 }
 
 DatasetSummary generateDataset(const DatasetOptions& o, const std::string& root) {
@@ -435,7 +458,13 @@ DatasetSummary generateDataset(const DatasetOptions& o, const std::string& root)
     }
   };
 
-  const int jobs = std::max(1, std::min(o.jobs, int(todo.size())));
+  int jobs = std::max(1, std::min(o.jobs, int(todo.size())));
+  if (jobs > 1 && g_gl_process == getpid()) {
+    log().warn(
+        "dataset: this process has rendered already, so it cannot fork workers safely; "
+        "working in one process");
+    jobs = 1;
+  }
   if (jobs == 1) {
     for (int i : todo) account(generateImage(o, root, i));
   } else {

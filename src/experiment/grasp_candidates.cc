@@ -45,7 +45,24 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   // Pixel (c, r) has its centre at (c + 0.5, r + 0.5) in the camera's image coordinates.
   const Eigen::Vector3d surface = camera.deproject(rect.center.col + 0.5, rect.center.row + 0.5, d);
   out.opening = std::clamp(rect.opening * d / k.fx, 0.0, o.max_opening);
-  Eigen::Vector3d tcp = surface + o.descent * approach;
+  // The pads come down beside the material: where they land, the depth image says how far they
+  // can go before they meet something (a mug's floor, the plane inside a torus). The TCP stops
+  // so that their tips stay `plane_clearance` short of it; a grasp whose pads would then not
+  // reach 1 cm down the material is hopeless.
+  double descent = o.descent;
+  const double px_per_m = k.fx / d;
+  const Eigen::Vector2d centre(rect.center.col, rect.center.row);
+  const Eigen::Vector2d across(-dir.y(), dir.x());
+  for (double side : {-1.0, 1.0}) {
+    const Eigen::Vector2d pad = centre + side * (out.opening / 2 + 0.005) * px_per_m * dir;
+    for (double along = -0.01; along <= 0.0101; along += 0.005) {
+      const Eigen::Vector2d q = pad + along * px_per_m * across;
+      const float below = valueAt(depth, int(std::lround(q.y())), int(std::lround(q.x())));
+      if (below > 0) descent = std::min(descent, below - o.plane_clearance - o.pad_reach - d);
+    }
+  }
+  if (descent < 0.01 - o.pad_reach) return false;
+  Eigen::Vector3d tcp = surface + descent * approach;
   // The pads' lowest tip (10 mm pads outside the opening) stays above the plane.
   double lowest = 1e300;
   for (double side : {-1.0, 1.0})

@@ -42,8 +42,9 @@ std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mas
 
 // The world pose and opening that execute an image rectangle (a prediction or an annotation)
 // seen by `camera` over `depth`: the approach along the optical axis to `options.descent` beyond
-// the depth at the centre (the median of the valid depths around it), kept clear of the plane.
-// Returns false when the centre has no valid depth.
+// the depth at the centre (the median of the valid depths around it), less where the depth
+// under the pads shows something they would hit first, and kept clear of the plane. Returns
+// false when the centre has no valid depth or the pads could not reach 1 cm down the material.
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                    const CandidateOptions& options, GraspCandidate& out);
 

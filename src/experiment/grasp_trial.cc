@@ -96,10 +96,10 @@ TrialOutcome GraspTrials::run(const GraspCandidate& c) const {
       out.detail = fmt::format("no finger touches the object after closing (opening {:.1f} mm)",
                                2000 * gripper.fingerPosition());
     } else {
-      const double z0 = object.linkPose(-1).translation().z();
+      const double z0 = object.centerOfMass(-1).z();
       const Pose up = shifted(c.tcp, Eigen::Vector3d(0, 0, s.lift));
       straightLine(*world, mount, c.tcp, up, s.speed, 4);
-      out.lifted = object.linkPose(-1).translation().z() - z0;
+      out.lifted = object.centerOfMass(-1).z() - z0;
       if (out.lifted < s.min_lift * s.lift) {
         out.reason = "not lifted";
         out.detail =
@@ -136,6 +136,7 @@ TrialOutcome GraspTrials::run(const GraspCandidate& c) const {
     out.detail = e.what();
   }
   out.steps = std::lround(world->time() / world->settings().time_step);
+  out.solver_iterations = world->meanSolverIterations();
   return out;
 }
 

@@ -18,16 +18,18 @@
 namespace orangesim::experiment {
 
 struct GraspTrialSettings {
-  double pregrasp = 0.10;         // m back along the approach axis
-  double approach_speed = 0.25;   // m/s
+  double pregrasp = 0.08;         // m back along the approach axis
+  double approach_speed = 0.3;    // m/s
   double close_time = 0.8;        // s at most; the fingers close at 0.05 m/s
   double lift = 0.10;             // m up (world z)
-  double carry = 0.15;            // m along world +x
-  double speed = 0.25;            // m/s while lifting, carrying and putting down
-  double release_time = 0.25;     // s after the fingers open
+  double carry = 0.10;            // m along world +x
+  double speed = 0.3;             // m/s while lifting, carrying and putting down
+  double release_time = 0.15;     // s after the fingers open
   double place_tolerance = 0.03;  // m: how far from the new place the object may end
-  double min_lift = 0.5;          // fraction of `lift` the object must rise
-  sim::WorldSettings physics;     // 240 Hz, as the scripted holds
+  // Fraction of `lift` the object's centre of mass must rise (less than 1: an object held by its
+  // rim or handle swings and hangs lower than the fingers).
+  double min_lift = 0.3;
+  sim::WorldSettings physics;  // 240 Hz, as the scripted holds
 };
 
 // The world of one dataset image: a plane (top at z = 0) and one object at rest on it.
@@ -53,6 +55,7 @@ struct TrialOutcome {
   double lifted = 0;       // m the object rose at the top of the lift
   double place_error = 0;  // m from the new place at the end
   long steps = 0;
+  double solver_iterations = 0;  // mean per step
 };
 
 class GraspTrials {

@@ -15,7 +15,7 @@ namespace orangesim::experiment {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kRound = 24;  // segments of round cross-sections
+constexpr int kRound = 16;  // segments of round cross-sections (each vertex costs in collisions)
 
 struct FamilyName {
   ObjectFamily family;
@@ -102,8 +102,8 @@ Parts bentTube(const Eigen::Vector3d& center, const Eigen::Vector3d& u, const Ei
 }
 
 Parts makeParts(ObjectFamily family, Rng& rng, const ObjectRanges& r) {
-  // The graspable cross-section leaves 1 cm of the stroke free.
-  const double grip = r.max_stroke - 0.01;
+  // The graspable cross-section leaves room for the candidates' 1 cm clearance on each side.
+  const double grip = r.max_stroke - 0.025;
   const double longest = r.max_length;
   auto u = [&](double lo, double hi) { return uniform(rng, lo, std::max(lo, hi)); };
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
@@ -121,9 +121,9 @@ Parts makeParts(ObjectFamily family, Rng& rng, const ObjectRanges& r) {
       return {frustum(0, radius, h, radius, kRound)};
     }
     case ObjectFamily::kSphere:
-      return {ellipsoid(Eigen::Vector3d::Constant(u(0.015, grip / 2)), 12, kRound)};
+      return {ellipsoid(Eigen::Vector3d::Constant(u(0.015, grip / 2)), 8, kRound)};
     case ObjectFamily::kEllipsoid:
-      return {ellipsoid(Eigen::Vector3d(u(0.015, grip / 2), u(0.02, 0.12), u(0.015, grip / 2)), 12,
+      return {ellipsoid(Eigen::Vector3d(u(0.015, grip / 2), u(0.02, 0.12), u(0.015, grip / 2)), 8,
                         kRound)};
     case ObjectFamily::kPear: {
       const double radius = u(0.02, grip / 2), h = u(2.2 * radius, 3.2 * radius);
@@ -143,14 +143,16 @@ Parts makeParts(ObjectFamily family, Rng& rng, const ObjectRanges& r) {
           smoothProfile({{0, 0.7}, {0.35, 1.0}, {0.75, waist}, {1, 0.85}}, h, radius, 10));
     }
     case ObjectFamily::kMug: {
-      const double outer = u(0.03, 0.045), wall = u(0.003, 0.006), h = u(0.06, 0.12);
+      const double outer = u(0.03, 0.045), wall = u(0.006, 0.01), h = u(0.06, 0.12);
       const double floor = 0.006;
       Parts parts;
       const int sectors = 16;
+      // The floor is one disc under the wall, so that standing, the mug touches the plane with
+      // one part (a few contact points) instead of every wall sector.
       for (int k = 0; k < sectors; ++k)
         parts.push_back(wallSector(outer - wall, outer, 2 * kPi * k / sectors,
-                                   2 * kPi * (k + 1) / sectors, 0, h));
-      parts.push_back(frustum(0, outer - wall, floor, outer - wall, kRound));
+                                   2 * kPi * (k + 1) / sectors, floor, h));
+      parts.push_back(frustum(0, outer, floor, outer, kRound));
       // The handle: half a ring outside the wall on +x, its ends in the wall.
       const double ring = u(0.018, std::min(0.03, h / 2 - 0.012)), tube = u(0.004, 0.007);
       const Parts handle = bentTube(Eigen::Vector3d(outer - wall / 2, 0, h / 2), x, z, ring, tube,
@@ -159,19 +161,21 @@ Parts makeParts(ObjectFamily family, Rng& rng, const ObjectRanges& r) {
       return parts;
     }
     case ObjectFamily::kBowl: {
-      const double radius = u(0.05, 0.1), h = u(0.35, 0.55) * radius, wall = u(0.004, 0.007);
+      const double radius = u(0.05, 0.1), h = u(0.35, 0.55) * radius, wall = u(0.006, 0.01);
       Parts parts;
       const int bands = 4, sectors = 16;
       auto inner = [&](double t) {  // inner radius at height fraction t: a rounded cup
         return radius * (0.45 + 0.55 * std::sin(0.5 * kPi * t)) - wall;
       };
+      // The wall stands on a base disc (the only part that touches the plane, as the mug's).
       for (int b = 0; b < bands; ++b) {
         const double t0 = double(b) / bands, t1 = double(b + 1) / bands;
+        const double z0 = wall + t0 * (h - wall), z1 = wall + t1 * (h - wall);
         for (int k = 0; k < sectors; ++k)
-          parts.push_back(bandSector(t0 * h, inner(t0), t1 * h, inner(t1), wall,
-                                     2 * kPi * k / sectors, 2 * kPi * (k + 1) / sectors));
+          parts.push_back(bandSector(z0, inner(t0), z1, inner(t1), wall, 2 * kPi * k / sectors,
+                                     2 * kPi * (k + 1) / sectors));
       }
-      parts.push_back(frustum(0, inner(0), wall, inner(0), kRound));
+      parts.push_back(frustum(0, inner(0) + wall, wall, inner(0) + wall, kRound));
       return parts;
     }
     case ObjectFamily::kLBar:

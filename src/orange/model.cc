@@ -11,6 +11,15 @@ namespace orangesim::orange {
 
 namespace fs = std::filesystem;
 
+grasp::SplitOptions ModelCard::trainingSplit() const {
+  grasp::SplitOptions s;
+  const nlohmann::json split = options.value("split", nlohmann::json::object());
+  s.train = split.value("train", s.train);
+  s.val = split.value("val", s.val);
+  s.val_is_test = split.value("val_is_test", s.val_is_test);
+  return s;
+}
+
 grasp::MapOptions ModelCard::mapOptions() const {
   grasp::MapOptions m;
   m.size = input_size;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grasp/maps.h"
+#include "grasp/split.h"
 #include "orange/loss_switches.h"
 #include "orange/network.h"
 
@@ -31,6 +32,8 @@ struct ModelCard {
 
   // The ground-truth map options this model trains against (S, N, Q, jaw, width scale).
   grasp::MapOptions mapOptions() const;
+  // The split the model was trained with (options.split), so that "test" is what it never saw.
+  grasp::SplitOptions trainingSplit() const;
 
   nlohmann::json toJson() const;
   // Throws orangesim::Error naming `origin` and the key for a malformed card.

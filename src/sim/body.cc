@@ -52,6 +52,11 @@ Pose Body::linkPose(int index) const {
 
 Pose Body::linkPose(const std::string& link) const { return linkPose(linkIndex(link)); }
 
+Eigen::Vector3d Body::centerOfMass(int index) const {
+  return toEigen(colliders_.at(static_cast<std::size_t>(index + 1))->getWorldTransform())
+      .translation();
+}
+
 double Body::mass() const {
   double m = multibody_->getBaseMass();
   for (int i = 0; i < multibody_->getNumLinks(); ++i) m += multibody_->getLinkMass(i);

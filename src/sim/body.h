@@ -62,6 +62,8 @@ class Body {
   // The link's URDF frame in the world (not its centre of mass).
   Pose linkPose(const std::string& link) const;
   Pose linkPose(int index) const;
+  // The link's centre of mass in the world (m).
+  Eigen::Vector3d centerOfMass(int index) const;
   // Total mass (kg).
   double mass() const;
 

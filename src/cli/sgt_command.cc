@@ -1,0 +1,128 @@
+// cli: `orangesim sgt` — the simulated grasp test on a generated dataset: a model's best grasp,
+// a prediction file's or the oracle's, executed in the simulator for each image.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "core/error.h"
+#include "experiment/sgt.h"
+#include "grasp/evaluation.h"
+#include "grasp/split.h"
+#include "orange/model.h"
+#include "orange/predictor.h"
+
+namespace orangesim::cli {
+namespace {
+
+struct SgtArgs {
+  DatasetFlags dataset;
+  std::string model, predictions, split = "test", precision = "fp32", out;
+  std::string root = defaultProjectRoot();
+  bool oracle = false, no_progress = false;
+  int images = 500, threads = 0, jaw = 2;
+};
+
+void runSgtCommand(const SgtArgs& a) {
+  const int methods = int(!a.model.empty()) + int(!a.predictions.empty()) + int(a.oracle);
+  if (methods != 1) throw Error("sgt: give exactly one of --model, --predictions and --oracle");
+  const grasp::Dataset dataset = a.dataset.open();
+  std::unique_ptr<orange::Model> model;
+  std::unique_ptr<orange::Predictor> predictor;
+  grasp::SplitOptions split;
+  if (!a.model.empty()) {
+    model = std::make_unique<orange::Model>(orange::Model::load(a.model));
+    predictor =
+        std::make_unique<orange::Predictor>(*model, a.threads, orange::parsePrecision(a.precision));
+    split = model->card().trainingSplit();
+  }
+  std::vector<int> indices;
+  if (a.split == "all") {
+    for (std::size_t i = 0; i < dataset.size(); ++i) indices.push_back(int(i));
+  } else {
+    indices = grasp::splitByObject(dataset, split).part(a.split);
+  }
+  if (a.images > 0 && indices.size() > std::size_t(a.images)) indices.resize(std::size_t(a.images));
+
+  grasp::Predictions predictions;
+  experiment::GraspProposer propose;
+  std::string method;
+  if (a.oracle) {
+    propose = experiment::oracleProposer(dataset);
+    method = "oracle (first annotated grasp)";
+  } else if (!a.predictions.empty()) {
+    predictions = grasp::readPredictions(a.predictions);
+    propose = experiment::predictionProposer(predictions);
+    method = "predictions " + a.predictions;
+  } else {
+    propose = [&](const experiment::SgtImage& image) -> std::optional<grasp::GraspRect> {
+      const orange::Prediction p = predictor->predict(image.depth);
+      if (!p.best) return std::nullopt;
+      return p.best->rect;
+    };
+    method = "model " + a.model;
+  }
+  experiment::SgtOptions options;
+  options.indices = indices;
+  options.jaw_cm = a.jaw;
+  options.progress = !a.no_progress;
+  const experiment::SgtSummary s = experiment::runSgt(dataset, a.root, options, propose);
+  const std::string table = experiment::sgtTable(s, method);
+  std::cout << table
+            << fmt::format("{} images of the {} split of {} in {:.1f} s ({:.1f} images/s)\n",
+                           s.records.size(), a.split, a.dataset.folder, s.seconds,
+                           double(s.records.size()) / std::max(1e-9, s.seconds));
+  if (!a.out.empty()) {
+    std::filesystem::create_directories(a.out);
+    std::ofstream lines(a.out + "/sgt.jsonl");
+    for (const auto& r : s.records)
+      lines << nlohmann::json{{"image", r.image},
+                              {"family", r.family},
+                              {"proposed", r.proposed},
+                              {"success", r.success},
+                              {"reason", r.reason}}
+                   .dump()
+            << "\n";
+    std::ofstream(a.out + "/sgt.md") << table;
+    if (!lines) throw Error(a.out + "/sgt.jsonl: cannot write");
+  }
+}
+
+}  // namespace
+
+void addSgtCommand(CLI::App& app) {
+  auto args = std::make_shared<SgtArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "sgt", "Simulated grasp test: execute one grasp per image of a generated dataset");
+  args->dataset.add(*sub);
+  sub->add_option("--model", args->model, "a model folder: its best grasp per image")
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--predictions", args->predictions,
+                  "Jacquard-format predictions (folder or list file): the first grasp per image");
+  sub->add_flag("--oracle", args->oracle, "the first annotated grasp (the ceiling)");
+  sub->add_option("--split", args->split,
+                  "test, val, train (the model's training split; the default 0.8/0.1 otherwise) "
+                  "or all")
+      ->check(CLI::IsMember({"test", "val", "train", "all"}))
+      ->capture_default_str();
+  sub->add_option("--images", args->images, "at most this many images of the split (0: all)")
+      ->capture_default_str();
+  sub->add_option("--jaw", args->jaw, "pad width in cm the grasps are executed with")
+      ->check(CLI::IsMember({1, 2, 3, 4, 6}))
+      ->capture_default_str();
+  sub->add_option("--threads", args->threads, "torch threads for the model (0: default)");
+  sub->add_option("--precision", args->precision, "the model's arithmetic: fp32 or bf16")
+      ->check(CLI::IsMember({"fp32", "bf16"}))
+      ->capture_default_str();
+  sub->add_option("--out", args->out, "also write sgt.jsonl (one line per image) and sgt.md here");
+  sub->add_option("--root", args->root, "project folder holding robots/");
+  sub->add_flag("--no-progress", args->no_progress, "no progress bar");
+  sub->callback([args] { runSgtCommand(*args); });
+}
+
+}  // namespace orangesim::cli

@@ -1,0 +1,135 @@
+// Dataset generation in the simulator and the simulated grasp test: a tiny dataset is read back
+// by the dataset reader, the same seed gives the same files (in one process or two), a stopped
+// run resumes, and every annotated grasp it keeps succeeds again when the SGT replays it.
+#include "experiment/dataset_generation.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/sgt.h"
+#include "grasp/dataset.h"
+#include "testutil/error_of.h"
+#include "testutil/temp_dir.h"
+
+namespace orangesim::experiment {
+namespace {
+
+const std::string kRoot = ORANGESIM_SOURCE_DIR;
+
+std::string contents(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+DatasetOptions tiny(const std::string& out) {
+  DatasetOptions o;
+  o.out = out;
+  o.images = 3;
+  o.views = 1;
+  o.families = {ObjectFamily::kBox, ObjectFamily::kCylinder, ObjectFamily::kSphere};
+  o.image_size = 128;
+  o.candidates.centers = 4;
+  o.candidates.angles = 2;
+  o.jaws = {2, 4};
+  o.progress = false;
+  return o;
+}
+
+TEST(DatasetGeneration, TinyDatasetReadsBackAndTheOracleReplaysIt) {
+  testing::TempDir dir;
+  const DatasetSummary s = generateDataset(tiny(dir / "d"), kRoot);
+  EXPECT_EQ(s.images, 3);
+  EXPECT_GT(s.trials, 0);
+  ASSERT_GT(s.lines, 0);
+  const grasp::Dataset d = grasp::Dataset::open(dir / "d");
+  ASSERT_EQ(d.size(), 3u);
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const grasp::Sample& sample = d.samples()[i];
+    EXPECT_FALSE(sample.stereo_depth.empty());
+    EXPECT_FALSE(sample.rgb.empty());
+    EXPECT_FALSE(sample.mask.empty());
+    EXPECT_EQ(d.imageSize(i), cv::Size(128, 128));
+    const cv::Mat depth = d.depth(i);
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(depth, &lo, &hi);
+    EXPECT_GT(lo, 0.3);  // the plane fills the view, between 0.5 and 1 m away
+    EXPECT_LT(hi, 1.2);
+  }
+  // Every image with annotations: its first grasp, executed again from the scene file.
+  SgtOptions o;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (!d.grasps(i).empty()) o.indices.push_back(int(i));
+  o.progress = false;
+  const SgtSummary sgt = runSgt(d, kRoot, o, oracleProposer(d));
+  EXPECT_GE(sgt.rate(), 0.9);
+  EXPECT_EQ(sgt.records.size(), o.indices.size());
+}
+
+// nlohmann's parse of a scene file without its timing.
+nlohmann::json sceneWithoutTimes(const std::string& path) {
+  nlohmann::json j = nlohmann::json::parse(contents(path));
+  j.erase("statistics");
+  return j;
+}
+
+TEST(DatasetGeneration, TheSameSeedGivesTheSameFilesInOneProcessOrTwo) {
+  testing::TempDir dir;
+  DatasetOptions one = tiny(dir / "one"), two = tiny(dir / "two");
+  two.jobs = 2;
+  // Two processes first: workers are forked only before this process renders (ctest runs each
+  // test in a process of its own).
+  generateDataset(two, kRoot);
+  generateDataset(one, kRoot);
+  const grasp::Dataset a = grasp::Dataset::open(dir / "one"), b = grasp::Dataset::open(dir / "two");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const grasp::Sample &x = a.samples()[i], &y = b.samples()[i];
+    EXPECT_EQ(x.name, y.name);
+    for (auto file : {&grasp::Sample::grasps, &grasp::Sample::depth, &grasp::Sample::stereo_depth,
+                      &grasp::Sample::rgb, &grasp::Sample::mask})
+      EXPECT_EQ(contents(x.*file), contents(y.*file)) << x.*file;
+    const std::string scene_x = x.grasps.substr(0, x.grasps.size() - 11) + "_scene.json";
+    const std::string scene_y = y.grasps.substr(0, y.grasps.size() - 11) + "_scene.json";
+    EXPECT_EQ(sceneWithoutTimes(scene_x), sceneWithoutTimes(scene_y));
+  }
+}
+
+TEST(DatasetGeneration, AStoppedRunResumesAndIsNotOverwritten) {
+  testing::TempDir dir;
+  DatasetOptions o = tiny(dir / "d");
+  o.images = 2;
+  generateDataset(o, kRoot);
+  o.images = 3;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("holds 2 images of this dataset already; pass --resume"));
+  o.resume = true;
+  const DatasetSummary s = generateDataset(o, kRoot);
+  EXPECT_EQ(s.resumed, 2);
+  EXPECT_EQ(s.images, 3);
+  EXPECT_EQ(grasp::Dataset::open(dir / "d").size(), 3u);
+}
+
+TEST(DatasetGeneration, BadOptionsAreNamed) {
+  DatasetOptions o = tiny("/tmp/unused");
+  o.images = 0;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("--images must be at least 1"));
+  o.images = 1;
+  o.max_tilt_deg = 75;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("--max-tilt"));
+  o.max_tilt_deg = 0;
+  o.jaws = {5};
+  EXPECT_THAT(testing::errorOf([&] { generateImage(o, kRoot, 0); }),
+              ::testing::HasSubstr("Jacquard's: 1, 2, 3, 4, 6"));
+}
+
+}  // namespace
+}  // namespace orangesim::experiment
