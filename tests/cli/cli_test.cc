@@ -217,11 +217,11 @@ TEST(Cli, TrainEvalPredictAndAblationEndToEnd) {
   for (const char* f : {"grasps.png", "maps.png", "grasps.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / ("one/" + std::string(f)))) << f;
 
-  orangesim::testing::writeFile(dir / "plan.yaml", "dataset: " + data +
-                                                       "\nout: " + (dir / "ablation") +
-                                                       "\nbase: {size: 32, epochs: 1, threads: "
-                                                       "2, split: [0.6, 0.2]}\nvariants:\n  full: {paper_iou_25: "
-                                                       "94.71}\n  ggcnn_maps: {maps: ggcnn}\n");
+  orangesim::testing::writeFile(dir / "plan.yaml",
+                                "dataset: " + data + "\nout: " + (dir / "ablation") +
+                                    "\nbase: {size: 32, epochs: 1, threads: "
+                                    "2, split: [0.6, 0.2]}\nvariants:\n  full: {paper_iou_25: "
+                                    "94.71}\n  ggcnn_maps: {maps: ggcnn}\n");
   r = run("ablation " + (dir / "plan.yaml") + " --no-progress");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("| full |"));
@@ -234,6 +234,40 @@ TEST(Cli, TrainEvalPredictAndAblationEndToEnd) {
   r = run("ablation " + (dir / "bad.yaml"));
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("binz"));
+}
+
+// The simulator's dataset, the grasp test of a model trained on it, the oracle and the errors.
+TEST(Cli, GenerateTrainAndSgtEndToEnd) {
+  TempDir dir;
+  const std::string data = dir / "sim", model = dir / "model";
+  CommandResult r = run("dataset generate --out " + data +
+                        " --images 4 --views 1 --objects box,cylinder --size 128 --centers 4 "
+                        "--angles 2 --jaws 2 --jobs 2 --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("4 images of 4 objects (4 made now, 0 before)"));
+  EXPECT_THAT(r.out, HasSubstr("executed grasps"));
+  r = run("dataset generate --out " + data + " --images 4 --no-progress");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("pass --resume"));
+  r = run("dataset generate --out " + data + " --images 4 --objects box,cube --no-progress");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("unknown object family 'cube'"));
+
+  r = run("sgt --dataset " + data + " --oracle --split all --no-progress --out " + (dir / "o"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("| all | 4 |"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "o/sgt.jsonl"));
+  r = run("train --dataset " + data + " --size 32 --epochs 1 --threads 2 --no-progress " +
+          "--split 0.5,0.25 --out " + model);
+  ASSERT_EQ(r.status, 0) << r.out;
+  r = run("sgt --dataset " + data + " --model " + model + " --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("| model "));
+  EXPECT_THAT(r.out, HasSubstr("1 images of the test split"));
+  r = run("sgt --dataset " + data + " --oracle --model " + model);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("exactly one of --model, --predictions and --oracle"));
 }
 
 }  // namespace
