@@ -1,4 +1,5 @@
 add_library(orangesim_core
+  atomic_file.cc
   error.cc
   log.cc
   progress.cc

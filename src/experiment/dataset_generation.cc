@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "core/progress.h"
@@ -27,6 +28,9 @@ namespace orangesim::experiment {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ImageRecord, index, name, family, candidates, trials, successes,
+                                   lines, seconds, trial_seconds)
 
 namespace {
 
@@ -185,31 +189,32 @@ cv::Mat depthMat(const std::vector<float>& d, int w, int h) {
   return cv::Mat(h, w, CV_32F, const_cast<float*>(d.data())).clone();
 }
 
+// The trial settings a scene file records (what the SGT replays with).
+struct TrialField {
+  const char* name;
+  double GraspTrialSettings::*member;
+};
+const TrialField kTrialFields[] = {
+    {"pregrasp", &GraspTrialSettings::pregrasp},
+    {"approach_speed", &GraspTrialSettings::approach_speed},
+    {"close_time", &GraspTrialSettings::close_time},
+    {"lift", &GraspTrialSettings::lift},
+    {"carry", &GraspTrialSettings::carry},
+    {"speed", &GraspTrialSettings::speed},
+    {"release_time", &GraspTrialSettings::release_time},
+    {"place_tolerance", &GraspTrialSettings::place_tolerance},
+    {"min_lift", &GraspTrialSettings::min_lift},
+};
+
 json trialJson(const GraspTrialSettings& t) {
-  return {{"pregrasp", t.pregrasp},
-          {"approach_speed", t.approach_speed},
-          {"close_time", t.close_time},
-          {"lift", t.lift},
-          {"carry", t.carry},
-          {"speed", t.speed},
-          {"release_time", t.release_time},
-          {"place_tolerance", t.place_tolerance},
-          {"min_lift", t.min_lift},
-          {"time_step", t.physics.time_step},
-          {"solver_iterations", t.physics.solver_iterations}};
+  json j = {{"time_step", t.physics.time_step}, {"solver_iterations", t.physics.solver_iterations}};
+  for (const TrialField& f : kTrialFields) j[f.name] = t.*f.member;
+  return j;
 }
 
 GraspTrialSettings trialFromJson(const json& j) {
   GraspTrialSettings t;
-  t.pregrasp = j.at("pregrasp");
-  t.approach_speed = j.at("approach_speed");
-  t.close_time = j.at("close_time");
-  t.lift = j.at("lift");
-  t.carry = j.at("carry");
-  t.speed = j.at("speed");
-  t.release_time = j.at("release_time");
-  t.place_tolerance = j.at("place_tolerance");
-  t.min_lift = j.at("min_lift");
+  for (const TrialField& f : kTrialFields) t.*f.member = j.at(f.name).get<double>();
   t.physics.time_step = j.at("time_step");
   t.physics.solver_iterations = j.at("solver_iterations");
   return t;
@@ -220,40 +225,12 @@ json intrinsicsJson(const render::CameraIntrinsics& k) {
           {"cx", k.cx},       {"cy", k.cy},         {"near", k.near}, {"far", k.far}};
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  {
-    std::ofstream out(path + ".tmp");
-    out << text;
-    if (!out.flush()) throw Error(path + ": cannot write");
-  }
-  std::error_code ec;
-  fs::rename(path + ".tmp", path, ec);
-  if (ec) throw Error(path + ": cannot move into place: " + ec.message());
-}
-
 std::string imageStem(const DatasetOptions& o, int index, const std::string& object) {
   return (fs::path(o.out) / object / fmt::format("{}_{}", slotOf(o, index).view, object)).string();
 }
 
-json recordJson(const ImageRecord& r) {
-  return {{"index", r.index},           {"name", r.name},       {"family", r.family},
-          {"candidates", r.candidates}, {"trials", r.trials},   {"successes", r.successes},
-          {"lines", r.lines},           {"seconds", r.seconds}, {"trial_seconds", r.trial_seconds}};
-}
-
-ImageRecord recordFromJson(const json& j) {
-  ImageRecord r;
-  r.index = j.at("index");
-  r.name = j.at("name");
-  r.family = j.at("family");
-  r.candidates = j.at("candidates");
-  r.trials = j.at("trials");
-  r.successes = j.at("successes");
-  r.lines = j.at("lines");
-  r.seconds = j.at("seconds");
-  r.trial_seconds = j.at("trial_seconds");
-  return r;
-}
+json recordJson(const ImageRecord& r) { return r; }
+ImageRecord recordFromJson(const json& j) { return j.get<ImageRecord>(); }
 
 void checkOptions(const DatasetOptions& o) {
   if (o.out.empty()) throw Error("dataset generate: no output folder");
@@ -392,10 +369,10 @@ ImageRecord generateImage(const DatasetOptions& o, const std::string& root, int 
   scene_json["seed"] = o.seed;
   scene_json["index"] = index;
   scene_json["statistics"] = recordJson(r);
-  writeText(stem + "_scene.json", scene_json.dump(1) + "\n");
+  writeFileAtomically(stem + "_scene.json", scene_json.dump(1) + "\n");
   std::string text;
   for (const auto& g : lines) text += grasp::toJacquardLine(g) + "\n";
-  writeText(stem + "_grasps.txt", text);
+  writeFileAtomically(stem + "_grasps.txt", text);
   return r;
 }
 

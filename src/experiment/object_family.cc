@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "experiment/solids.h"
 
@@ -265,7 +266,7 @@ std::string writeObject(const ProceduralObject& o, const std::string& dir) {
   const sim::MassProperties m = sim::massProperties(all, o.mass);
   const Eigen::Matrix3d& I = m.inertia;
   const std::string path = dir + "/" + o.name + ".urdf";
-  std::ofstream out(path + ".tmp");
+  std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n"
       << "<!-- made by orangesim dataset generate (experiment/object_family.h) -->\n"
       << "<robot name=\"" << o.name << "\">\n  <link name=\"" << o.name << "\">\n"
@@ -282,10 +283,7 @@ std::string writeObject(const ProceduralObject& o, const std::string& dir) {
       << "    <contact><lateral_friction value=\"" << number(o.friction)
       << "\"/><rolling_friction value=\"0.001\"/><spinning_friction value=\"0.001\"/></contact>\n"
       << "  </link>\n</robot>\n";
-  out.close();
-  if (!out) throw Error(path + ": cannot write");
-  std::filesystem::rename(path + ".tmp", path, ec);
-  if (ec) throw Error(path + ": cannot move into place: " + ec.message());
+  writeFileAtomically(path, out.str());
   return path;
 }
 

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "orange/detail_model.h"
 
@@ -122,9 +123,8 @@ void Model::save(const std::string& dir) const {
   } catch (const c10::Error& e) {
     throw Error(dir + "/model.pt: cannot write: " + e.what_without_backtrace());
   }
-  fs::rename(dir + "/model.pt.tmp", dir + "/model.pt", ec);
-  if (!ec) fs::rename(dir + "/card.json.tmp", dir + "/card.json", ec);
-  if (ec) throw Error(dir + ": cannot move the model files into place: " + ec.message());
+  moveIntoPlace(dir + "/model.pt.tmp", dir + "/model.pt");
+  moveIntoPlace(dir + "/card.json.tmp", dir + "/card.json");
 }
 
 namespace {

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "core/progress.h"
@@ -149,12 +150,7 @@ nlohmann::json toJson(const EpochRecord& r) {
 }
 
 void writeJsonFile(const std::string& path, const nlohmann::json& j) {
-  {
-    std::ofstream out(path + ".tmp");
-    out << j.dump(2) << "\n";
-    if (!out) throw Error(path + ": cannot write");
-  }
-  fs::rename(path + ".tmp", path);
+  writeFileAtomically(path, j.dump(2) + "\n");
 }
 
 nlohmann::json readJsonFile(const std::string& path) {
@@ -427,7 +423,7 @@ class Trainer {
     torch::serialize::OutputArchive archive;
     adam_->save(archive);
     archive.save_to(dir + "/optimizer.pt.tmp");
-    fs::rename(dir + "/optimizer.pt.tmp", dir + "/optimizer.pt");
+    moveIntoPlace(dir + "/optimizer.pt.tmp", dir + "/optimizer.pt");
     writeJsonFile(dir + "/state.json", {{"epoch", epoch},
                                         {"stopped", stopped},
                                         {"schedule", schedule_.state()},
