@@ -232,6 +232,55 @@ std::string imageStem(const DatasetOptions& o, int index, const std::string& obj
 json recordJson(const ImageRecord& r) { return r; }
 ImageRecord recordFromJson(const json& j) { return j.get<ImageRecord>(); }
 
+// Everything that decides an image's content (not how many images, nor how many processes).
+json contentOptions(const DatasetOptions& o) {
+  json families = json::array();
+  for (ObjectFamily f : o.families) families.push_back(toString(f));
+  const CandidateOptions& c = o.candidates;
+  const ObjectRanges& r = o.ranges;
+  return {{"families", o.ycb ? json("ycb") : families},
+          {"views", o.views},
+          {"seed", o.seed},
+          {"image_size", o.image_size},
+          {"fov_deg", o.fov_deg},
+          {"distance", {o.min_distance, o.max_distance}},
+          {"max_tilt_deg", o.max_tilt_deg},
+          {"candidates",
+           {c.centers, c.angles, c.margin, c.max_opening, c.min_width, c.descent, c.pad_reach,
+            c.plane_clearance}},
+          {"jaws_cm", o.jaws},
+          {"trial", trialJson(o.trial)},
+          {"ranges",
+           {r.max_stroke, r.max_length, r.density_min, r.density_max, r.max_mass, r.friction_min,
+            r.friction_max}},
+          {"settle_time", o.settle_time}};
+}
+
+// A dataset folder records the options its images were made with (generation.json); going on
+// with other ones would mix two datasets in one folder.
+void checkSameOptions(const DatasetOptions& o) {
+  const std::string path = o.out + "/generation.json";
+  const json now = contentOptions(o);
+  if (fs::exists(path)) {
+    std::ifstream in(path);
+    json before;
+    try {
+      before = json::parse(in);
+    } catch (const json::exception& e) {
+      throw Error(path + ": unreadable (" + e.what() + ")");
+    }
+    for (const auto& [key, value] : now.items()) {
+      if (!before.contains(key) || before[key] != value)
+        throw Error(
+            fmt::format("{}: this dataset was made with {} = {}, not {}; use the same "
+                        "options to go on, or another folder",
+                        o.out, key, before.value(key, json()).dump(), value.dump()));
+    }
+  } else {
+    writeFileAtomically(path, now.dump(1) + "\n");
+  }
+}
+
 void checkOptions(const DatasetOptions& o) {
   if (o.out.empty()) throw Error("dataset generate: no output folder");
   if (o.images < 1) throw Error("dataset generate: --images must be at least 1");
@@ -414,6 +463,7 @@ DatasetSummary generateDataset(const DatasetOptions& o, const std::string& root)
         fmt::format("{}: holds {} images of this dataset already; pass --resume to go on "
                     "or choose another folder",
                     o.out, summary.resumed));
+  checkSameOptions(o);
   log().info("dataset: {} images to make in {} ({} done before), {} process{}", todo.size(), o.out,
              summary.resumed, std::min<std::size_t>(std::size_t(o.jobs), todo.size()),
              o.jobs > 1 ? "es" : "");

@@ -7,7 +7,8 @@
 //   <view>_<object>_perfect_depth.tiff, _stereo_depth.tiff, _RGB.png, _mask.png
 //   <view>_<object>_scene.json   the scene (object, pose, camera) and the image's statistics
 //   <view>_<object>_grasps.txt   written last: an image is done once it exists (--resume)
-// plus the object's <object>.urdf and .obj, and DIR/generation_log.jsonl (one line per image).
+// plus the object's <object>.urdf and .obj, DIR/generation_log.jsonl (one line per image) and
+// DIR/generation.json (the options that decide the images: --resume insists on the same ones).
 #pragma once
 
 #include <cstdint>

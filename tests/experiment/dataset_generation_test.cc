@@ -110,6 +110,10 @@ TEST(DatasetGeneration, AStoppedRunResumesAndIsNotOverwritten) {
   EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
               ::testing::HasSubstr("holds 2 images of this dataset already; pass --resume"));
   o.resume = true;
+  o.seed = 2;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("this dataset was made with seed = 1, not 2"));
+  o.seed = 1;
   const DatasetSummary s = generateDataset(o, kRoot);
   EXPECT_EQ(s.resumed, 2);
   EXPECT_EQ(s.images, 3);
