@@ -232,13 +232,18 @@ std::string imageStem(const DatasetOptions& o, int index, const std::string& obj
 json recordJson(const ImageRecord& r) { return r; }
 ImageRecord recordFromJson(const json& j) { return j.get<ImageRecord>(); }
 
+// Bumped whenever the code changes what an image holds for given options (objects, drop,
+// camera, candidates, trial), so that --resume does not mix two generators in one folder.
+constexpr int kGeneratorVersion = 1;
+
 // Everything that decides an image's content (not how many images, nor how many processes).
 json contentOptions(const DatasetOptions& o) {
   json families = json::array();
   for (ObjectFamily f : o.families) families.push_back(toString(f));
   const CandidateOptions& c = o.candidates;
   const ObjectRanges& r = o.ranges;
-  return {{"families", o.ycb ? json("ycb") : families},
+  return {{"generator", kGeneratorVersion},
+          {"families", o.ycb ? json("ycb") : families},
           {"views", o.views},
           {"seed", o.seed},
           {"image_size", o.image_size},
