@@ -59,9 +59,18 @@ struct ObjectFiles {
 };
 
 // Makes (or remakes: the files are the same every time) the object's folder.
+ObjectFamily familyOf(const DatasetOptions& o, int object) {
+  return o.families[std::size_t(object) % o.families.size()];
+}
+
+// The object's folder name (and file stem), as prepareObject makes it.
+std::string objectNameOf(const DatasetOptions& o, int object) {
+  return o.ycb ? kYcbObjects[object] : objectName(familyOf(o, object), object);
+}
+
 ObjectFiles prepareObject(const DatasetOptions& o, const std::string& root, int object) {
   if (o.ycb) {
-    const std::string id = kYcbObjects[object];
+    const std::string id = objectNameOf(o, object);
     const fs::path dir = fs::path(o.out) / id;
     std::error_code ec;
     fs::copy(fs::path(root) / "objects" / id, dir,
@@ -69,7 +78,7 @@ ObjectFiles prepareObject(const DatasetOptions& o, const std::string& root, int 
     if (ec) throw Error(dir.string() + ": cannot copy the YCB object: " + ec.message());
     return {id, "ycb", (dir / (id + ".urdf")).string()};
   }
-  const ObjectFamily family = o.families[std::size_t(object) % o.families.size()];
+  const ObjectFamily family = familyOf(o, object);
   Rng rng = streamRng(o.seed, 2 * std::uint64_t(object));
   const ProceduralObject p = makeObject(family, object, rng, o.ranges);
   return {p.name, toString(family), writeObject(p, (fs::path(o.out) / p.name).string())};
@@ -398,12 +407,14 @@ ImageRecord generateImage(const DatasetOptions& o, const std::string& root, int 
   std::vector<grasp::GraspRect> lines;
   const double fx = camera.intrinsics().fx;
   for (const Candidate& c : candidates) {
+    // The gripper pose comes from the rectangle as its grasps line reads back; the jaw does not
+    // move the gripper, so one pose serves every jaw size.
+    grasp::GraspRect rect = c.rect;
+    rect.jaw = 0.01 * o.jaws[0] * fx / c.depth;
+    rect = grasp::parseJacquardLine(grasp::toJacquardLine(rect), stem, 0);
+    GraspCandidate g;
+    if (!graspFromRect(rect, perfect, camera, candidate_options, g)) continue;
     for (std::size_t j = 0; j < o.jaws.size(); ++j) {
-      grasp::GraspRect rect = c.rect;
-      rect.jaw = 0.01 * o.jaws[j] * fx / c.depth;
-      rect = grasp::parseJacquardLine(grasp::toJacquardLine(rect), stem, 0);
-      GraspCandidate g;
-      if (!graspFromRect(rect, perfect, camera, candidate_options, g)) break;
       g.jaw_cm = o.jaws[j];
       const TrialOutcome t = trials.run(g);
       ++r.trials;
@@ -412,6 +423,7 @@ ImageRecord generateImage(const DatasetOptions& o, const std::string& root, int 
         continue;
       }
       if (j == 0) ++r.successes;
+      rect.jaw = 0.01 * o.jaws[j] * fx / c.depth;
       lines.push_back(rect);
     }
   }
@@ -428,6 +440,14 @@ ImageRecord generateImage(const DatasetOptions& o, const std::string& root, int 
   for (const auto& g : lines) text += grasp::toJacquardLine(g) + "\n";
   writeFileAtomically(stem + "_grasps.txt", text);
   return r;
+}
+
+std::string sceneFileOf(const std::string& grasps_file) {
+  const std::string suffix = "_grasps.txt";
+  if (grasps_file.size() < suffix.size() ||
+      grasps_file.compare(grasps_file.size() - suffix.size(), suffix.size(), suffix) != 0)
+    throw Error(grasps_file + ": not a Jacquard grasps file (*_grasps.txt)");
+  return grasps_file.substr(0, grasps_file.size() - suffix.size()) + "_scene.json";
 }
 
 SceneFile readSceneFile(const std::string& path) {
@@ -452,13 +472,7 @@ DatasetSummary generateDataset(const DatasetOptions& o, const std::string& root)
   std::vector<int> todo;
   DatasetSummary summary;
   for (int i = 0; i < o.images; ++i) {
-    const ImageSlot slot = slotOf(o, i);
-    const std::string name =
-        o.ycb ? kYcbObjects[slot.object]
-              : fmt::format("{}_{:05d}",
-                            toString(o.families[std::size_t(slot.object) % o.families.size()]),
-                            slot.object);
-    if (fs::exists(imageStem(o, i, name) + "_grasps.txt"))
+    if (fs::exists(imageStem(o, i, objectNameOf(o, slotOf(o, i).object)) + "_grasps.txt"))
       ++summary.resumed;
     else
       todo.push_back(i);

@@ -82,5 +82,7 @@ struct SceneFile {
   CandidateOptions candidates;
 };
 SceneFile readSceneFile(const std::string& path);
+// The scene file beside an image's grasps file: <stem>_grasps.txt -> <stem>_scene.json.
+std::string sceneFileOf(const std::string& grasps_file);
 
 }  // namespace orangesim::experiment

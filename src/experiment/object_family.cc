@@ -236,10 +236,14 @@ std::vector<ObjectFamily> parseObjectFamilies(const std::string& list) {
   return out;
 }
 
+std::string objectName(ObjectFamily family, int index) {
+  return fmt::format("{}_{:05d}", toString(family), index);
+}
+
 ProceduralObject makeObject(ObjectFamily family, int index, Rng& rng, const ObjectRanges& ranges) {
   ProceduralObject o;
   o.family = family;
-  o.name = fmt::format("{}_{:05d}", toString(family), index);
+  o.name = objectName(family, index);
   o.parts = makeParts(family, rng, ranges);
   Eigen::Vector3d lo, hi;
   bounds(o.parts, lo, hi);

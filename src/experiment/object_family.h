@@ -57,6 +57,9 @@ struct ProceduralObject {
   Eigen::Vector3d color{0.5, 0.5, 0.5};
 };
 
+// The name makeObject gives object `index` of `family`: "<family>_<index, 5 digits>".
+std::string objectName(ObjectFamily family, int index);
+
 // Object `index` of `family`, drawn from `rng`.
 ProceduralObject makeObject(ObjectFamily family, int index, Rng& rng,
                             const ObjectRanges& ranges = {});

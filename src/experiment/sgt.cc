@@ -14,16 +14,6 @@ namespace orangesim::experiment {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// <stem>_grasps.txt -> <stem>_scene.json
-std::string sceneFileOf(const grasp::Sample& s) {
-  const std::string suffix = "_grasps.txt";
-  return s.grasps.substr(0, s.grasps.size() - suffix.size()) + "_scene.json";
-}
-
-}  // namespace
-
 GraspProposer oracleProposer(const grasp::Dataset& dataset) {
   return [&dataset](const SgtImage& image) -> std::optional<grasp::GraspRect> {
     const std::vector<grasp::GraspRect> g = dataset.grasps(std::size_t(image.index));
@@ -48,7 +38,7 @@ SgtSummary runSgt(const grasp::Dataset& dataset, const std::string& root, const 
   if (o.progress) bar.emplace(o.indices.size(), "sgt", "img");
   for (int index : o.indices) {
     const grasp::Sample& sample = dataset.samples().at(std::size_t(index));
-    const std::string scene_path = sceneFileOf(sample);
+    const std::string scene_path = sceneFileOf(sample.grasps);
     if (!fs::exists(scene_path))
       throw Error(scene_path +
                   ": no scene file (the SGT needs a dataset made by `orangesim "

@@ -95,9 +95,7 @@ TEST(DatasetGeneration, TheSameSeedGivesTheSameFilesInOneProcessOrTwo) {
     for (auto file : {&grasp::Sample::grasps, &grasp::Sample::depth, &grasp::Sample::stereo_depth,
                       &grasp::Sample::rgb, &grasp::Sample::mask})
       EXPECT_EQ(contents(x.*file), contents(y.*file)) << x.*file;
-    const std::string scene_x = x.grasps.substr(0, x.grasps.size() - 11) + "_scene.json";
-    const std::string scene_y = y.grasps.substr(0, y.grasps.size() - 11) + "_scene.json";
-    EXPECT_EQ(sceneWithoutTimes(scene_x), sceneWithoutTimes(scene_y));
+    EXPECT_EQ(sceneWithoutTimes(sceneFileOf(x.grasps)), sceneWithoutTimes(sceneFileOf(y.grasps)));
   }
 }
 
