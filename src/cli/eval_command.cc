@@ -54,7 +54,8 @@ Table accuracyTable(const grasp::Accuracy& accuracy, double custom_iou, long cus
 
 void runModelEval(const EvalArgs& a) {
   const grasp::Dataset dataset = a.dataset.open();
-  const orange::Model model = orange::Model::load(a.model);
+  const std::string model_folder = modelFolderOrDefault(a.model);
+  const orange::Model model = orange::Model::load(model_folder);
   // "all" needs no split (a dataset of other objects than the training set's, say).
   std::vector<int> indices(dataset.size());
   std::iota(indices.begin(), indices.end(), 0);
@@ -74,7 +75,7 @@ void runModelEval(const EvalArgs& a) {
             << fmt::format(
                    "{}: {} images of the {} split of {} ({:.1f} images/s); angle within "
                    "30 deg of any ground truth, IoU {}\n",
-                   a.model, e.accuracy.images, a.split, a.dataset.folder,
+                   model_folder, e.accuracy.images, a.split, a.dataset.folder,
                    e.accuracy.images / std::max(e.seconds, 1e-9), a.metric.hit);
   if (!a.write_predictions.empty()) {
     std::filesystem::create_directories(a.write_predictions);
@@ -90,9 +91,9 @@ void runModelEval(const EvalArgs& a) {
 }
 
 void runEval(const EvalArgs& a) {
-  if (a.predictions.empty() == a.model.empty())
+  if (!a.predictions.empty() && !a.model.empty())
     throw Error("eval: give either --model (to run a model) or --predictions (to score files)");
-  if (!a.model.empty()) return runModelEval(a);
+  if (a.predictions.empty()) return runModelEval(a);  // the shipped model without --model
   const grasp::Dataset dataset = a.dataset.open();
   const grasp::Predictions predictions = grasp::readPredictions(a.predictions);
   const auto r = grasp::evaluatePredictions(dataset, predictions, a.metric.matchOptions(),
@@ -121,7 +122,9 @@ void addEvalCommand(CLI::App& app) {
                                      "Score a model's or any predicted grasps against a dataset "
                                      "(IoU 0.25/0.30/0.50)");
   args->dataset.add(*sub);
-  sub->add_option("--model", args->model, "a model folder: run it on --split of the dataset")
+  sub->add_option("--model", args->model,
+                  "a model folder: run it on --split of the dataset (the default without "
+                  "--predictions: models/default)")
       ->check(CLI::ExistingDirectory);
   sub->add_option("--split", args->split,
                   "with --model: test, val, train (the model's own object-wise split) or all")

@@ -1,12 +1,25 @@
 #include "cli/options.h"
 
 #include <cstdlib>
+#include <filesystem>
+
+#include "core/error.h"
 
 namespace orangesim::cli {
 
 std::string defaultProjectRoot() {
   const char* env = std::getenv("ORANGESIM_ROOT");
   return env && *env ? env : ORANGESIM_SOURCE_DIR;
+}
+
+std::string modelFolderOrDefault(const std::string& given) {
+  if (!given.empty()) return given;
+  const std::string folder = defaultProjectRoot() + "/models/default";
+  if (!std::filesystem::exists(folder + "/card.json")) {
+    throw Error("no --model given and no shipped model at " + folder +
+                " (give --model, or train it with scripts/train-default-model.sh)");
+  }
+  return folder;
 }
 
 void DatasetFlags::add(CLI::App& sub) {

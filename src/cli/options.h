@@ -15,6 +15,11 @@ namespace orangesim::cli {
 // binary was built from.
 std::string defaultProjectRoot();
 
+// The model a command runs when --model is not given: the shipped one, models/default under the
+// project root (scripts/train-default-model.sh reproduces it). Returns `given` when it is set;
+// throws Error naming the way out when neither exists.
+std::string modelFolderOrDefault(const std::string& given);
+
 // --dataset (required, an existing folder) and --format (auto-detected by default).
 struct DatasetFlags {
   std::string folder;

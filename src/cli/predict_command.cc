@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "core/error.h"
 #include "grasp/image_io.h"
 #include "grasp/pictures.h"
@@ -37,7 +38,8 @@ nlohmann::json toJson(const grasp::DecodedGrasp& g) {
 
 void runPredict(const PredictArgs& a) {
   const cv::Mat depth = grasp::readDepth(a.depth);
-  const orange::Model model = orange::Model::load(a.model);
+  const std::string model_folder = modelFolderOrDefault(a.model);
+  const orange::Model model = orange::Model::load(model_folder);
   const orange::Predictor predictor(model, a.threads, orange::parsePrecision(a.precision));
   const orange::Prediction p = predictor.predict(depth, a.crop);
   std::filesystem::create_directories(a.out);
@@ -66,7 +68,7 @@ void runPredict(const PredictArgs& a) {
   }
 
   nlohmann::json j = {{"depth", a.depth},
-                      {"model", a.model},
+                      {"model", model_folder},
                       {"image_size", {depth.cols, depth.rows}},
                       {"units", "camera image pixels (row, col), radians"},
                       {"view",
@@ -101,8 +103,7 @@ void addPredictCommand(CLI::App& app) {
                   "depth image: float TIFF/EXR in metres, or 16-bit PNG/TIFF in millimetres")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--model", args->model, "model folder")
-      ->required()
+  sub->add_option("--model", args->model, "model folder (default: models/default, the shipped one)")
       ->check(CLI::ExistingDirectory);
   sub->add_option("--out", args->out, "folder for grasps.png, maps.png and grasps.json")
       ->required();

@@ -30,13 +30,15 @@ struct SgtArgs {
 
 void runSgtCommand(const SgtArgs& a) {
   const int methods = int(!a.model.empty()) + int(!a.predictions.empty()) + int(a.oracle);
-  if (methods != 1) throw Error("sgt: give exactly one of --model, --predictions and --oracle");
+  if (methods > 1) throw Error("sgt: give at most one of --model, --predictions and --oracle");
+  // Without any, the shipped model.
+  const std::string model_folder = methods == 0 ? modelFolderOrDefault("") : a.model;
   const grasp::Dataset dataset = a.dataset.open();
   std::unique_ptr<orange::Model> model;
   std::unique_ptr<orange::Predictor> predictor;
   grasp::SplitOptions split;
-  if (!a.model.empty()) {
-    model = std::make_unique<orange::Model>(orange::Model::load(a.model));
+  if (!model_folder.empty()) {
+    model = std::make_unique<orange::Model>(orange::Model::load(model_folder));
     predictor =
         std::make_unique<orange::Predictor>(*model, a.threads, orange::parsePrecision(a.precision));
     split = model->card().trainingSplit();
@@ -65,7 +67,7 @@ void runSgtCommand(const SgtArgs& a) {
       if (!p.best) return std::nullopt;
       return p.best->rect;
     };
-    method = "model " + a.model;
+    method = "model " + model_folder;
   }
   experiment::SgtOptions options;
   options.indices = indices;
@@ -100,7 +102,8 @@ void addSgtCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "sgt", "Simulated grasp test: execute one grasp per image of a generated dataset");
   args->dataset.add(*sub);
-  sub->add_option("--model", args->model, "a model folder: its best grasp per image")
+  sub->add_option("--model", args->model,
+                  "a model folder: its best grasp per image (the default: models/default)")
       ->check(CLI::ExistingDirectory);
   sub->add_option("--predictions", args->predictions,
                   "Jacquard-format predictions (folder or list file): the first grasp per image");

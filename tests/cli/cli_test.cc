@@ -207,9 +207,22 @@ TEST(Cli, TrainEvalPredictAndAblationEndToEnd) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "pred"),
                           std::filesystem::directory_iterator{}),
             5);
-  r = run("eval --dataset " + data);
+  r = run("eval --dataset " + data + " --model " + model + " --predictions " + (dir / "pred"));
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("give either --model"));
+
+  // Without --model, the shipped models/default of the project root; a clear error without one.
+  const std::string root = dir / "root";
+  r = run("eval --dataset " + data, "ORANGESIM_ROOT=" + root);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out,
+              HasSubstr("no --model given and no shipped model at " + root + "/models/default"));
+  std::filesystem::create_directories(root + "/models");
+  std::filesystem::copy(model, root + "/models/default", std::filesystem::copy_options::recursive);
+  r = run("eval --dataset " + data + " --no-progress", "ORANGESIM_ROOT=" + root);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr(root + "/models/default: 5 images of the test split"));
 
   r = run("predict --depth " + data + "/synth00000/0_synth00000_perfect_depth.tiff --model " +
           model + " --out " + (dir / "one"));
@@ -267,7 +280,11 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   EXPECT_THAT(r.out, HasSubstr("1 images of the test split"));
   r = run("sgt --dataset " + data + " --oracle --model " + model);
   EXPECT_EQ(r.status, 1);
-  EXPECT_THAT(r.out, HasSubstr("exactly one of --model, --predictions and --oracle"));
+  EXPECT_THAT(r.out, HasSubstr("at most one of --model, --predictions and --oracle"));
+  // No method: the shipped model (here a project root without one).
+  r = run("sgt --dataset " + data, "ORANGESIM_ROOT=" + (dir / "root"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("no --model given and no shipped model"));
 }
 
 }  // namespace
