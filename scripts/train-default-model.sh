@@ -22,9 +22,10 @@ bin="$here/build/orangesim"
 data="$here/results/datasets/sim2400"
 jobs="$(nproc)"
 
-# The dataset: 1,200 objects of the 12 families, two views each, cameras tilted up to 30 deg.
+# The dataset: 1,200 objects of the 12 families, two views each, cameras tilted up to 40 deg
+# (the robot's head camera sees the table at about that angle).
 # These options are recorded in generation.json; --resume insists on the same ones.
-gen=(dataset generate --out "$data" --images 2400 --size 320 --fov 35 --max-tilt 30
+gen=(dataset generate --out "$data" --images 2400 --size 320 --fov 35 --max-tilt 40
   --centers 12 --seed 1 --jobs "$jobs")
 if [ -f "$data/generation.json" ]; then gen+=(--resume); fi
 "$bin" "${gen[@]}"
@@ -32,7 +33,7 @@ if [ -f "$data/generation.json" ]; then gen+=(--resume); fi
 # The five YCB objects, never trained on: an extra test set.
 ycb="$here/results/datasets/ycb100"
 ycb_gen=(dataset generate --out "$ycb" --objects ycb --images 100 --views 20 --size 320
-  --fov 35 --max-tilt 30 --centers 12 --seed 2 --jobs "$jobs")
+  --fov 35 --max-tilt 40 --centers 12 --seed 2 --jobs "$jobs")
 if [ -f "$ycb/generation.json" ]; then ycb_gen+=(--resume); fi
 "$bin" "${ycb_gen[@]}"
 

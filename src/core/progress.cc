@@ -9,14 +9,29 @@
 namespace orangesim {
 namespace {
 
-int& enabledFlag() {
-  static int flag = isatty(STDERR_FILENO) ? 1 : 0;
-  return flag;
+// A terminal gets a bar redrawn in place; a log file (a batch job's, a redirected run's) gets a
+// plain line a minute, so a long run shows how it goes without flooding the file.
+enum class Mode { kOff, kBar, kLogLines };
+constexpr auto kBarPeriod = std::chrono::milliseconds(100);
+
+std::chrono::milliseconds& logPeriod() {
+  static std::chrono::milliseconds period = std::chrono::seconds(60);
+  return period;
+}
+
+Mode& mode() {
+  static Mode m = isatty(STDERR_FILENO) ? Mode::kBar : Mode::kLogLines;
+  return m;
 }
 
 }  // namespace
 
-void ProgressBar::setEnabled(bool enabled) { enabledFlag() = enabled ? 1 : 0; }
+void ProgressBar::setEnabled(bool enabled) { mode() = enabled ? Mode::kBar : Mode::kOff; }
+
+void ProgressBar::setLogLines(std::chrono::milliseconds period) {
+  mode() = Mode::kLogLines;
+  logPeriod() = period;
+}
 
 ProgressBar::ProgressBar(std::size_t total, std::string label, std::string unit)
     : total_(total),
@@ -38,10 +53,12 @@ double ProgressBar::rate() const {
 
 void ProgressBar::advance(std::size_t n) {
   done_ += n;
-  if (!enabledFlag()) return;
+  if (mode() == Mode::kOff) return;
   auto now = std::chrono::steady_clock::now();
   std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
-  if (!lock.owns_lock() || now - last_draw_ < std::chrono::milliseconds(100)) return;
+  const auto period = mode() == Mode::kBar ? std::chrono::steady_clock::duration(kBarPeriod)
+                                           : std::chrono::steady_clock::duration(logPeriod());
+  if (!lock.owns_lock() || now - last_draw_ < period) return;
   last_draw_ = now;
   draw(false);
 }
@@ -55,7 +72,8 @@ void ProgressBar::finish() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return;
   finished_ = true;
-  if (enabledFlag()) draw(true);
+  // A log line at the end only when the run was long enough to have logged before.
+  if (mode() == Mode::kBar || (mode() == Mode::kLogLines && last_draw_ != start_)) draw(true);
 }
 
 void ProgressBar::draw(bool final_line) {
@@ -67,15 +85,16 @@ void ProgressBar::draw(bool final_line) {
   double left = r > 0 ? static_cast<double>(total_ - std::min(done, total_)) / r : 0.0;
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(kWidth, '.');
-  std::string line = fmt::format("\r{} [{}] {}/{} {:.1f} {}/s, {} left", label_, bar, done, total_,
-                                 r, unit_, formatDuration(left));
+  const bool in_place = mode() == Mode::kBar;
+  std::string line = fmt::format("{}{} [{}] {}/{} {:.1f} {}/s, {} left", in_place ? "\r" : "",
+                                 label_, bar, done, total_, r, unit_, formatDuration(left));
   if (final_line) {
-    line = fmt::format("\r{} [{}] {}/{} {:.1f} {}/s, {} elapsed", label_, bar, done, total_, r,
-                       unit_, formatDuration(elapsedSeconds()));
+    line = fmt::format("{}{} [{}] {}/{} {:.1f} {}/s, {} elapsed", in_place ? "\r" : "", label_, bar,
+                       done, total_, r, unit_, formatDuration(elapsedSeconds()));
   }
   if (!status_.empty()) line += ", " + status_;
   std::fputs(line.c_str(), stderr);
-  std::fputs(final_line ? "\n" : "\033[K", stderr);
+  std::fputs(final_line || !in_place ? "\n" : "\033[K", stderr);
   std::fflush(stderr);
 }
 

@@ -1,5 +1,6 @@
-// core: a progress bar for long loops (count, rate, time left), drawn on stderr only when it is
-// a terminal; elsewhere it stays silent so logs and CI output are not flooded.
+// core: a progress bar for long loops (count, rate, time left) on stderr: redrawn in place on a
+// terminal; elsewhere (a log file, a batch job) a plain line a minute, so a long run shows how it
+// goes without flooding the log.
 #pragma once
 
 #include <atomic>
@@ -29,8 +30,10 @@ class ProgressBar {
   double rate() const;
   double elapsedSeconds() const;
 
-  // Whether bars are drawn at all (stderr is a terminal); tests may force it.
+  // Bars redrawn in place (true) or nothing at all (false), whatever stderr is; tests use it.
   static void setEnabled(bool enabled);
+  // Plain lines at most every `period` (what a non-terminal stderr gets, once a minute).
+  static void setLogLines(std::chrono::milliseconds period);
 
  private:
   void draw(bool final_line);
