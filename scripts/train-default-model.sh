@@ -3,8 +3,8 @@
 # (results/datasets/sim2400, resumable: rerun the script after a stop and it continues), trains
 # GG-CNN2 with ORANGE maps on it, and copies the result to models/default. With --baseline it
 # also trains the same backbone on GG-CNN maps with the same data and budget (the comparison in
-# docs/RESULTS.md), into results/training/default_ggcnn_maps. Two cores: about 70 min of
-# generation and 20 min of training per model.
+# docs/RESULTS.md), into results/training/default_ggcnn_maps. Two cores: about 60 min of
+# generation and 40 min of training.
 # Usage: scripts/train-default-model.sh [--baseline] [--no-install]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -38,10 +38,12 @@ if [ -f "$ycb/generation.json" ]; then ycb_gen+=(--resume); fi
 "$bin" "${ycb_gen[@]}"
 
 # Same budget for both map kinds: 15 epochs at most (the plateau schedule may stop earlier),
-# batch 8, bf16 arithmetic (weights and Adam stay FP32), seed 1, object-wise 0.8/0.1/0.1 split.
+# batch 8, bf16 arithmetic (weights and Adam stay FP32), seed 1, object-wise 0.8/0.1/0.1 split,
+# one thread each (the thread count changes the order of sums, so it is part of what the seed
+# reproduces); with --baseline the two trainings share the cores.
 epochs=15
 train=(train --dataset "$data" --backbone ggcnn2 --bins 3 --size 320 --epochs "$epochs" --batch 8
-  --precision bf16 --seed 1)
+  --precision bf16 --seed 1 --threads 1)
 # Trains MAPS into OUT, going on from a checkpoint, and doing nothing when it is over.
 train_maps() {
   local maps="$1" out="$2" state="$2/checkpoint/state.json"
@@ -55,6 +57,10 @@ train_maps() {
   fi
 }
 trained="$here/results/training/default_orange_maps"
+if [ "$baseline" = 1 ]; then
+  train_maps ggcnn "$here/results/training/default_ggcnn_maps" &
+  baseline_job=$!
+fi
 train_maps orange "$trained"
 rm -rf "$here/models/default.new"
 mkdir -p "$here/models/default.new"
@@ -64,6 +70,4 @@ mv "$here/models/default.new" "$here/models/default"
 echo "models/default: $(sed -n 's/.*"val_iou_0.25": *\([0-9.]*\).*/val IoU@0.25 \1/p' \
   "$here/models/default/card.json")"
 
-if [ "$baseline" = 1 ]; then
-  train_maps ggcnn "$here/results/training/default_ggcnn_maps"
-fi
+if [ "$baseline" = 1 ]; then wait "$baseline_job"; fi

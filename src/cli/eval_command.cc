@@ -76,7 +76,9 @@ void runModelEval(const EvalArgs& a) {
                    "{}: {} images of the {} split of {} ({:.1f} images/s); angle within "
                    "30 deg of any ground truth, IoU {}\n",
                    model_folder, e.accuracy.images, a.split, a.dataset.folder,
-                   e.accuracy.images / std::max(e.seconds, 1e-9), a.metric.hit);
+                   double(e.images.size()) / std::max(e.seconds, 1e-9), a.metric.hit);
+  if (e.unannotated > 0)
+    std::cout << e.unannotated << " images of the split have no annotation and are not scored\n";
   if (!a.write_predictions.empty()) {
     std::filesystem::create_directories(a.write_predictions);
     for (const orange::ImageResult& r : e.images) {

@@ -20,12 +20,18 @@ ModelEvaluation evaluateModel(const Model& model, const grasp::Dataset& dataset,
     const Prediction p = predictor.predict(dataset.depth(std::size_t(i)));
     ImageResult r;
     r.index = i;
+    const std::vector<grasp::GraspRect>& truth = dataset.grasps(std::size_t(i));
     if (p.best) {
       r.best = p.best->rect;
       r.score = p.best->score;
-      r.match = grasp::bestMatch(p.best->rect, dataset.grasps(std::size_t(i)), o.match);
+      r.match = grasp::bestMatch(p.best->rect, truth, o.match);
     }
-    e.accuracy.add(r.match.best_iou, o.rule);
+    // An image without annotations cannot be scored (a simulated view where no grasp held).
+    if (truth.empty()) {
+      ++e.unannotated;
+    } else {
+      e.accuracy.add(r.match.best_iou, o.rule);
+    }
     e.images.push_back(r);
     if (bar) {
       bar->setStatus(fmt::format("IoU>0.25 {:.1f} %", 100 * e.accuracy.fraction(0)));

@@ -21,7 +21,8 @@ struct ImageResult {
 };
 
 struct ModelEvaluation {
-  grasp::Accuracy accuracy;
+  grasp::Accuracy accuracy;         // over the images with annotations
+  long unannotated = 0;             // images without any annotation: predicted, not scored
   std::vector<ImageResult> images;  // in the order of `indices`
   double seconds = 0;
 };

@@ -46,9 +46,10 @@ struct EpochRecord {
   double train_loss = 0;
   double train_regression = 0, train_orientation = 0, train_graspability = 0, train_attention = 0;
   double val_loss = 0;
-  std::array<double, 3> val_accuracy{};  // IoU 0.25 / 0.30 / 0.50, best grasp per image
-  double images_per_second = 0;          // training images
-  double seconds = 0;                    // the whole epoch, validation included
+  // IoU 0.25 / 0.30 / 0.50 of the best grasp per image, over the images with annotations
+  std::array<double, 3> val_accuracy{};
+  double images_per_second = 0;  // training images
+  double seconds = 0;            // the whole epoch, validation included
   bool best = false;
   std::string action;  // "continue", "cut and restore", "stop"
 };

@@ -3,6 +3,7 @@
 // occupied output folder refused, and the evaluation of the trained model on its test split.
 #include "orange/trainer.h"
 
+#include <filesystem>
 #include <fstream>
 
 #include <gmock/gmock.h>
@@ -91,6 +92,18 @@ TEST_F(TrainerTest, LogsEveryEpochAndKeepsTheBestModel) {
     EXPECT_NEAR(e.images[i].best->center.col, e16.images[i].best->center.col, 4.01);
     EXPECT_NEAR(e.images[i].score, e16.images[i].score, 0.05);
   }
+  // An image without annotations (a simulated view where no grasp held) is predicted but not
+  // scored: it cannot be a hit, and counting it a miss would cap the accuracy.
+  const std::string copy = out_ / "unannotated";
+  std::filesystem::copy(data_->path(), copy, std::filesystem::copy_options::recursive);
+  const grasp::Dataset with_empty = grasp::Dataset::open(copy);
+  const int first_test = grasp::splitByObject(with_empty).test.front();
+  std::ofstream(with_empty.samples()[std::size_t(first_test)].grasps, std::ios::trunc);
+  const ModelEvaluation partly =
+      evaluateModel(best, grasp::Dataset::open(copy), grasp::splitByObject(d).test, eval);
+  EXPECT_EQ(partly.accuracy.images, 4);
+  EXPECT_EQ(partly.unannotated, 1);
+  EXPECT_EQ(partly.images.size(), 5u);
 }
 
 TEST_F(TrainerTest, ResumingGivesTheWeightsOfOneUninterruptedRun) {
