@@ -37,13 +37,16 @@ ycb_gen=(dataset generate --out "$ycb" --objects ycb --images 100 --views 20 --s
 if [ -f "$ycb/generation.json" ]; then ycb_gen+=(--resume); fi
 "$bin" "${ycb_gen[@]}"
 
-# Same budget for both map kinds: 15 epochs at most (the plateau schedule may stop earlier),
-# batch 8, bf16 arithmetic (weights and Adam stay FP32), seed 1, object-wise 0.8/0.1/0.1 split,
-# one thread each (the thread count changes the order of sums, so it is part of what the seed
-# reproduces); with --baseline the two trainings share the cores.
+# The network sees the centred 160 px of each 320 px view, doubled: the object fills it as in
+# Jacquard's images, and at the whole view its few grasp pixels taught the network to predict
+# nothing (validation IoU 0 % after 4 epochs). 200 map pixels stand for W = 1 (a 9 cm opening at
+# 0.5 m is 182). Same budget for both map kinds: 15 epochs at most (the plateau schedule may
+# stop earlier), batch 8, bf16 arithmetic (weights and Adam stay FP32), seed 1, object-wise
+# 0.8/0.1/0.1 split, one thread each (the thread count changes the order of sums, so it is part
+# of what the seed reproduces); with --baseline the two trainings share the cores.
 epochs=15
-train=(train --dataset "$data" --backbone ggcnn2 --bins 3 --size 320 --epochs "$epochs" --batch 8
-  --precision bf16 --seed 1 --threads 1)
+train=(train --dataset "$data" --backbone ggcnn2 --bins 3 --size 320 --crop 160 --width-scale 200
+  --epochs "$epochs" --batch 8 --precision bf16 --seed 1 --threads 1)
 # Trains MAPS into OUT, going on from a checkpoint, and doing nothing when it is over.
 train_maps() {
   local maps="$1" out="$2" state="$2/checkpoint/state.json"

@@ -21,7 +21,7 @@ namespace {
 
 struct PredictArgs {
   std::string depth, model, out;
-  int crop = 0;
+  int crop = -1;
   int threads = 0;
   std::string precision = "fp32";
 };
@@ -108,7 +108,8 @@ void addPredictCommand(CLI::App& app) {
   sub->add_option("--out", args->out, "folder for grasps.png, maps.png and grasps.json")
       ->required();
   sub->add_option("--crop", args->crop,
-                  "centred square crop in pixels before resizing (0: the whole shorter side)");
+                  "centred square crop in pixels before resizing (0: the whole shorter side; "
+                  "default: the model's own, from its card)");
   sub->add_option("--threads", args->threads, "torch threads (0: torch's default)");
   sub->add_option("--precision", args->precision, "fp32 or bf16 arithmetic")
       ->check(CLI::IsMember({"fp32", "bf16"}))

@@ -77,6 +77,11 @@ void addTrainCommand(CLI::App& app) {
   sub->add_option("--size", o.card.input_size, "network input size S in pixels")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  sub->add_option("--crop", o.card.input_crop,
+                  "train on the centred square of this many image pixels, resized to S (0: the "
+                  "whole shorter side); the model keeps it for inference")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   sub->add_option("--width-scale", args->width_scale,
                   "map pixels that W = 1 stands for (default: 150 at S = 320, scaled to S)");
   sub->add_option("--epochs", o.schedule.epochs, "at most this many epochs")

@@ -26,7 +26,8 @@ void applyKeys(const Config& c, AblationVariant& v) {
                "max_val_images", "threads",      "seed",
                "regression",     "orientation",  "graspability",
                "attention",      "soft_quality", "jaw",
-               "precision",      "paper_iou_25", "paper_iou_30"});
+               "precision",      "crop",         "paper_iou_25",
+               "paper_iou_30"});
   TrainOptions& o = v.train;
   ModelCard& card = o.card;
   try {
@@ -38,6 +39,7 @@ void applyKeys(const Config& c, AblationVariant& v) {
   card.network.bins = c.integer("bins", card.network.bins);
   card.network.unet_width = c.integer("unet_width", card.network.unet_width);
   card.input_size = c.integer("size", card.input_size);
+  card.input_crop = c.integer("crop", card.input_crop);
   o.schedule.epochs = c.integer("epochs", o.schedule.epochs);
   o.batch = c.integer("batch", o.batch);
   o.schedule.initial_rate = c.number("lr", o.schedule.initial_rate);

@@ -38,6 +38,7 @@ nlohmann::json ModelCard::toJson() const {
           {"bins", network.bins},
           {"unet_width", network.unet_width},
           {"input_size", input_size},
+          {"input_crop", input_crop},
           {"width_scale", width_scale},
           {"soft_quality", soft_quality},
           {"jaw", grasp::toString(jaw)},
@@ -63,6 +64,8 @@ ModelCard ModelCard::fromJson(const nlohmann::json& j, const std::string& origin
     c.network.bins = field("bins").get<int>();
     c.network.unet_width = j.value("unet_width", c.network.unet_width);
     c.input_size = field("input_size").get<int>();
+    c.input_crop = j.value("input_crop", 0);
+    if (c.input_crop < 0) throw Error("input_crop must be 0 or more pixels");
     c.width_scale = j.value("width_scale", c.width_scale);
     c.soft_quality = j.value("soft_quality", c.soft_quality);
     c.jaw = grasp::parseJawChoice(j.value("jaw", std::string("smallest")));

@@ -19,7 +19,10 @@ namespace orangesim::orange {
 
 struct ModelCard {
   NetworkSpec network;
-  int input_size = 320;        // S
+  int input_size = 320;  // S
+  // Camera pixels of the centred square the network sees, resized to S (0: the whole shorter
+  // side). A simulated view centred on its object trains on its middle, where the object is.
+  int input_crop = 0;
   double width_scale = 150.0;  // map pixels that W = 1 stands for
   // How its ground-truth maps were drawn and which loss terms it trained with. Inference leaves
   // sigma(Gamma) or sigma(O) out of the final quality when their terms were off (untrained heads).

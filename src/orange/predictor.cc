@@ -56,7 +56,7 @@ Predictor::~Predictor() = default;
 
 Prediction Predictor::predict(const cv::Mat& depth, int crop) const {
   const ModelCard& card = model_.card();
-  const NetworkInput in = prepareDepth(depth, card.input_size, crop);
+  const NetworkInput in = prepareDepth(depth, card.input_size, crop < 0 ? card.input_crop : crop);
   internal::HeadOutputs out;
   {
     c10::InferenceMode inference;

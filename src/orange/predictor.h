@@ -39,9 +39,9 @@ class Predictor {
                      Backend backend = Backend::kOneDnn);
   ~Predictor();
 
-  // `depth` in metres (CV_32F, NaN or 0 where unknown); `crop` as prepareDepth's. Throws
-  // orangesim::Error for a bad image.
-  Prediction predict(const cv::Mat& depth, int crop = 0) const;
+  // `depth` in metres (CV_32F, NaN or 0 where unknown); `crop` as prepareDepth's, -1 for the
+  // model's own (card.input_crop, what it trained on). Throws orangesim::Error for a bad image.
+  Prediction predict(const cv::Mat& depth, int crop = -1) const;
 
  private:
   struct Plan;  // the oneDNN plan (predictor.cc)

@@ -46,8 +46,12 @@ struct PreparedImage {
 // step's share) and kept while they fit in `budget_bytes`; the rest are prepared when used.
 class ImageCache {
  public:
-  ImageCache(const grasp::Dataset& dataset, int size, std::size_t budget_bytes)
-      : dataset_(dataset), size_(size), budget_(budget_bytes), images_(dataset.size()) {}
+  ImageCache(const grasp::Dataset& dataset, int size, int crop, std::size_t budget_bytes)
+      : dataset_(dataset),
+        size_(size),
+        crop_(crop),
+        budget_(budget_bytes),
+        images_(dataset.size()) {}
 
   const PreparedImage& get(int index) {
     std::optional<PreparedImage>& slot = images_[std::size_t(index)];
@@ -66,7 +70,7 @@ class ImageCache {
  private:
   PreparedImage prepare(int index) const {
     try {
-      NetworkInput in = prepareDepth(dataset_.depth(std::size_t(index)), size_);
+      NetworkInput in = prepareDepth(dataset_.depth(std::size_t(index)), size_, crop_);
       return {in.depth, in.view, dataset_.grasps(std::size_t(index))};
     } catch (const Error& e) {
       throw Error(dataset_.samples()[std::size_t(index)].depth + ": " + e.what());
@@ -74,7 +78,7 @@ class ImageCache {
   }
 
   const grasp::Dataset& dataset_;
-  int size_;
+  int size_, crop_;
   std::size_t budget_, used_ = 0;
   std::vector<std::optional<PreparedImage>> images_;
   PreparedImage scratch_;
@@ -193,7 +197,7 @@ class Trainer {
         val_(spread(split_.val, o.max_val_images)),
         schedule_(o.schedule),
         model_(seededModel(o)),
-        cache_(dataset_, o.card.input_size, std::size_t(4) << 30),
+        cache_(dataset_, o.card.input_size, o.card.input_crop, std::size_t(4) << 30),
         builder_(o.card.mapOptions()) {
     if (o.batch < 1) throw Error("train: the batch size must be at least 1");
     if (o.resume) {
@@ -251,10 +255,12 @@ class Trainer {
   std::string describeNetwork() const {
     const ModelCard& c = model_.card();
     return fmt::format(
-        "{} with {} maps{} at {} px ({} parameters)", toString(c.network.backbone),
+        "{} with {} maps{} at {} px{} ({} parameters)", toString(c.network.backbone),
         toString(c.network.heads),
         c.network.heads == Heads::kOrange ? fmt::format(", N = {}", c.network.bins) : "",
-        c.input_size, model_.parameterCount());
+        c.input_size,
+        c.input_crop > 0 ? fmt::format(" from the centred {} px of each image", c.input_crop) : "",
+        model_.parameterCount());
   }
 
   void describeTraining() {

@@ -18,6 +18,7 @@ ModelCard card(Backbone backbone, int bins) {
   ModelCard c;
   c.network = {backbone, Heads::kOrange, bins, 8};
   c.input_size = 64;
+  c.input_crop = 200;
   c.training_data = "unit test";
   c.scores = {{"iou_0.25", 0.5}};
   return c;

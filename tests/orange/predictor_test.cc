@@ -55,6 +55,22 @@ TEST(Predictor, GgcnnHeadsUseTheBaselinesDecoding) {
   EXPECT_DOUBLE_EQ(p.view.scale, 64.0 / 480);
 }
 
+// A model trained on a crop (card.input_crop) sees that crop by default; a caller may ask for
+// another.
+TEST(Predictor, UsesTheCropTheModelTrainedOn) {
+  ModelCard card;
+  card.network = {Backbone::kGgCnn2, Heads::kGgCnn, 1, 16};
+  card.input_size = 64;
+  card.input_crop = 160;
+  const Model model(card);
+  const Predictor predictor(model);
+  const Prediction own = predictor.predict(cameraDepth());
+  EXPECT_DOUBLE_EQ(own.view.scale, 64.0 / 160);
+  EXPECT_DOUBLE_EQ(own.view.left, (640 - 160) / 2);
+  EXPECT_DOUBLE_EQ(own.view.top, (480 - 160) / 2);
+  EXPECT_DOUBLE_EQ(predictor.predict(cameraDepth(), 0).view.scale, 64.0 / 480);
+}
+
 // A head that no loss term trained is left out of the final quality: with Gamma's logits at -20
 // (sigma ~ 2e-9) the trained model's quality is ~0, the one trained without the Gamma term
 // ignores it.
