@@ -243,7 +243,7 @@ ImageRecord recordFromJson(const json& j) { return j.get<ImageRecord>(); }
 
 // Bumped whenever the code changes what an image holds for given options (objects, drop,
 // camera, candidates, trial), so that --resume does not mix two generators in one folder.
-constexpr int kGeneratorVersion = 1;
+constexpr int kGeneratorVersion = 2;  // 2: objects named "<number>_<family>"
 
 // Everything that decides an image's content (not how many images, nor how many processes).
 json contentOptions(const DatasetOptions& o) {

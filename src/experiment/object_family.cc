@@ -237,7 +237,7 @@ std::vector<ObjectFamily> parseObjectFamilies(const std::string& list) {
 }
 
 std::string objectName(ObjectFamily family, int index) {
-  return fmt::format("{}_{:05d}", toString(family), index);
+  return fmt::format("{:05d}_{}", index, toString(family));
 }
 
 ProceduralObject makeObject(ObjectFamily family, int index, Rng& rng, const ObjectRanges& ranges) {

@@ -57,7 +57,10 @@ struct ProceduralObject {
   Eigen::Vector3d color{0.5, 0.5, 0.5};
 };
 
-// The name makeObject gives object `index` of `family`: "<family>_<index, 5 digits>".
+// The name makeObject gives object `index` of `family`: "<index, 5 digits>_<family>". The number
+// comes first so that sorted names interleave the families, as Jacquard's hashed names do: the
+// usual split (sorted objects, the last part for testing) then holds out instances of every
+// family, not the last families whole.
 std::string objectName(ObjectFamily family, int index);
 
 // Object `index` of `family`, drawn from `rng`.

@@ -5,8 +5,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "experiment/solids.h"
 #include "sim/scene.h"
@@ -72,8 +77,8 @@ TEST(ObjectFamilies, TheSameDrawWritesTheSameFiles) {
     Rng rng = streamRng(3, 0);
     writeObject(makeObject(ObjectFamily::kMug, 4, rng), dir / sub);
   }
-  EXPECT_EQ(contents(dir / "a/mug_00004.urdf"), contents(dir / "b/mug_00004.urdf"));
-  EXPECT_EQ(contents(dir / "a/mug_00004.obj"), contents(dir / "b/mug_00004.obj"));
+  EXPECT_EQ(contents(dir / "a/00004_mug.urdf"), contents(dir / "b/00004_mug.urdf"));
+  EXPECT_EQ(contents(dir / "a/00004_mug.obj"), contents(dir / "b/00004_mug.obj"));
 }
 
 // Each family's URDF loads and, dropped onto a plane, comes to rest without a blow-up.
@@ -102,6 +107,22 @@ TEST(ObjectFamilies, EachLoadsAndSettlesOnAPlane) {
     EXPECT_GT(lowest, -0.003);
     EXPECT_LT(lowest, 0.003);
   }
+}
+
+// Objects are drawn from the families in turn; sorted by name (how the object-wise split orders
+// them) they keep that order, so the last tenth, the test set, holds every family.
+TEST(ObjectFamilies, SortedNamesInterleaveTheFamilies) {
+  const std::vector<ObjectFamily> families = allObjectFamilies();
+  std::vector<std::pair<std::string, ObjectFamily>> objects;
+  for (int i = 0; i < 10 * int(families.size()); ++i)
+    objects.emplace_back(objectName(families[std::size_t(i) % families.size()], i),
+                         families[std::size_t(i) % families.size()]);
+  std::sort(objects.begin(), objects.end());
+  std::set<ObjectFamily> in_test;
+  for (std::size_t i = objects.size() - families.size(); i < objects.size(); ++i)
+    in_test.insert(objects[i].second);
+  EXPECT_EQ(in_test.size(), families.size());
+  EXPECT_EQ(objectName(ObjectFamily::kTBar, 42), "00042_t_bar");
 }
 
 TEST(ObjectFamilies, NamesParseAndMistakesAreNamed) {
