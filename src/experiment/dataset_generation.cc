@@ -76,7 +76,8 @@ ObjectFiles prepareObject(const DatasetOptions& o, const std::string& root, int 
     fs::copy(fs::path(root) / "objects" / id, dir,
              fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
     if (ec) throw Error(dir.string() + ": cannot copy the YCB object: " + ec.message());
-    return {id, "ycb", (dir / (id + ".urdf")).string()};
+    // Each YCB object is its own family, so the SGT's table is per object.
+    return {id, id, (dir / (id + ".urdf")).string()};
   }
   const ObjectFamily family = familyOf(o, object);
   Rng rng = streamRng(o.seed, 2 * std::uint64_t(object));
@@ -243,7 +244,8 @@ ImageRecord recordFromJson(const json& j) { return j.get<ImageRecord>(); }
 
 // Bumped whenever the code changes what an image holds for given options (objects, drop,
 // camera, candidates, trial), so that --resume does not mix two generators in one folder.
-constexpr int kGeneratorVersion = 2;  // 2: objects named "<number>_<family>"
+// 2: objects named "<number>_<family>"; a YCB object's family is its id.
+constexpr int kGeneratorVersion = 2;
 
 // Everything that decides an image's content (not how many images, nor how many processes).
 json contentOptions(const DatasetOptions& o) {

@@ -118,6 +118,21 @@ TEST(DatasetGeneration, AStoppedRunResumesAndIsNotOverwritten) {
   EXPECT_EQ(grasp::Dataset::open(dir / "d").size(), 3u);
 }
 
+// The YCB test set: the objects' own files copied in, each object its own family (so the SGT
+// table is per object).
+TEST(DatasetGeneration, YcbObjectsAreCopiedAndEachIsItsOwnFamily) {
+  testing::TempDir dir;
+  DatasetOptions o = tiny(dir / "y");
+  o.ycb = true;
+  o.images = 1;
+  EXPECT_EQ(generateDataset(o, kRoot).images, 1);
+  const SceneFile scene = readSceneFile(dir / "y/001_chips_can/0_001_chips_can_scene.json");
+  EXPECT_EQ(scene.object, "001_chips_can");
+  EXPECT_EQ(scene.family, "001_chips_can");
+  EXPECT_EQ(contents(dir / "y/001_chips_can/001_chips_can.urdf"),
+            contents(kRoot + "/objects/001_chips_can/001_chips_can.urdf"));
+}
+
 TEST(DatasetGeneration, BadOptionsAreNamed) {
   DatasetOptions o = tiny("/tmp/unused");
   o.images = 0;
