@@ -4,7 +4,8 @@
 # GG-CNN2 with ORANGE maps on it, and copies the result to models/default. With --baseline it
 # also trains the same backbone on GG-CNN maps with the same data and budget (the comparison in
 # docs/RESULTS.md), into results/training/default_ggcnn_maps. Two cores: about 60 min of
-# generation and 40 min of training.
+# generation and 40 min of training. Work in progress (issue 6): the budget below does not yet
+# give a usable model (docs/RESULTS.md, "First trainings"), so none is shipped.
 # Usage: scripts/train-default-model.sh [--baseline] [--no-install]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
