@@ -40,7 +40,7 @@ if [ -f "$ycb/generation.json" ]; then ycb_gen+=(--resume); fi
 
 # The network sees the centred 160 px of each 320 px view, doubled: the object fills it as in
 # Jacquard's images, and at the whole view its few grasp pixels taught the network to predict
-# nothing (validation IoU 0 % after 4 epochs). 200 map pixels stand for W = 1 (a 9 cm opening at
+# nothing (validation IoU 0 % after 3-5 epochs). 200 map pixels stand for W = 1 (a 9 cm opening at
 # 0.5 m is 182). Same budget for both map kinds: 15 epochs at most (the plateau schedule may
 # stop earlier), batch 8, bf16 arithmetic (weights and Adam stay FP32), seed 1, object-wise
 # 0.8/0.1/0.1 split, one thread each (the thread count changes the order of sums, so it is part
