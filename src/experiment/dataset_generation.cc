@@ -58,7 +58,6 @@ struct ObjectFiles {
   std::string name, family, urdf;  // urdf: absolute
 };
 
-// Makes (or remakes: the files are the same every time) the object's folder.
 ObjectFamily familyOf(const DatasetOptions& o, int object) {
   return o.families[std::size_t(object) % o.families.size()];
 }
@@ -68,6 +67,7 @@ std::string objectNameOf(const DatasetOptions& o, int object) {
   return o.ycb ? kYcbObjects[object] : objectName(familyOf(o, object), object);
 }
 
+// Makes (or remakes: the files are the same every time) the object's folder.
 ObjectFiles prepareObject(const DatasetOptions& o, const std::string& root, int object) {
   if (o.ycb) {
     const std::string id = objectNameOf(o, object);

@@ -413,8 +413,8 @@ class Trainer {
       const internal::HeadOutputs out = internal::forwardIn(net, b.depth, o_.precision);
       loss_sum += lossOf(model_.card(), out, b.targets).total.item<double>() * double(end - begin);
       for (std::size_t i = 0; i < end - begin; ++i) {
-        const internal::DecodedOutputs d = internal::decodeOutputs(model_.card(), out, int(i));
         if (b.grasps[i].empty()) continue;  // nothing to score against (evaluate.h)
+        const internal::DecodedOutputs d = internal::decodeOutputs(model_.card(), out, int(i));
         double iou = 0;
         if (d.best) iou = grasp::bestMatch(b.views[i].toImage(d.best->rect), b.grasps[i]).best_iou;
         accuracy.add(iou);
