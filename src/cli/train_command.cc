@@ -19,7 +19,7 @@ struct TrainArgs {
   double width_scale = 0;  // 0: 150 px at S = 320, scaled to S (ORANGE.md)
   std::vector<double> split{0.8, 0.1};
   bool no_regression = false, no_orientation = false, no_graspability = false, no_attention = false,
-       binary_q = false, max_jaw = false, no_progress = false;
+       masked_geometry = false, binary_q = false, max_jaw = false, no_progress = false;
 };
 
 void runTrain(TrainArgs& a) {
@@ -29,7 +29,8 @@ void runTrain(TrainArgs& a) {
   o.card.width_scale = a.width_scale > 0 ? a.width_scale : 150.0 * o.card.input_size / 320;
   o.card.soft_quality = !a.binary_q;
   o.card.jaw = a.max_jaw ? grasp::JawChoice::kLargest : grasp::JawChoice::kSmallest;
-  o.card.loss = {!a.no_regression, !a.no_orientation, !a.no_graspability, !a.no_attention};
+  o.card.loss = {!a.no_regression, !a.no_orientation, !a.no_graspability, !a.no_attention,
+                 a.masked_geometry};
   if (o.card.network.heads == orange::Heads::kGgCnn &&
       (a.no_orientation || a.no_graspability || a.no_attention)) {
     throw Error(
@@ -129,6 +130,9 @@ void addTrainCommand(CLI::App& app) {
   sub->add_flag("--no-graspability", args->no_graspability, "ablation: drop the BCE of Gamma");
   sub->add_flag("--no-attention", args->no_attention,
                 "ablation: drop the orientation attention (MSE of Q * sigma(O))");
+  sub->add_flag("--masked-geometry", args->masked_geometry,
+                "not in the paper: score cos, sin and W on grasp pixels only (for sparsely "
+                "annotated sets such as the simulated ones)");
   sub->add_flag("--binary-q", args->binary_q, "ablation: binary Q instead of the soft one");
   sub->add_flag("--max-jaw", args->max_jaw,
                 "ablation: draw the largest jaw instead of the smallest");

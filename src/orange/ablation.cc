@@ -19,15 +19,13 @@ namespace {
 
 // The keys a variant (or the base) may set, over the trainer's defaults.
 void applyKeys(const Config& c, AblationVariant& v) {
-  c.allowOnly({"backbone",       "maps",         "bins",
-               "unet_width",     "size",         "epochs",
-               "batch",          "lr",           "schedule",
-               "split",          "val_is_test",  "max_train_images",
-               "max_val_images", "threads",      "seed",
-               "regression",     "orientation",  "graspability",
-               "attention",      "soft_quality", "jaw",
-               "precision",      "crop",         "paper_iou_25",
-               "paper_iou_30"});
+  c.allowOnly({"backbone",       "maps",         "bins",        "unet_width",
+               "size",           "epochs",       "batch",       "lr",
+               "schedule",       "split",        "val_is_test", "max_train_images",
+               "max_val_images", "threads",      "seed",        "regression",
+               "orientation",    "graspability", "attention",   "masked_geometry",
+               "soft_quality",   "jaw",          "precision",   "crop",
+               "paper_iou_25",   "paper_iou_30"});
   TrainOptions& o = v.train;
   ModelCard& card = o.card;
   try {
@@ -58,6 +56,7 @@ void applyKeys(const Config& c, AblationVariant& v) {
   card.loss.orientation = c.flag("orientation", card.loss.orientation);
   card.loss.graspability = c.flag("graspability", card.loss.graspability);
   card.loss.attention = c.flag("attention", card.loss.attention);
+  card.loss.masked_geometry = c.flag("masked_geometry", card.loss.masked_geometry);
   card.soft_quality = c.flag("soft_quality", card.soft_quality);
   for (const char* key : {"jaw", "precision"}) {
     if (!c.has(key)) continue;

@@ -4,10 +4,21 @@ namespace orangesim::orange::internal {
 
 namespace {
 
-torch::Tensor regressionTerms(const HeadOutputs& out, const Targets& t) {
+// Mean squared error over the pixels where `mask` is 1 (0 where it has none).
+torch::Tensor maskedMse(const torch::Tensor& out, const torch::Tensor& target,
+                        const torch::Tensor& mask) {
+  return ((out - target).square() * mask).sum() / mask.sum().clamp_min(1.0);
+}
+
+torch::Tensor regressionTerms(const HeadOutputs& out, const Targets& t, bool masked_geometry) {
   namespace F = torch::nn::functional;
-  return F::mse_loss(out.quality, t.quality) + F::mse_loss(out.cos, t.cos) +
-         F::mse_loss(out.sin, t.sin) + F::mse_loss(out.width, t.width);
+  const torch::Tensor quality = F::mse_loss(out.quality, t.quality);
+  if (!masked_geometry)
+    return quality + F::mse_loss(out.cos, t.cos) + F::mse_loss(out.sin, t.sin) +
+           F::mse_loss(out.width, t.width);
+  const torch::Tensor on_grasp = (t.quality > 0).to(out.quality.scalar_type());
+  return quality + maskedMse(out.cos, t.cos, on_grasp) + maskedMse(out.sin, t.sin, on_grasp) +
+         maskedMse(out.width, t.width, on_grasp);
 }
 
 double value(const torch::Tensor& t) { return t.defined() ? t.item<double>() : 0.0; }
@@ -18,7 +29,7 @@ LossTerms orangeLoss(const HeadOutputs& out, const Targets& t, const LossSwitche
   namespace F = torch::nn::functional;
   const double bins = double(out.quality.size(1));
   torch::Tensor regression, orientation, graspability, attention;
-  if (on.regression) regression = bins * regressionTerms(out, t);
+  if (on.regression) regression = bins * regressionTerms(out, t, on.masked_geometry);
   if (on.orientation)
     orientation = F::binary_cross_entropy_with_logits(out.orientation, t.occupancy);
   if (on.graspability)
@@ -37,9 +48,9 @@ LossTerms orangeLoss(const HeadOutputs& out, const Targets& t, const LossSwitche
   return terms;
 }
 
-LossTerms ggcnnLoss(const HeadOutputs& out, const Targets& t) {
+LossTerms ggcnnLoss(const HeadOutputs& out, const Targets& t, const LossSwitches& on) {
   LossTerms terms;
-  terms.total = regressionTerms(out, t);
+  terms.total = regressionTerms(out, t, on.masked_geometry);
   terms.regression = value(terms.total);
   return terms;
 }

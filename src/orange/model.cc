@@ -46,7 +46,8 @@ nlohmann::json ModelCard::toJson() const {
            {{"regression", loss.regression},
             {"orientation", loss.orientation},
             {"graspability", loss.graspability},
-            {"attention", loss.attention}}},
+            {"attention", loss.attention},
+            {"masked_geometry", loss.masked_geometry}}},
           {"training_data", training_data},
           {"scores", scores},
           {"options", options}};
@@ -74,6 +75,7 @@ ModelCard ModelCard::fromJson(const nlohmann::json& j, const std::string& origin
     c.loss.orientation = loss.value("orientation", true);
     c.loss.graspability = loss.value("graspability", true);
     c.loss.attention = loss.value("attention", true);
+    c.loss.masked_geometry = loss.value("masked_geometry", false);
     c.training_data = j.value("training_data", std::string());
     c.scores = j.value("scores", nlohmann::json::object());
     c.options = j.value("options", nlohmann::json::object());

@@ -130,7 +130,7 @@ Batch makeBatch(ImageCache& cache, grasp::MapBuilder& builder, const ModelCard& 
 internal::LossTerms lossOf(const ModelCard& card, const internal::HeadOutputs& out,
                            const internal::Targets& t) {
   return card.network.heads == Heads::kOrange ? internal::orangeLoss(out, t, card.loss)
-                                              : internal::ggcnnLoss(out, t);
+                                              : internal::ggcnnLoss(out, t, card.loss);
 }
 
 nlohmann::json toJson(const EpochRecord& r) {

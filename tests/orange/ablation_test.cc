@@ -18,7 +18,7 @@ out: results/ablation
 base: {backbone: unet, size: 160, epochs: 4, split: [0.7, 0.15], precision: bf16}
 variants:
   full: {paper_iou_25: 94.71, paper_iou_30: 92.65}
-  regression_only: {orientation: false, graspability: false, attention: false}
+  regression_only: {orientation: false, graspability: false, attention: false, masked_geometry: true}
   bins_6: {bins: 6, jaw: largest, soft_quality: false}
   ggcnn_maps: {maps: ggcnn, backbone: ggcnn2}
 )");
@@ -37,6 +37,8 @@ variants:
   const LossSwitches& r = plan.variants[1].train.card.loss;
   EXPECT_TRUE(r.regression);
   EXPECT_FALSE(r.orientation || r.graspability || r.attention);
+  EXPECT_TRUE(r.masked_geometry);
+  EXPECT_FALSE(full.train.card.loss.masked_geometry);
   EXPECT_FALSE(plan.variants[1].paper_25.has_value());
   const ModelCard& six = plan.variants[2].train.card;
   EXPECT_EQ(six.network.bins, 6);

@@ -83,7 +83,33 @@ TEST(GgcnnLoss, IsTheFourMeanSquaredErrors) {
   for (torch::Tensor* p : {&t.quality, &t.cos, &t.sin, &t.width}) *p = torch::zeros({1, 1, 4, 4});
   HeadOutputs o;
   for (torch::Tensor* p : {&o.quality, &o.cos, &o.sin, &o.width}) *p = torch::ones({1, 1, 4, 4});
-  EXPECT_NEAR(ggcnnLoss(o, t).total.item<double>(), 4.0, 1e-9);
+  EXPECT_NEAR(ggcnnLoss(o, t, {}).total.item<double>(), 4.0, 1e-9);
+}
+
+// Masked geometry: an angle or opening error off the grasps costs nothing, one on a grasp costs
+// its mean over the grasp pixels; the quality error counts everywhere either way.
+TEST(MaskedGeometry, ScoresAngleAndWidthOnGraspPixelsOnly) {
+  Targets t;
+  for (torch::Tensor* p : {&t.quality, &t.sin, &t.width}) *p = torch::zeros({1, 1, 4, 4});
+  t.cos = torch::ones({1, 1, 4, 4});
+  t.quality.index_put_({0, 0, 0, 0}, 1.0);  // one grasp pixel of 16
+  t.width.index_put_({0, 0, 0, 0}, 0.4);
+  HeadOutputs o;
+  o.quality = t.quality.clone();
+  o.cos = t.cos.clone();
+  o.sin = torch::full({1, 1, 4, 4}, 0.5);  // wrong everywhere
+  o.width = torch::zeros({1, 1, 4, 4});    // right off the grasp, 0.4 short on it
+  LossSwitches masked;
+  masked.masked_geometry = true;
+  EXPECT_NEAR(ggcnnLoss(o, t, masked).total.item<double>(), 0.25 + 0.16, 1e-6);
+  EXPECT_NEAR(ggcnnLoss(o, t, {}).total.item<double>(), 0.25 + 0.16 / 16, 1e-6);
+  // A quality error off the grasp still counts.
+  o.quality.index_put_({0, 0, 3, 3}, 0.8);
+  EXPECT_NEAR(ggcnnLoss(o, t, masked).total.item<double>(), 0.25 + 0.16 + 0.64 / 16, 1e-6);
+  // No grasp in the batch: the geometry terms are 0, not NaN (the predicted grasp pixel's
+  // quality of 1 is now an error too).
+  t.quality.zero_();
+  EXPECT_NEAR(ggcnnLoss(o, t, masked).total.item<double>(), (0.64 + 1.0) / 16, 1e-6);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ ModelCard card(Backbone backbone, int bins) {
   c.network = {backbone, Heads::kOrange, bins, 8};
   c.input_size = 64;
   c.input_crop = 200;
+  c.loss.masked_geometry = true;  // not the default, so that the round trip shows it is kept
   c.training_data = "unit test";
   c.scores = {{"iou_0.25", 0.5}};
   return c;
@@ -39,6 +40,7 @@ TEST(Model, SaveAndLoadRoundTripBitExactly) {
       original.save(dir / "m");
       const Model loaded = Model::load(dir / "m");
       EXPECT_EQ(loaded.card().toJson(), original.card().toJson());
+      EXPECT_TRUE(loaded.card().loss.masked_geometry);
       auto a = original.impl().network->named_parameters();
       auto c = loaded.impl().network->named_parameters();
       ASSERT_EQ(a.size(), c.size());
