@@ -3,9 +3,8 @@
 # (results/datasets/sim2400, resumable: rerun the script after a stop and it continues), trains
 # GG-CNN2 with ORANGE maps on it, and copies the result to models/default. With --baseline it
 # also trains the same backbone on GG-CNN maps with the same data and budget (the comparison in
-# docs/RESULTS.md), into results/training/default_ggcnn_maps. Two cores: about 60 min of
-# generation and 40 min of training. Work in progress (issue 6): the budget below does not yet
-# give a usable model (docs/RESULTS.md, "First trainings"), so none is shipped.
+# docs/RESULTS.md), into results/training/default_ggcnn_maps. Two cores: about 75 min of
+# generation and 20 min of training (docs/RESULTS.md has the measured times).
 # Usage: scripts/train-default-model.sh [--baseline] [--no-install]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -38,15 +37,16 @@ ycb_gen=(dataset generate --out "$ycb" --objects ycb --images 100 --views 20 --s
 if [ -f "$ycb/generation.json" ]; then ycb_gen+=(--resume); fi
 "$bin" "${ycb_gen[@]}"
 
-# The network sees the centred 160 px of each 320 px view, doubled: the object fills it as in
-# Jacquard's images, and at the whole view its few grasp pixels taught the network to predict
-# nothing (validation IoU 0 % after 3-5 epochs). 200 map pixels stand for W = 1 (a 9 cm opening at
-# 0.5 m is 182). Same budget for both map kinds: 15 epochs at most (the plateau schedule may
-# stop earlier), batch 8, bf16 arithmetic (weights and Adam stay FP32), seed 1, object-wise
-# 0.8/0.1/0.1 split, one thread each (the thread count changes the order of sums, so it is part
-# of what the seed reproduces); with --baseline the two trainings share the cores.
-epochs=15
-train=(train --dataset "$data" --backbone ggcnn2 --bins 3 --size 320 --crop 160 --width-scale 200
+# The network sees the centred 160 px of each 320 px view at their own resolution: the object
+# fills it as in Jacquard's images. (Doubled to 320 px, or the whole view, it learned nothing in
+# 15 epochs: GG-CNN2's receptive field is fixed in pixels; docs/RESULTS.md, "First trainings".)
+# 100 map pixels stand for W = 1: the widest annotated opening is 102 px. Same budget for both
+# map kinds: 30 epochs at most (the plateau schedule may stop earlier), batch 8, bf16 arithmetic
+# (weights and Adam stay FP32), seed 1, object-wise 0.8/0.1/0.1 split, one thread each (the
+# thread count changes the order of sums, so it is part of what the seed reproduces); with
+# --baseline the two trainings share the cores.
+epochs=30
+train=(train --dataset "$data" --backbone ggcnn2 --bins 3 --size 160 --crop 160 --width-scale 100
   --epochs "$epochs" --batch 8 --precision bf16 --seed 1 --threads 1)
 # Trains MAPS into OUT, going on from a checkpoint, and doing nothing when it is over.
 train_maps() {

@@ -42,6 +42,11 @@ void runGenerate(GenerateArgs& a) {
   a.o.progress = !a.no_progress;
   const experiment::DatasetSummary s = experiment::generateDataset(a.o, a.root);
   const int made = s.images - s.resumed;
+  if (made == 0) {
+    std::cout << fmt::format("{}: complete already ({} images of {} objects), nothing to make\n",
+                             a.o.out, s.images, s.objects);
+    return;
+  }
   std::cout << fmt::format(
       "{}: {} images of {} objects ({} made now, {} before) in {:.1f} s\n"
       "  {} candidates, {} executed grasps ({:.1f} per second of trial time, summed over "

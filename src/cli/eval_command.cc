@@ -32,6 +32,7 @@ struct EvalArgs {
   std::string per_image;
   double iou = 0.25;
   MetricFlags metric;
+  DecodeFlags decode;
 };
 
 // Accuracy at the standard thresholds, and at the user's when it is another.
@@ -55,7 +56,8 @@ Table accuracyTable(const grasp::Accuracy& accuracy, double custom_iou, long cus
 void runModelEval(const EvalArgs& a) {
   const grasp::Dataset dataset = a.dataset.open();
   const std::string model_folder = modelFolderOrDefault(a.model);
-  const orange::Model model = orange::Model::load(model_folder);
+  orange::Model model = orange::Model::load(model_folder);
+  a.decode.apply(model.card());
   // "all" needs no split (a dataset of other objects than the training set's, say).
   std::vector<int> indices(dataset.size());
   std::iota(indices.begin(), indices.end(), 0);
@@ -149,6 +151,7 @@ void addEvalCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--per-image", args->per_image, "write image,best_iou,angle_diff_deg CSV here");
   args->metric.add(*sub);
+  args->decode.add(*sub);
   sub->callback([args] { runEval(*args); });
 }
 

@@ -58,6 +58,17 @@ grasp::MatchOptions MetricFlags::matchOptions() const {
   return m;
 }
 
+void DecodeFlags::add(CLI::App& sub) {
+  sub.add_option("--decode-sigma", sigma,
+                 "ORANGE models: GG-CNN's Gaussian filter on each bin before the argmax, in "
+                 "pixels (0: the paper's raw argmax; default: the model card's)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+void DecodeFlags::apply(orange::ModelCard& card) const {
+  if (sigma >= 0) card.decode_sigma = sigma;
+}
+
 grasp::HitRule MetricFlags::hitRule() const {
   if (hit == "inclusive") return grasp::HitRule::kInclusive;
   if (hit == "orange-floor") return grasp::HitRule::kOrangeFloor;

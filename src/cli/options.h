@@ -8,6 +8,7 @@
 
 #include "grasp/dataset.h"
 #include "grasp/metric.h"
+#include "orange/model.h"
 
 namespace orangesim::cli {
 
@@ -38,6 +39,14 @@ struct MetricFlags {
   void add(CLI::App& sub);
   grasp::MatchOptions matchOptions() const;
   grasp::HitRule hitRule() const;
+};
+
+// --decode-sigma: the filter of ORANGE's decoding, over the model card's own.
+struct DecodeFlags {
+  double sigma = -1;  // < 0: the card's
+
+  void add(CLI::App& sub);
+  void apply(orange::ModelCard& card) const;
 };
 
 }  // namespace orangesim::cli

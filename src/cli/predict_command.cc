@@ -24,6 +24,7 @@ struct PredictArgs {
   int crop = -1;
   int threads = 0;
   std::string precision = "fp32";
+  DecodeFlags decode;
 };
 
 nlohmann::json toJson(const grasp::DecodedGrasp& g) {
@@ -39,7 +40,8 @@ nlohmann::json toJson(const grasp::DecodedGrasp& g) {
 void runPredict(const PredictArgs& a) {
   const cv::Mat depth = grasp::readDepth(a.depth);
   const std::string model_folder = modelFolderOrDefault(a.model);
-  const orange::Model model = orange::Model::load(model_folder);
+  orange::Model model = orange::Model::load(model_folder);
+  a.decode.apply(model.card());
   const orange::Predictor predictor(model, a.threads, orange::parsePrecision(a.precision));
   const orange::Prediction p = predictor.predict(depth, a.crop);
   std::filesystem::create_directories(a.out);
@@ -114,6 +116,7 @@ void addPredictCommand(CLI::App& app) {
   sub->add_option("--precision", args->precision, "fp32 or bf16 arithmetic")
       ->check(CLI::IsMember({"fp32", "bf16"}))
       ->capture_default_str();
+  args->decode.add(*sub);
   sub->callback([args] { runPredict(*args); });
 }
 

@@ -26,6 +26,7 @@ struct SgtArgs {
   std::string root = defaultProjectRoot();
   bool oracle = false, no_progress = false;
   int images = 500, threads = 0, jaw = 2;
+  DecodeFlags decode;
 };
 
 void runSgtCommand(const SgtArgs& a) {
@@ -39,6 +40,7 @@ void runSgtCommand(const SgtArgs& a) {
   grasp::SplitOptions split;
   if (!model_folder.empty()) {
     model = std::make_unique<orange::Model>(orange::Model::load(model_folder));
+    a.decode.apply(model->card());
     predictor =
         std::make_unique<orange::Predictor>(*model, a.threads, orange::parsePrecision(a.precision));
     split = model->card().trainingSplit();
@@ -125,6 +127,7 @@ void addSgtCommand(CLI::App& app) {
   sub->add_option("--out", args->out, "also write sgt.jsonl (one line per image) and sgt.md here");
   sub->add_option("--root", args->root, "project folder holding robots/");
   sub->add_flag("--no-progress", args->no_progress, "no progress bar");
+  args->decode.add(*sub);
   sub->callback([args] { runSgtCommand(*args); });
 }
 

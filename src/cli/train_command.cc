@@ -85,6 +85,11 @@ void addTrainCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--width-scale", args->width_scale,
                   "map pixels that W = 1 stands for (default: 150 at S = 320, scaled to S)");
+  sub->add_option("--decode-sigma", o.card.decode_sigma,
+                  "ORANGE maps: the card's decoding filter, GG-CNN's Gaussian on each bin before "
+                  "the argmax, in pixels (0: the paper's raw argmax)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   sub->add_option("--epochs", o.schedule.epochs, "at most this many epochs")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

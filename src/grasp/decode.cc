@@ -16,15 +16,16 @@ cv::Mat gaussianKernel(double sigma) {
 }
 
 DecodedGrasp orangeGraspAt(const OrangeMaps& maps, int bin, int row, int col, double score,
-                           double width_scale) {
+                           const OrangeDecodeOptions& o) {
   DecodedGrasp d;
   d.bin = bin;
   d.score = score;
   d.rect.center = {double(row), double(col)};
-  d.rect.angle = wrapAngle(
-      0.5 * std::atan2(maps.sin2[bin].at<float>(row, col), maps.cos2[bin].at<float>(row, col)));
+  d.rect.angle = wrapAngle(0.5 * std::atan2(gaussianAt(maps.sin2[bin], row, col, o.sigma),
+                                            gaussianAt(maps.cos2[bin], row, col, o.sigma)));
   // A network's width output can dip below 0; no gripper opens less than closed.
-  d.rect.opening = width_scale * std::max(0.0f, maps.width[bin].at<float>(row, col));
+  d.rect.opening =
+      o.width_scale * std::max(0.0, gaussianAt(maps.width[bin], row, col, o.sigma / 2));
   d.rect.jaw = d.rect.opening / 2;
   return d;
 }
@@ -60,16 +61,17 @@ cv::Mat finalQuality(const OrangeMaps& maps, int bin) {
   return q;
 }
 
-OrangeDecoding decodeOrange(const OrangeMaps& maps, double width_scale) {
+OrangeDecoding decodeOrange(const OrangeMaps& maps, const OrangeDecodeOptions& options) {
   OrangeDecoding out;
   cv::Mat q;
   for (int b = 0; b < maps.bins(); ++b) {
     cv::multiply(maps.quality[b], maps.graspability, q);
     cv::multiply(q, maps.occupancy[b], q);
+    if (options.sigma > 0) q = gaussianBlur(q, options.sigma);
     double best;
     cv::Point at;
     cv::minMaxLoc(q, nullptr, &best, nullptr, &at);
-    out.per_bin.push_back(orangeGraspAt(maps, b, at.y, at.x, best, width_scale));
+    out.per_bin.push_back(orangeGraspAt(maps, b, at.y, at.x, best, options));
     if (b == 0 || best > out.best.score) out.best = out.per_bin.back();
   }
   return out;

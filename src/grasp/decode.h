@@ -21,9 +21,22 @@ struct OrangeDecoding {
   std::vector<DecodedGrasp> per_bin;  // argmax over (row, col) of each bin
 };
 
+// ORANGE's decoding takes the raw argmax (the paper). `sigma` > 0 applies GG-CNN's filter to
+// each bin instead (not in the paper): q_b blurred by sigma before the argmax, cos and sin read
+// blurred by sigma at the chosen pixel and W by sigma / 2 (GG-CNN's 2, 2 and 1 at sigma = 2).
+// A network trained on sparse annotations gives ragged maps whose single highest pixel is often
+// off the grasp; the blur picks the centre of a consistent region.
+struct OrangeDecodeOptions {
+  double width_scale = 150.0;
+  double sigma = 0;  // pixels; 0: the paper's raw argmax
+};
+
 // Final quality q_b = Q_b * Graspability * O_b; the first maximum in (bin, row, col) order wins
 // ties. Angle = atan2(sin, cos) / 2 and opening = width_scale * W at the chosen pixel.
-OrangeDecoding decodeOrange(const OrangeMaps& maps, double width_scale = 150.0);
+OrangeDecoding decodeOrange(const OrangeMaps& maps, const OrangeDecodeOptions& options);
+inline OrangeDecoding decodeOrange(const OrangeMaps& maps, double width_scale = 150.0) {
+  return decodeOrange(maps, OrangeDecodeOptions{width_scale, 0});
+}
 
 // q_b for one bin (for pictures).
 cv::Mat finalQuality(const OrangeMaps& maps, int bin);

@@ -40,6 +40,7 @@ nlohmann::json ModelCard::toJson() const {
           {"input_size", input_size},
           {"input_crop", input_crop},
           {"width_scale", width_scale},
+          {"decode_sigma", decode_sigma},
           {"soft_quality", soft_quality},
           {"jaw", grasp::toString(jaw)},
           {"loss",
@@ -68,6 +69,7 @@ ModelCard ModelCard::fromJson(const nlohmann::json& j, const std::string& origin
     c.input_crop = j.value("input_crop", 0);
     if (c.input_crop < 0) throw Error("input_crop must be 0 or more pixels");
     c.width_scale = j.value("width_scale", c.width_scale);
+    c.decode_sigma = j.value("decode_sigma", c.decode_sigma);
     c.soft_quality = j.value("soft_quality", c.soft_quality);
     c.jaw = grasp::parseJawChoice(j.value("jaw", std::string("smallest")));
     const nlohmann::json loss = j.value("loss", nlohmann::json::object());

@@ -24,6 +24,9 @@ struct ModelCard {
   // side). A simulated view centred on its object trains on its middle, where the object is.
   int input_crop = 0;
   double width_scale = 150.0;  // map pixels that W = 1 stands for
+  // ORANGE heads: GG-CNN's filter on each bin's maps before the argmax, in pixels (0: the paper's
+  // raw argmax; grasp::OrangeDecodeOptions).
+  double decode_sigma = 0;
   // How its ground-truth maps were drawn and which loss terms it trained with. Inference leaves
   // sigma(Gamma) or sigma(O) out of the final quality when their terms were off (untrained heads).
   bool soft_quality = true;

@@ -21,7 +21,8 @@ DecodedOutputs decodeOutputs(const ModelCard& card, const HeadOutputs& out, int 
       for (cv::Mat& o : d.maps.occupancy) o.setTo(1.0);
     for (int b = 0; b < d.maps.bins(); ++b)
       d.final_quality.push_back(grasp::finalQuality(d.maps, b));
-    grasp::OrangeDecoding decoded = grasp::decodeOrange(d.maps, card.width_scale);
+    grasp::OrangeDecoding decoded =
+        grasp::decodeOrange(d.maps, {card.width_scale, card.decode_sigma});
     d.best = decoded.best;
     d.per_bin = std::move(decoded.per_bin);
   } else {

@@ -262,6 +262,11 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   r = run("dataset generate --out " + data + " --images 4 --no-progress");
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("pass --resume"));
+  r = run("dataset generate --out " + data +
+          " --images 4 --views 1 --objects box,cylinder --size 128 --centers 4 --angles 2 "
+          "--jaws 2 --jobs 2 --no-progress --resume");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("complete already (4 images of 4 objects)"));
   r = run("dataset generate --out " + data + " --images 4 --objects box,cube --no-progress");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(lines(r.out), 1) << r.out;

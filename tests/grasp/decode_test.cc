@@ -49,6 +49,33 @@ TEST(DecodeOrange, OccupancyAndGraspabilityGateTheQuality) {
   EXPECT_NEAR(d.per_bin[1].score, 0.5, 1e-6);
 }
 
+// A network's ragged map: a lone spike off the grasp beats the grasp's region pixel by pixel.
+// The raw argmax (the paper) takes the spike; the filter takes the region's centre, and reads the
+// angle and the opening there.
+TEST(DecodeOrange, TheFilterPrefersARegionToALonePixel) {
+  MapBuilder builder(smallMaps());
+  OrangeMaps m;
+  const GraspRect grasp{{50, 40}, 0.0, 45, 12};
+  builder.buildOrange({grasp}, m);
+  m.quality[1] *= 0.8;
+  m.quality[1].at<float>(10, 80) = 0.95;
+  m.graspability.at<float>(10, 80) = 1;
+  m.occupancy[1].at<float>(10, 80) = 1;
+  m.width[1].at<float>(10, 80) = 0.01;
+  const OrangeDecoding raw = decodeOrange(m, {150.0, 0});
+  EXPECT_EQ(raw.best.rect.center.row, 10);
+  EXPECT_EQ(raw.best.rect.center.col, 80);
+  const OrangeDecoding filtered = decodeOrange(m, {150.0, 2.0});
+  EXPECT_EQ(filtered.best.bin, 1);
+  EXPECT_NEAR(filtered.best.rect.center.row, grasp.center.row, 1.0);
+  EXPECT_NEAR(filtered.best.rect.center.col, grasp.center.col, 1.0);
+  EXPECT_NEAR(angleDifference(filtered.best.rect.angle, grasp.angle), 0, 1e-5);
+  // The shrunken box is 15 px along the opening and 12 across: the blur of W by 1 px at its
+  // centre is the annotated opening.
+  EXPECT_NEAR(filtered.best.rect.opening, grasp.opening, 0.5);
+  EXPECT_LT(filtered.best.score, 0.8);  // the blurred final quality
+}
+
 TEST(GaussianAt, MatchesTheFullBlur) {
   cv::Mat img(40, 50, CV_32F);
   cv::randu(img, 0.0, 1.0);
