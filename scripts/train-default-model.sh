@@ -44,10 +44,13 @@ if [ -f "$ycb/generation.json" ]; then ycb_gen+=(--resume); fi
 # map kinds: 30 epochs at most (the plateau schedule may stop earlier), batch 8, bf16 arithmetic
 # (weights and Adam stay FP32), seed 1, object-wise 0.8/0.1/0.1 split, one thread each (the
 # thread count changes the order of sums, so it is part of what the seed reproduces); with
-# --baseline the two trainings share the cores.
+# --baseline the two trainings share the cores. --masked-geometry (not in the paper) scores the
+# angle and opening on grasp pixels only: with the paper's all-pixel mean the sparse labels
+# pulled the predicted openings short, and the pads of 70 % of the simulated test grasps landed
+# on the object (docs/RESULTS.md, "The default model").
 epochs=30
 train=(train --dataset "$data" --backbone ggcnn2 --bins 3 --size 160 --crop 160 --width-scale 100
-  --epochs "$epochs" --batch 8 --precision bf16 --seed 1 --threads 1)
+  --masked-geometry --epochs "$epochs" --batch 8 --precision bf16 --seed 1 --threads 1)
 # Trains MAPS into OUT, going on from a checkpoint, and doing nothing when it is over.
 train_maps() {
   local maps="$1" out="$2" state="$2/checkpoint/state.json"

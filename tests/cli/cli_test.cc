@@ -292,4 +292,27 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   EXPECT_THAT(r.out, HasSubstr("no --model given and no shipped model"));
 }
 
+// The shipped model (models/default, what commands run without --model) on objects it never saw:
+// a fresh seed's boxes, cylinders, spheres and ellipsoids seen from above. Its best grasp per
+// image is executed in the simulator. Measured: 10 of 24 succeed (docs/RESULTS.md), a model
+// trained for one epoch on 16 images 0 of 24; a broken or untrained model fails this.
+TEST(Cli, ShippedModelGraspsNewObjects) {
+  constexpr int kShippedModelMinSuccesses = 6;  // of 24
+  TempDir dir;
+  const std::string data = dir / "sim";
+  CommandResult r = run("dataset generate --out " + data +
+                        " --images 24 --views 1 --objects box,cylinder,sphere,ellipsoid --size 320 "
+                        "--fov 35 --centers 2 --angles 2 --jaws 2 --seed 77 --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  r = run("sgt --dataset " + data + " --split all --threads 1 --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("models/default"));
+  std::istringstream table(r.out.substr(r.out.find("| all |")));
+  std::string bar, all;
+  int images = 0, successes = 0;
+  table >> bar >> all >> bar >> images >> bar >> successes;
+  EXPECT_EQ(images, 24) << r.out;
+  EXPECT_GE(successes, kShippedModelMinSuccesses) << r.out;
+}
+
 }  // namespace
