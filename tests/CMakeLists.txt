@@ -32,6 +32,10 @@ orangesim_test(sim_test
           sim/controllers_test.cc sim/ycb_object_test.cc sim/solver_rows_test.cc
   LIBS orangesim::sim)
 
+orangesim_test(plan_test
+  SOURCES plan/kinematics_test.cc
+  LIBS orangesim::plan)
+
 orangesim_test(render_test
   SOURCES render/gl_context_test.cc render/camera_test.cc render/depth_camera_test.cc
           render/depth_noise_test.cc
