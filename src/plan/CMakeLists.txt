@@ -1,4 +1,5 @@
 add_library(orangesim_plan
+  collision.cc
   kinematics.cc
 )
 add_library(orangesim::plan ALIAS orangesim_plan)
