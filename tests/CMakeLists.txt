@@ -33,7 +33,7 @@ orangesim_test(sim_test
   LIBS orangesim::sim)
 
 orangesim_test(plan_test
-  SOURCES plan/kinematics_test.cc plan/collision_test.cc
+  SOURCES plan/kinematics_test.cc plan/collision_test.cc plan/planner_test.cc
   LIBS orangesim::plan)
 
 orangesim_test(render_test
