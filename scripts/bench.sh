@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the Google Benchmark binaries pinned to one core and prints their tables; the figures in
-# docs/RESULTS.md come from here. Usage: scripts/bench.sh [maps|sim|render|orange] [extra flags]
+# docs/RESULTS.md come from here. Usage: scripts/bench.sh [maps|sim|plan|render|orange] [extra flags]
 # (render is not pinned: llvmpipe renders with every core, as the camera would in a trial)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,6 +14,9 @@ if [ "$which" = all ] || [ "$which" = maps ]; then
 fi
 if [ "$which" = all ] || [ "$which" = sim ]; then
   taskset -c 0 "$here/build/tests/sim_benchmark" "$@"
+fi
+if [ "$which" = all ] || [ "$which" = plan ]; then
+  taskset -c 0 "$here/build/tests/plan_benchmark" "$@"
 fi
 if [ "$which" = all ] || [ "$which" = render ]; then
   "$here/build/tests/render_benchmark" "$@"

@@ -73,6 +73,10 @@ if(ORANGESIM_BUILD_BENCHMARKS)
   add_executable(orange_benchmark benchmark/orange_benchmark.cc)
   target_link_libraries(orange_benchmark PRIVATE orangesim::orange benchmark::benchmark
                         ${TCMALLOC_LIBRARY})
+  add_executable(plan_benchmark benchmark/plan_benchmark.cc)
+  target_link_libraries(plan_benchmark PRIVATE orangesim::plan orangesim::experiment
+                        benchmark::benchmark)
+  target_compile_definitions(plan_benchmark PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(render_benchmark benchmark/render_benchmark.cc)
   target_link_libraries(render_benchmark PRIVATE orangesim::experiment benchmark::benchmark)
   target_compile_definitions(render_benchmark PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

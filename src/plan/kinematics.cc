@@ -177,7 +177,7 @@ IkResult solveIk(const KinematicChain& chain, const Pose& target, const JointVec
         bool is_new = true;
         for (const JointVector& s : result.solutions)
           is_new &= (s - q).cwiseAbs().maxCoeff() >= o.distinct;
-        if (is_new) result.solutions.push_back(q);
+        if (is_new && (!o.accept || o.accept(q))) result.solutions.push_back(q);
         break;
       }
       // Damped least squares; steps are capped so that a far target is approached, not jumped.

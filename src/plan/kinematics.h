@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,9 @@ struct IkOptions {
   int max_solutions = 4;             // stop after this many distinct solutions
   double distinct = 0.2;  // rad (or m): solutions closer than this in every joint are one
   std::uint64_t seed = 1;
+  // When set, a converged solution counts only if this accepts it (a collision check, say), so
+  // that restarts go on looking for one that does.
+  std::function<bool(const JointVector&)> accept;
 };
 
 struct IkResult {

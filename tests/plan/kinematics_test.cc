@@ -117,6 +117,21 @@ TEST(InverseKinematics, ReachesAReachablePoseWithDistinctSolutions) {
   }
 }
 
+// With a check, only solutions it accepts count: here those with the torso lift below 0.1 m.
+TEST(InverseKinematics, KeepsOnlyAcceptedSolutions) {
+  const KinematicChain chain = arm("left", "gripper_grasping_frame");
+  JointVector truth = (chain.lowerLimits() + chain.upperLimits()) / 2;
+  truth[0] = 0.05;
+  const Pose target = chain.forward(truth);
+  IkOptions o;
+  o.accept = [](const JointVector& q) { return q[0] < 0.1; };
+  const IkResult r = solveIk(chain, target, JointVector::Zero(chain.dof()), o);
+  ASSERT_TRUE(r.reached());
+  for (const JointVector& q : r.solutions) EXPECT_LT(q[0], 0.1);
+  o.accept = [](const JointVector&) { return false; };
+  EXPECT_FALSE(solveIk(chain, target, JointVector::Zero(chain.dof()), o).reached());
+}
+
 TEST(InverseKinematics, ReportsAnUnreachablePose) {
   const KinematicChain chain = arm("left", "gripper_grasping_frame");
   const Pose far = poseAt(2.5, 0.0, 1.0);  // 2.5 m ahead: the arm is under 1 m long
