@@ -6,27 +6,15 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
+#include "plan/robot_fixture.h"
 #include "sim/body.h"
 
 namespace orangesim::plan {
 namespace {
 
-const sim::UrdfFile& robotUrdf() {
-  static const sim::UrdfFile urdf =
-      sim::loadUrdf(std::string(ORANGESIM_SOURCE_DIR) + "/robots/tiago_dual/tiago_dual.urdf");
-  return urdf;
-}
-
-KinematicChain leftArm() {
-  return KinematicChain::fromUrdf(robotUrdf(), "base_footprint", "gripper_grasping_frame");
-}
-
-JointVector randomWithinLimits(const KinematicChain& chain, Rng& rng) {
-  JointVector q(chain.dof());
-  for (int i = 0; i < chain.dof(); ++i)
-    q[i] = uniform(rng, chain.joints()[std::size_t(i)].lower, chain.joints()[std::size_t(i)].upper);
-  return q;
-}
+using fixture::leftArm;
+using fixture::randomWithinLimits;
+using fixture::robotUrdf;
 
 // The gripper's grasping point in the robot's start pose.
 Eigen::Vector3d graspPointAtStart() {

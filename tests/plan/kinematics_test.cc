@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
+#include "plan/robot_fixture.h"
 #include "sim/world.h"
 #include "testutil/error_of.h"
 
@@ -14,23 +15,12 @@ namespace orangesim::plan {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-const std::string kRobot = std::string(ORANGESIM_SOURCE_DIR) + "/robots/tiago_dual/tiago_dual.urdf";
-
-const sim::UrdfFile& robotUrdf() {
-  static const sim::UrdfFile urdf = sim::loadUrdf(kRobot);
-  return urdf;
-}
+using fixture::randomWithinLimits;
+using fixture::robotUrdf;
 
 KinematicChain arm(const std::string& side, const std::string& tip) {
   return KinematicChain::fromUrdf(robotUrdf(), "base_footprint",
                                   tip.empty() ? "arm_" + side + "_tool_link" : tip);
-}
-
-JointVector randomWithinLimits(const KinematicChain& chain, Rng& rng) {
-  JointVector q(chain.dof());
-  for (int i = 0; i < chain.dof(); ++i)
-    q[i] = uniform(rng, chain.joints()[std::size_t(i)].lower, chain.joints()[std::size_t(i)].upper);
-  return q;
 }
 
 TEST(KinematicChain, TorsoAndSevenArmJointsWithTheirLimits) {

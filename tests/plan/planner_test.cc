@@ -6,21 +6,15 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
+#include "plan/robot_fixture.h"
 #include "sim/body.h"
 #include "sim/joint_controller.h"
 
 namespace orangesim::plan {
 namespace {
 
-const sim::UrdfFile& robotUrdf() {
-  static const sim::UrdfFile urdf =
-      sim::loadUrdf(std::string(ORANGESIM_SOURCE_DIR) + "/robots/tiago_dual/tiago_dual.urdf");
-  return urdf;
-}
-
-KinematicChain leftArm() {
-  return KinematicChain::fromUrdf(robotUrdf(), "base_footprint", "gripper_grasping_frame");
-}
+using fixture::leftArm;
+using fixture::robotUrdf;
 
 JointVector current(const sim::Body& robot, const KinematicChain& chain) {
   JointVector q(chain.dof());
