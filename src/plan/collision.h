@@ -2,6 +2,8 @@
 // robot's links are placed by closed-form kinematics (no stepping, the world is not touched) in a
 // collision world of their own that shares the world's shapes, beside every other body and the
 // static boxes as obstacles. Self-collision skips adjacent links. A margin keeps plans clear.
+// Not thread-safe: a check places the robot's parts inside the checker, so each thread (each
+// parallel trial) builds its own.
 #pragma once
 
 #include <memory>
