@@ -55,7 +55,8 @@ orangesim_test(orange_training_test
 orangesim_test(experiment_test
   SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc experiment/render_scene_test.cc
           experiment/object_family_test.cc experiment/dataset_generation_test.cc
-  LIBS orangesim::experiment
+          experiment/robot_scene_test.cc
+  LIBS orangesim::experiment orangesim::plan
   LABEL slow)
 
 orangesim_test(cli_test

@@ -12,6 +12,22 @@ sim::Body& addRobotAtTable(sim::World& world, const std::string& root, double ta
                        true, "robot");
 }
 
+std::vector<std::pair<std::string, double>> robotHomePosture() {
+  // Found by a seeded search over joint values 0.15 rad inside the limits, with the torso up:
+  // the tool beside the body (0.15-0.24 m ahead, 0.32-0.34 m aside) and the smallest joint angles.
+  const double left[7] = {0.412, 1.286, 0.206, 0.168, 0.091, 0.258, -0.004};
+  const double right[7] = {-0.355, 1.313, 0.009, -0.017, -0.348, 0.135, 0.229};
+  std::vector<std::pair<std::string, double>> posture{{"torso_lift_joint", 0.35}};
+  for (int k = 0; k < 7; ++k) posture.push_back({fmt::format("arm_left_{}_joint", k + 1), left[k]});
+  for (int k = 0; k < 7; ++k)
+    posture.push_back({fmt::format("arm_right_{}_joint", k + 1), right[k]});
+  return posture;
+}
+
+void setRobotHome(sim::Body& robot) {
+  for (const auto& [joint, position] : robotHomePosture()) robot.resetJoint(joint, position);
+}
+
 std::vector<std::string> robotServoedJoints() {
   std::vector<std::string> joints{"torso_lift_joint", "head_1_joint", "head_2_joint"};
   for (const char* side : {"left", "right"}) {

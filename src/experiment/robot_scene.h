@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/world.h"
@@ -12,6 +13,14 @@ namespace orangesim::experiment {
 // Adds the 1.2 x 0.8 m table (top at `table_height`, centred 0.8 m ahead) and the TIAGo++-like
 // robot ("robot") to `world`; returns the robot.
 sim::Body& addRobotAtTable(sim::World& world, const std::string& project_root, double table_height);
+
+// The robot's posture before a trial: the torso lifted (0.35 m) and both arms hanging beside the
+// body, short of the table's edge, clear of the table and of each other by more than the
+// planner's 1 cm margin. (At the zero posture the stretched arms lie on the table.) Joint name
+// and position (m, rad).
+std::vector<std::pair<std::string, double>> robotHomePosture();
+// Teleports `robot` to robotHomePosture() (before a trial starts).
+void setRobotHome(sim::Body& robot);
 
 // The joints a position controller holds during a trial: torso lift, head pan and tilt, and both
 // arms' seven joints (the gripper and the hand have their own controllers).

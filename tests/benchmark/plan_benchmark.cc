@@ -1,6 +1,6 @@
 // Planning to reachable grasp-like goals, as a trial plans: the robot at its table, a goal pose
 // of the gripper 5-25 cm above the table top within the arm's reach (from a random collision-free
-// configuration, so it is reachable), inverse kinematics from the start pose (up to 4 distinct
+// configuration, so it is reachable), inverse kinematics from the home posture (up to 4 distinct
 // collision-free solutions), then an OMPL plan to the first one that can be planned to. Counters:
 // success rate, median and 95th-percentile wall time of IK plus planning (ms), and of collision
 // checks alone (us). Run: scripts/bench.sh plan (docs/RESULTS.md records the figures).
@@ -31,7 +31,6 @@ void BM_PlanToReachableGoals(benchmark::State& state) {
   sim::Body& robot = experiment::addRobotAtTable(world, kRoot, kTableHeight);
   const plan::KinematicChain chain =
       plan::KinematicChain::fromUrdf(robot.urdf(), "base_footprint", "gripper_grasping_frame");
-  const plan::CollisionChecker checker(world, "robot");
   Rng rng = streamRng(3, 0);
   auto randomQ = [&] {
     plan::JointVector q(chain.dof());
@@ -40,23 +39,16 @@ void BM_PlanToReachableGoals(benchmark::State& state) {
           uniform(rng, chain.joints()[std::size_t(i)].lower, chain.joints()[std::size_t(i)].upper);
     return q;
   };
-  // The start: the robot's zero pose lays the arm on the table, so the first free configuration
-  // with the gripper short of the table's edge and above it (a stand-in for a tucked pose).
-  plan::JointVector start;
-  for (;;) {
-    start = randomQ();
-    const Eigen::Vector3d p = chain.forward(start).translation();
-    if (p.x() > 0.15 && p.x() < 0.35 && p.z() > kTableHeight + 0.1 && p.z() < kTableHeight + 0.4 &&
-        checker.isFree(chain, start))
-      break;
-  }
+  // The start: the home posture (torso up, arms beside the body).
+  experiment::setRobotHome(robot);
+  const plan::CollisionChecker checker(world, "robot");
+  plan::JointVector start(chain.dof());
+  for (int i = 0; i < chain.dof(); ++i)
+    start[i] = robot.jointPosition(chain.joints()[std::size_t(i)].name);
   // The goals: tool poses of random free configurations over the table.
   std::vector<Pose> goals;
   while (goals.size() < std::size_t(state.range(0))) {
-    plan::JointVector q(chain.dof());
-    for (int i = 0; i < chain.dof(); ++i)
-      q[i] =
-          uniform(rng, chain.joints()[std::size_t(i)].lower, chain.joints()[std::size_t(i)].upper);
+    const plan::JointVector q = randomQ();
     const Pose tool = chain.forward(q);
     const Eigen::Vector3d p = tool.translation();
     if (p.x() < 0.45 || p.x() > 0.75 || std::abs(p.y()) > 0.4 || p.z() < kTableHeight + 0.05 ||

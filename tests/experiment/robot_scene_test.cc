@@ -1,0 +1,43 @@
+// The robot's home posture at its table: collision-free with the planner's margin, touching
+// itself nowhere it does not already touch at the zero posture, and inside the joint limits.
+#include "experiment/robot_scene.h"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "plan/collision.h"
+#include "sim/body.h"
+
+namespace orangesim::experiment {
+namespace {
+
+std::set<std::pair<std::string, std::string>> selfContacts(const plan::CollisionChecker& c) {
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const plan::Collision& x : c.snapshotContacts()) pairs.insert({x.a, x.b});
+  return pairs;
+}
+
+TEST(RobotScene, TheHomePostureIsClearOfTheTableAndOfItself) {
+  sim::World zero_world;
+  addRobotAtTable(zero_world, ORANGESIM_SOURCE_DIR, 0.72);
+  const auto at_zero = selfContacts(plan::CollisionChecker(zero_world, "robot"));
+
+  sim::World world;
+  sim::Body& robot = addRobotAtTable(world, ORANGESIM_SOURCE_DIR, 0.72);
+  setRobotHome(robot);
+  const plan::CollisionChecker checker(world, "robot");
+  plan::Collision why;
+  EXPECT_TRUE(checker.isFree(&why)) << why.a << " / " << why.b << " at " << why.distance << " m";
+  for (const auto& pair : selfContacts(checker))
+    EXPECT_TRUE(at_zero.count(pair)) << pair.first << " touches " << pair.second << " at home";
+  for (const auto& [joint, position] : robotHomePosture()) {
+    const sim::Joint& j = robot.joint(joint);
+    EXPECT_GE(position, j.lower) << joint;
+    EXPECT_LE(position, j.upper) << joint;
+    EXPECT_NEAR(robot.jointPosition(joint), position, 1e-6) << joint;
+  }
+}
+
+}  // namespace
+}  // namespace orangesim::experiment
