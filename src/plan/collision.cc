@@ -13,33 +13,13 @@
 
 #include "core/error.h"
 #include "sim/body.h"
+#include "sim/bullet_convert.h"
 
 namespace orangesim::plan {
 namespace {
 
-btTransform toBt(const Pose& p) {
-  const Eigen::Quaterniond q(p.rotation());
-  btTransform t;
-  t.setOrigin(btVector3(btScalar(p.translation().x()), btScalar(p.translation().y()),
-                        btScalar(p.translation().z())));
-  t.setRotation(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())));
-  return t;
-}
-
-Pose toPose(const btTransform& t) {
-  const btQuaternion q = t.getRotation();
-  Pose p = Pose::Identity();
-  p.translate(Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z()));
-  p.rotate(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()));
-  return p;
-}
-
-Pose toPose(const urdf::Pose& o) {
-  Pose p = Pose::Identity();
-  p.translate(Eigen::Vector3d(o.position.x, o.position.y, o.position.z));
-  p.rotate(Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z));
-  return p;
-}
+using sim::internal::toBt;
+using sim::internal::toEigen;
 
 // A link of the robot's tree: where it hangs and how its joint moves it.
 struct LinkNode {
@@ -255,7 +235,7 @@ CollisionChecker::CollisionChecker(const sim::World& world, const std::string& r
     if (i > 0 && link && link->parent_joint) {
       const urdf::Joint& j = *link->parent_joint;
       n.parent = m.node_of.at(j.parent_link_name);
-      n.origin = toPose(j.parent_to_joint_origin_transform);
+      n.origin = toEigen(j.parent_to_joint_origin_transform);
       n.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
       if (n.axis.norm() > 0) n.axis.normalize();
       n.joint = j.name;
@@ -283,7 +263,7 @@ CollisionChecker::CollisionChecker(const sim::World& world, const std::string& r
     Solid r;
     r.name = m.nodes[i].name;
     r.node = int(i);
-    r.offset = now[i].inverse() * toPose(c->getWorldTransform());
+    r.offset = now[i].inverse() * toEigen(c->getWorldTransform());
     r.parts = convexParts(c->getCollisionShape(), robot + "/" + r.name);
     m.robot.push_back(std::move(r));
   }

@@ -8,16 +8,10 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "sim/bullet_convert.h"
 
 namespace orangesim::plan {
 namespace {
-
-Pose toPose(const urdf::Pose& o) {
-  Pose p = Pose::Identity();
-  p.translate(Eigen::Vector3d(o.position.x, o.position.y, o.position.z));
-  p.rotate(Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z));
-  return p;
-}
 
 // The motion of one joint at position `x` in its own frame.
 Pose jointMotion(const ChainJoint& j, double x) {
@@ -55,7 +49,7 @@ KinematicChain KinematicChain::fromUrdf(const sim::UrdfFile& urdf, const std::st
   Pose pending = Pose::Identity();
   for (auto it = path.rbegin(); it != path.rend(); ++it) {
     const urdf::Joint& joint = **it;
-    const Pose origin = toPose(joint.parent_to_joint_origin_transform);
+    const Pose origin = sim::internal::toEigen(joint.parent_to_joint_origin_transform);
     if (joint.type == urdf::Joint::FIXED) {
       pending = pending * origin;
       continue;

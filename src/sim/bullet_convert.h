@@ -1,4 +1,5 @@
-// sim (internal): conversions between Eigen/urdfdom types and Bullet's, at the library's edge.
+// sim (internal): conversions between Eigen/urdfdom types and Bullet's, at the library's edge;
+// plan/ uses them too, where it places the world's shapes itself.
 #pragma once
 
 #include <LinearMath/btTransform.h>
@@ -26,6 +27,13 @@ inline Pose toEigen(const btTransform& t) {
   p.translate(toEigen(t.getOrigin()));
   p.rotate(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()));
   return p;
+}
+
+inline Pose toEigen(const urdf::Pose& p) {
+  Pose t = Pose::Identity();
+  t.translate(Eigen::Vector3d(p.position.x, p.position.y, p.position.z));
+  t.rotate(Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z));
+  return t;
 }
 
 inline btTransform toBt(const urdf::Pose& p) {

@@ -11,6 +11,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "core/error.h"
+#include "sim/bullet_convert.h"
 
 namespace orangesim::sim {
 namespace fs = std::filesystem;
@@ -141,11 +142,7 @@ Pose fixedTransform(const UrdfFile& urdf, const std::string& from, const std::st
           urdf.path, 0,
           "joint '" + joint->name + "' between '" + from + "' and '" + to + "' is not fixed");
     }
-    const urdf::Pose& o = joint->parent_to_joint_origin_transform;
-    Pose step = Pose::Identity();
-    step.translate(Eigen::Vector3d(o.position.x, o.position.y, o.position.z));
-    step.rotate(Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z));
-    t = step * t;
+    t = internal::toEigen(joint->parent_to_joint_origin_transform) * t;
     link = urdf.model->getLink(joint->parent_link_name);
   }
   return t;
