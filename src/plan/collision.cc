@@ -299,7 +299,7 @@ CollisionChecker::~CollisionChecker() = default;
 
 bool CollisionChecker::isFree(const KinematicChain& chain, const JointVector& q,
                               Collision* why) const {
-  if (q.size() != chain.dof()) chain.forward(q);  // throws the size error
+  chain.requireJointCount(q);
   return impl_->check(impl_->poses(&chain, &q), why);
 }
 
@@ -321,7 +321,7 @@ void CollisionChecker::allowContact(const std::string& robot_link, const std::st
 
 std::vector<Pose> CollisionChecker::linkPoses(const KinematicChain& chain,
                                               const JointVector& q) const {
-  if (q.size() != chain.dof()) chain.forward(q);
+  chain.requireJointCount(q);
   return impl_->poses(&chain, &q);
 }
 

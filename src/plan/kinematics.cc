@@ -95,10 +95,14 @@ bool KinematicChain::withinLimits(const JointVector& q, double tolerance) const 
   return true;
 }
 
-Pose KinematicChain::forward(const JointVector& q) const {
+void KinematicChain::requireJointCount(const JointVector& q) const {
   if (q.size() != dof())
     throw Error("kinematics: " + std::to_string(q.size()) + " joint values for a chain of " +
                 std::to_string(dof()) + " from " + root_ + " to " + tip_);
+}
+
+Pose KinematicChain::forward(const JointVector& q) const {
+  requireJointCount(q);
   Pose t = Pose::Identity();
   for (int i = 0; i < dof(); ++i) {
     const ChainJoint& j = joints_[std::size_t(i)];
@@ -108,7 +112,7 @@ Pose KinematicChain::forward(const JointVector& q) const {
 }
 
 Jacobian KinematicChain::jacobian(const JointVector& q, Pose* tip_pose) const {
-  if (q.size() != dof()) forward(q);  // throws the size error
+  requireJointCount(q);
   std::vector<Eigen::Vector3d> axes, origins;
   Pose t = Pose::Identity();
   for (int i = 0; i < dof(); ++i) {
@@ -141,7 +145,7 @@ Eigen::Matrix<double, 6, 1> poseError(const Pose& pose, const Pose& target) {
 
 IkResult solveIk(const KinematicChain& chain, const Pose& target, const JointVector& start,
                  const IkOptions& o) {
-  if (start.size() != chain.dof()) chain.forward(start);  // throws the size error
+  chain.requireJointCount(start);
   const JointVector lower = chain.lowerLimits(), upper = chain.upperLimits();
   Rng rng = streamRng(o.seed, 0);
   IkResult result;

@@ -44,6 +44,8 @@ class KinematicChain {
   JointVector lowerLimits() const;
   JointVector upperLimits() const;
   bool withinLimits(const JointVector& q, double tolerance = 1e-9) const;
+  // Throws orangesim::Error unless `q` has dof() entries.
+  void requireJointCount(const JointVector& q) const;
 
   // The tip's pose in the root frame. `q` has dof() entries (throws Error otherwise).
   Pose forward(const JointVector& q) const;
