@@ -24,8 +24,8 @@ struct OrangeDecoding {
 // ORANGE's decoding takes the raw argmax (the paper). `sigma` > 0 applies GG-CNN's filter to
 // each bin instead (not in the paper): q_b blurred by sigma before the argmax, cos and sin read
 // blurred by sigma at the chosen pixel and W by sigma / 2 (GG-CNN's 2, 2 and 1 at sigma = 2).
-// A network trained on sparse annotations gives ragged maps whose single highest pixel is often
-// off the grasp; the blur picks the centre of a consistent region.
+// It picks the centre of a consistent region over a lone high pixel; on the shipped model's
+// validation split it did not help (docs/RESULTS.md, "The default model").
 struct OrangeDecodeOptions {
   double width_scale = 150.0;
   double sigma = 0;  // pixels; 0: the paper's raw argmax
