@@ -350,8 +350,10 @@ def tiago_dual():
     out += link("base_link", inertial(28.0, cylinder_inertia(28.0, 0.27, 0.2), (0, 0, 0.05)) +
                 shape("cylinder", (0.27, 0.2), (0, 0, 0.05), color=(0.95, 0.95, 0.95, 1)))
     out += joint("torso_fixed_joint", "fixed", "base_link", "torso_fixed_link", xyz=(-0.062, 0, 0.193))
-    out += link("torso_fixed_link", inertial(8.0, box_inertia(8.0, 0.23, 0.32, 0.6), (0, 0, 0.3)) +
-                shape("box", (0.23, 0.32, 0.6), (0, 0, 0.3), color=(0.9, 0.9, 0.9, 1)))
+    # The fixed column is narrower than the lift's shell (0.34 m): the shoulders (0.19 m aside,
+    # 4.5 cm in radius) slide down past it when the torso drops, as on the real robot.
+    out += link("torso_fixed_link", inertial(8.0, box_inertia(8.0, 0.23, 0.24, 0.6), (0, 0, 0.3)) +
+                shape("box", (0.23, 0.24, 0.6), (0, 0, 0.3), color=(0.9, 0.9, 0.9, 1)))
     out += joint("torso_lift_joint", "prismatic", "torso_fixed_link", "torso_lift_link", xyz=(0, 0, 0.597),
                  axis=(0, 0, 1), limit=(0, 0.35, 2000, 0.07), damping=100)
     out += link("torso_lift_link", inertial(6.0, box_inertia(6.0, 0.25, 0.34, 0.28), (0, 0, -0.07)) +

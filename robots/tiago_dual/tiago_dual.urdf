@@ -17,9 +17,9 @@
     <origin xyz="-0.062 0 0.193" rpy="0 0 0"/>
   </joint>
   <link name="torso_fixed_link">
-    <inertial><origin xyz="0 0 0.3"/><mass value="8"/><inertia ixx="0.3082666667" ixy="0" ixz="0" iyy="0.2752666667" iyz="0" izz="0.1035333333"/></inertial>
-    <visual><origin xyz="0 0 0.3" rpy="0 0 0"/><geometry><box size="0.23 0.32 0.6"/></geometry><material name="ce5e5e5"><color rgba="0.9 0.9 0.9 1"/></material></visual>
-    <collision><origin xyz="0 0 0.3" rpy="0 0 0"/><geometry><box size="0.23 0.32 0.6"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.3"/><mass value="8"/><inertia ixx="0.2784" ixy="0" ixz="0" iyy="0.2752666667" iyz="0" izz="0.07366666667"/></inertial>
+    <visual><origin xyz="0 0 0.3" rpy="0 0 0"/><geometry><box size="0.23 0.24 0.6"/></geometry><material name="ce5e5e5"><color rgba="0.9 0.9 0.9 1"/></material></visual>
+    <collision><origin xyz="0 0 0.3" rpy="0 0 0"/><geometry><box size="0.23 0.24 0.6"/></geometry></collision>
   </link>
   <joint name="torso_lift_joint" type="prismatic">
     <parent link="torso_fixed_link"/><child link="torso_lift_link"/>

@@ -9,6 +9,7 @@ add_executable(orangesim
   predict_command.cc
   ablation_command.cc
   options.cc
+  run_command.cc
   sgt_command.cc
 )
 # orangesim runs networks: tcmalloc (CMakeLists.txt says why).

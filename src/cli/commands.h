@@ -15,5 +15,6 @@ void addTrainCommand(CLI::App& app);
 void addPredictCommand(CLI::App& app);
 void addAblationCommand(CLI::App& app);
 void addSgtCommand(CLI::App& app);
+void addRunCommand(CLI::App& app);
 
 }  // namespace orangesim::cli

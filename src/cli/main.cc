@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   orangesim::cli::addMapsCommand(app);
   orangesim::cli::addEvalCommand(app);
   orangesim::cli::addDatasetCommand(app);
+  orangesim::cli::addRunCommand(app);
   orangesim::cli::addSgtCommand(app);
   orangesim::cli::addHoldCommand(app);
   orangesim::cli::addRenderCommand(app);

@@ -5,6 +5,7 @@ add_library(orangesim_core
   progress.cc
   config.cc
   table.cc
+  worker_pool.cc
 )
 add_library(orangesim::core ALIAS orangesim_core)
 target_include_directories(orangesim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

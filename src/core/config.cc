@@ -102,6 +102,18 @@ std::string Config::text(const std::string& key, const std::string& fallback) co
   return has(key) ? text(key) : fallback;
 }
 
+std::vector<std::string> Config::texts(const std::string& key) const {
+  const YAML::Node n = value(key);
+  if (n.IsScalar()) return {n.as<std::string>()};
+  if (!n.IsSequence()) throw Error(where(key) + ": expected a list of strings");
+  std::vector<std::string> out;
+  for (const auto& item : n) {
+    if (!item.IsScalar()) throw Error(where(key) + ": expected a list of strings");
+    out.push_back(item.as<std::string>());
+  }
+  return out;
+}
+
 std::vector<double> Config::numbers(const std::string& key, std::size_t count) const {
   const YAML::Node n = value(key);
   if (!n.IsSequence() || n.size() != count) {

@@ -30,6 +30,8 @@ class Config {
   bool flag(const std::string& key, bool fallback) const;
   std::string text(const std::string& key, const std::string& fallback) const;
   std::string text(const std::string& key) const;  // required
+  // A list of strings (a single string counts as a list of one).
+  std::vector<std::string> texts(const std::string& key) const;
   // A list of exactly n numbers.
   std::vector<double> numbers(const std::string& key, std::size_t n) const;
   Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& fallback) const;

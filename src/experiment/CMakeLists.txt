@@ -11,9 +11,11 @@ add_library(orangesim_experiment
   render_scene.cc
   robot_view.cc
   scenario_io.cc
+  robot_experiment.cc
+  robot_trial.cc
   sgt.cc
   solids.cc
 )
 add_library(orangesim::experiment ALIAS orangesim_experiment)
-target_link_libraries(orangesim_experiment PUBLIC orangesim::sim orangesim::render orangesim::grasp
+target_link_libraries(orangesim_experiment PUBLIC orangesim::sim orangesim::render orangesim::grasp orangesim::plan
                       nlohmann_json::nlohmann_json)

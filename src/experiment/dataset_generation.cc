@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/progress.h"
+#include "core/worker_pool.h"
 #include "grasp/image_io.h"
 #include "grasp/jacquard.h"
 #include "render/depth_camera.h"
@@ -513,61 +514,26 @@ DatasetSummary generateDataset(const DatasetOptions& o, const std::string& root)
         "working in one process");
     jobs = 1;
   }
-  if (jobs == 1) {
-    for (int i : todo) account(generateImage(o, root, i));
-  } else {
-    // Workers own whole objects (object % jobs), so no two write one object's folder. Each sends
-    // one JSON line per image (or "error ...") through a shared pipe; short writes to a pipe are
-    // atomic, so lines do not interleave.
-    int fds[2];
-    if (pipe(fds) != 0) throw Error("dataset generate: cannot make a pipe");
-    std::vector<pid_t> workers;
-    for (int w = 0; w < jobs; ++w) {
-      const pid_t pid = fork();
-      if (pid < 0) throw Error("dataset generate: cannot start a worker process");
-      if (pid == 0) {
-        close(fds[0]);
-        int status = 0;
-        for (int i : todo) {
-          if (slotOf(o, i).object % jobs != w) continue;
-          std::string line;
+  // Workers own whole objects (object % jobs), so no two write one object's folder.
+  WorkerPool pool;
+  pool.jobs = jobs;
+  pool.worker_of = [&](int i) { return slotOf(o, i).object; };
+  try {
+    runInWorkers(
+        pool, todo,
+        [&](int i) {
+          if (jobs == 1) return recordJson(generateImage(o, root, i)).dump();
           try {
-            line = recordJson(generateImage(o, root, i)).dump() + "\n";
+            return recordJson(generateImage(o, root, i)).dump();
           } catch (const std::exception& e) {
-            line = "error " + fmt::format("image {}: {}", i, e.what()).substr(0, 3000) + "\n";
-            status = 1;
+            throw Error(fmt::format("image {}: {}", i, e.what()));
           }
-          if (write(fds[1], line.data(), line.size()) < 0) status = 1;
-          if (status) break;
-        }
-        close(fds[1]);
-        _exit(status);
-      }
-      workers.push_back(pid);
-    }
-    close(fds[1]);
-    std::string failure, pending;
-    char buffer[4096];
-    for (ssize_t n; (n = read(fds[0], buffer, sizeof buffer)) > 0;) {
-      pending.append(buffer, std::size_t(n));
-      for (std::size_t nl; (nl = pending.find('\n')) != std::string::npos;) {
-        const std::string line = pending.substr(0, nl);
-        pending.erase(0, nl + 1);
-        if (line.rfind("error ", 0) == 0)
-          failure = line.substr(6);
-        else
-          account(recordFromJson(json::parse(line)));
-      }
-    }
-    close(fds[0]);
-    for (pid_t pid : workers) {
-      int status = 0;
-      waitpid(pid, &status, 0);
-      if (failure.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
-        failure = "a worker process ended abnormally";
-    }
-    if (!failure.empty())
-      throw Error("dataset generate: " + failure + " (the images done are kept; --resume goes on)");
+        },
+        [&](int, const std::string& line) { account(recordFromJson(json::parse(line))); });
+  } catch (const Error& e) {
+    if (jobs == 1) throw;
+    throw Error(std::string("dataset generate: ") + e.what() +
+                " (the images done are kept; --resume goes on)");
   }
   if (bar) bar->finish();
   summary.images = summary.resumed + int(todo.size());

@@ -34,16 +34,21 @@ double centreDepth(const cv::Mat& depth, double row, double col) {
 }  // namespace
 
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
-                   const CandidateOptions& o, GraspCandidate& out) {
+                   const CandidateOptions& o, GraspCandidate& out, const GraspPlacement& placement) {
   const double d = centreDepth(depth, rect.center.row, rect.center.col);
   if (d <= 0) return false;
   const render::CameraIntrinsics& k = camera.intrinsics();
   const Eigen::Matrix3d r = camera.worldFromOptical().rotation();
-  const Eigen::Vector3d approach = r.col(2);
-  const Eigen::Vector2d dir = openingDirection(rect.angle);
-  const Eigen::Vector3d closing = (r * Eigen::Vector3d(dir.x(), dir.y(), 0)).normalized();
   // Pixel (c, r) has its centre at (c + 0.5, r + 0.5) in the camera's image coordinates.
   const Eigen::Vector3d surface = camera.deproject(rect.center.col + 0.5, rect.center.row + 0.5, d);
+  // Along the ray, the depths below measured along the optical axis are short by the cosine of
+  // the ray's angle to it: under 1 % within 8 degrees of the image centre.
+  const Eigen::Vector3d approach =
+      placement.along_ray ? (surface - camera.worldFromOptical().translation()).normalized()
+                          : Eigen::Vector3d(r.col(2));
+  const Eigen::Vector2d dir = openingDirection(rect.angle);
+  Eigen::Vector3d closing = r * Eigen::Vector3d(dir.x(), dir.y(), 0);
+  closing = (closing - closing.dot(approach) * approach).normalized();
   out.opening = std::clamp(rect.opening * d / k.fx, 0.0, o.max_opening);
   // The pads come down beside the material: where they land, the depth image says how far they
   // can go before they meet something (a mug's floor, the plane inside a torus). The TCP stops
@@ -68,8 +73,9 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   for (double side : {-1.0, 1.0})
     lowest = std::min(
         lowest, (tcp + o.pad_reach * approach + side * (out.opening / 2 + 0.01) * closing).z());
-  if (lowest < o.plane_clearance && approach.z() < -1e-6)
-    tcp -= approach * ((o.plane_clearance - lowest) / -approach.z());
+  const double clearance = placement.floor_z + o.plane_clearance;
+  if (lowest < clearance && approach.z() < -1e-6)
+    tcp -= approach * ((clearance - lowest) / -approach.z());
   Eigen::Matrix3d frame;
   frame.col(0) = approach;
   frame.col(1) = closing;

@@ -45,7 +45,14 @@ std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mas
 // the depth at the centre (the median of the valid depths around it), less where the depth
 // under the pads shows something they would hit first, and kept clear of the plane. Returns
 // false when the centre has no valid depth or the pads could not reach 1 cm down the material.
+// `placement` says where the floor is and whether the approach follows the optical axis (the
+// dataset's protocol) or the camera ray through the centre pixel (the robot's).
+struct GraspPlacement {
+  double floor_z = 0;      // m, world height of the surface the object stands on
+  bool along_ray = false;  // approach along the centre pixel's ray instead of the optical axis
+};
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
-                   const CandidateOptions& options, GraspCandidate& out);
+                   const CandidateOptions& options, GraspCandidate& out,
+                   const GraspPlacement& placement = {});
 
 }  // namespace orangesim::experiment

@@ -14,9 +14,11 @@ sim::Body& addRobotAtTable(sim::World& world, const std::string& root, double ta
 
 std::vector<std::pair<std::string, double>> robotHomePosture() {
   // Found by a seeded search over joint values 0.15 rad inside the limits, with the torso up:
-  // the tool beside the body (0.15-0.24 m ahead, 0.32-0.34 m aside) and the smallest joint angles.
-  const double left[7] = {0.412, 1.286, 0.206, 0.168, 0.091, 0.258, -0.004};
-  const double right[7] = {-0.355, 1.313, 0.009, -0.017, -0.348, 0.135, 0.229};
+  // the tool beside the body (0.15-0.22 m ahead, 0.44 m aside, 0.8 m up), clear of the table and
+  // of the other arm at every torso height from 0.35 m down to 0 (checked every centimetre,
+  // since either arm's plan may lower the torso), with the smallest joint angles.
+  const double left[7] = {0.866, -0.719, 0.025, 2.010, -0.085, 1.210, 0.017};
+  const double right[7] = {-0.889, -0.689, 0.253, 1.940, -0.226, 1.109, -0.404};
   std::vector<std::pair<std::string, double>> posture{{"torso_lift_joint", 0.35}};
   for (int k = 0; k < 7; ++k) posture.push_back({fmt::format("arm_left_{}_joint", k + 1), left[k]});
   for (int k = 0; k < 7; ++k)

@@ -14,10 +14,10 @@ namespace orangesim::experiment {
 // robot ("robot") to `world`; returns the robot.
 sim::Body& addRobotAtTable(sim::World& world, const std::string& project_root, double table_height);
 
-// The robot's posture before a trial: the torso lifted (0.35 m) and both arms hanging beside the
-// body, short of the table's edge, clear of the table and of each other by more than the
-// planner's 1 cm margin. (At the zero posture the stretched arms lie on the table.) Joint name
-// and position (m, rad).
+// The robot's posture before a trial: the torso lifted (0.35 m), both arms folded out beside the
+// body, clear of the table and of each other by more than the planner's 1 cm margin at every
+// torso height, so that either arm's plan may lower the torso. (At the zero posture the
+// stretched arms lie on the table.) Joint name and position (m, rad).
 std::vector<std::pair<std::string, double>> robotHomePosture();
 // Teleports `robot` to robotHomePosture() (before a trial starts).
 void setRobotHome(sim::Body& robot);

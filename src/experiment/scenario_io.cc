@@ -307,4 +307,193 @@ nlohmann::json toJson(const HoldRecord& r) {
           {"solver_iterations", r.solver_iterations}};
 }
 
+namespace {
+
+ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
+  c.allowOnly({"pregrasp", "descent", "pad_reach", "clearance"});
+  g.pregrasp = c.number("pregrasp", g.pregrasp);
+  g.placement.descent = c.number("descent", g.placement.descent);
+  g.placement.pad_reach = c.number("pad_reach", g.placement.pad_reach);
+  g.placement.plane_clearance = c.number("clearance", g.placement.plane_clearance);
+  if (!(g.pregrasp > 0)) throw Error(c.where("pregrasp") + ": must be positive");
+  return g;
+}
+
+}  // namespace
+
+RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root) {
+  const Config c = Config::load(path);
+  c.allowOnly({"name", "objects", "arms", "trials", "seed", "model", "placement", "table",
+               "object_friction", "settle_time", "approach", "grasp", "motion", "planning",
+               "physics", "hand", "judge", "paper"});
+  RobotExperiment e;
+  e.name = scenarioName(c);
+  e.objects = c.texts("objects");
+  if (e.objects.empty()) throw Error(c.where("objects") + ": needs at least one object");
+  for (const std::string& id : e.objects)
+    if (!fs::exists(objectUrdfPath(project_root, id)))
+      throw Error(c.where("objects") + ": no URDF at " + objectUrdfPath(project_root, id));
+  if (c.has("arms")) {
+    e.arms.clear();
+    for (const std::string& a : c.texts("arms")) {
+      try {
+        e.arms.push_back(parseArm(a));
+      } catch (const Error& err) {
+        throw Error(c.where("arms") + ": " + err.what());
+      }
+    }
+  }
+  e.trials = c.integer("trials", e.trials);
+  if (e.trials < 1) throw Error(c.where("trials") + ": must be at least 1");
+  e.seed = std::uint64_t(c.integer("seed", 1));
+  if (c.has("model")) {
+    const fs::path m = c.text("model");
+    e.model = (m.is_absolute() ? m : fs::path(path).parent_path() / m).string();
+  }
+
+  RobotTrialScenario base;
+  const Config placement = c.section("placement");
+  placement.allowOnly({"position", "noise", "yaw"});
+  if (placement.has("position")) {
+    const auto xy = placement.numbers("position", 2);
+    base.object_position = {xy[0], xy[1]};
+  }
+  base.position_noise = placement.number("noise", base.position_noise);
+  if (base.position_noise < 0) throw Error(placement.where("noise") + ": must not be negative");
+  if (placement.has("yaw") && placement.text("yaw") != "random") {
+    base.random_yaw = false;
+    base.object_yaw = placement.number("yaw");
+  }
+  base.table_height = robotTableHeight(c, base.table_height);
+  base.object_friction = c.number("object_friction", -1.0);
+  base.settle_time = c.number("settle_time", base.settle_time);
+  const Config approach = c.section("approach");
+  approach.allowOnly({"along", "speed"});
+  const std::string along = approach.text("along", "ray");
+  if (along != "ray" && along != "axis")
+    throw Error(approach.where("along") + ": use ray or axis");
+  base.approach_along_ray = along == "ray";
+  base.approach_speed = approach.number("speed", base.approach_speed);
+  const Config grasp = c.section("grasp");
+  grasp.allowOnly({"left", "right"});
+  for (Arm arm : {Arm::kLeft, Arm::kRight})
+    base.grasp[arm] = readArmGrasp(grasp.section(toString(arm)), base.grasp[arm]);
+  const Config motion = c.section("motion");
+  motion.allowOnly({"close_time", "lift", "lift_speed", "speed_fraction"});
+  base.close_time = motion.number("close_time", base.close_time);
+  base.lift = motion.number("lift", base.lift);
+  base.lift_speed = motion.number("lift_speed", base.lift_speed);
+  base.speed_fraction = motion.number("speed_fraction", base.speed_fraction);
+  if (!(base.approach_speed > 0) || !(base.lift_speed > 0))
+    throw Error(c.where("motion") + ": approach and lift speeds must be positive");
+  if (!(base.speed_fraction > 0 && base.speed_fraction <= 1))
+    throw Error(motion.where("speed_fraction") + ": must be in (0, 1]");
+  const Config planning = c.section("planning");
+  planning.allowOnly({"planner", "time_limit", "resolution", "simplify", "margin"});
+  base.planning.planner = planning.text("planner", base.planning.planner);
+  base.planning.time_limit = planning.number("time_limit", base.planning.time_limit);
+  base.planning.resolution = planning.number("resolution", base.planning.resolution);
+  base.planning.simplify = planning.flag("simplify", base.planning.simplify);
+  base.collision.margin = planning.number("margin", base.collision.margin);
+  if (!(base.planning.time_limit > 0) || !(base.planning.resolution > 0))
+    throw Error(c.where("planning") + ": time_limit and resolution must be positive");
+  const Config hand = c.section("hand");
+  hand.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring"});
+  base.hand.max_tension = hand.number("max_tension", base.hand.max_tension);
+  base.hand.tendon_speed = hand.number("tendon_speed", base.hand.tendon_speed);
+  base.hand.tendon_stiffness = hand.number("tendon_stiffness", base.hand.tendon_stiffness);
+  base.hand.spring = hand.number("spring", base.hand.spring);
+  base.judge = readJudge(c.section("judge"));
+  for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+    RobotTrialScenario s = base;
+    s.name = e.name;
+    s.arm = arm;
+    // The hand's 10-20 g phalanges need a finer step than the gripper (PHYSICS.md).
+    sim::WorldSettings physics;
+    if (arm == Arm::kRight) physics.time_step = 1.0 / 1000;
+    s.physics = readPhysics(c.section("physics"), physics);
+    e.scenarios[arm] = s;
+  }
+
+  const Config paper = c.section("paper");
+  paper.allowOnly({"trials", "left", "right"});
+  e.paper_trials = paper.integer("trials", 0);
+  for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+    if (!paper.has(toString(arm))) continue;
+    for (double v : paper.numbers(toString(arm), e.objects.size())) e.paper[arm].push_back(int(v));
+  }
+  return e;
+}
+
+nlohmann::json toJson(const RobotTrialRecord& r) {
+  using nlohmann::json;
+  json candidates = json::array();
+  for (const BinCandidate& c : r.candidates) {
+    json arms = json::object();
+    for (const auto& [arm, f] : c.arms)
+      arms[toString(arm)] = {{"feasible", f.feasible}, {"why_not", f.why_not},
+                             {"plan_s", f.plan_seconds}};
+    json jc = {{"bin", c.bin},
+               {"pixel", {c.rect.center.row, c.rect.center.col}},
+               {"angle_rad", c.rect.angle},
+               {"width_px", c.rect.opening},
+               {"score", c.score},
+               {"placed", c.placed},
+               {"arms", arms}};
+    if (c.placed) {
+      const Eigen::Vector3d t = c.tcp.translation(), a = c.tcp.rotation().col(0),
+                            cl = c.tcp.rotation().col(1);
+      jc["grasp_m"] = {t.x(), t.y(), t.z()};
+      jc["approach"] = {a.x(), a.y(), a.z()};
+      jc["closing"] = {cl.x(), cl.y(), cl.z()};
+      jc["opening_m"] = c.opening;
+    }
+    candidates.push_back(jc);
+  }
+  const Eigen::Vector3d p = r.object_position;
+  json j = {{"scenario", r.scenario},
+            {"object", r.object},
+            {"arm", toString(r.arm)},
+            {"effector", effectorOf(r.arm)},
+            {"trial", r.trial},
+            {"seed", r.seed},
+            {"object_position_m", {p.x(), p.y(), p.z()}},
+            {"object_yaw_rad", r.object_yaw},
+            {"candidates", candidates},
+            {"executed_bin", r.executed_bin},
+            {"success", r.success},
+            {"reason", r.reason},
+            {"detail", r.detail},
+            {"grip_force_n", r.hold.grip_force},
+            {"times_s",
+             {{"settle", r.settle_seconds},
+              {"render", r.render_seconds},
+              {"propose", r.propose_seconds},
+              {"plan", r.plan_seconds},
+              {"execute", r.execute_seconds},
+              {"wall", r.wall_seconds},
+              {"sim", r.sim_seconds}}}};
+  if (!r.hold.reason.empty()) j["hold"] = toJson(r.hold);
+  return j;
+}
+
+TrialResult trialResultFromJson(const nlohmann::json& j) {
+  TrialResult t;
+  t.object = j.at("object").get<std::string>();
+  t.arm = parseArm(j.at("arm").get<std::string>());
+  t.trial = j.at("trial").get<int>();
+  t.seed = j.at("seed").get<std::uint64_t>();
+  t.success = j.at("success").get<bool>();
+  t.reason = j.at("reason").get<std::string>();
+  const nlohmann::json& s = j.at("times_s");
+  t.settle_seconds = s.at("settle");
+  t.render_seconds = s.at("render");
+  t.propose_seconds = s.at("propose");
+  t.plan_seconds = s.at("plan");
+  t.execute_seconds = s.at("execute");
+  t.wall_seconds = s.at("wall");
+  t.sim_seconds = s.at("sim");
+  return t;
+}
+
 }  // namespace orangesim::experiment

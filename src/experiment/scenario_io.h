@@ -9,6 +9,7 @@
 
 #include "core/config.h"
 #include "experiment/hold.h"
+#include "experiment/robot_experiment.h"
 #include "experiment/robot_hold.h"
 #include "experiment/robot_view.h"
 #include "render/camera.h"
@@ -49,6 +50,20 @@ bool isRobotViewScenario(const Config& c);
 RobotViewScenario parseRobotViewScenario(const Config& c, const std::string& project_root);
 
 nlohmann::json toJson(const HoldRecord& r);
+
+// The robot experiment (experiments/ycb_per_arm.yaml): name, objects (ids under objects/), arms
+// (left/gripper, right/hand), trials, seed, model (a folder, relative to the file), placement
+// {position [x, y], noise, yaw (rad, or "random")}, table {height}, object_friction,
+// settle_time, approach {along: ray or axis, speed}, grasp {left|right: {pregrasp, descent,
+// pad_reach, clearance}}, motion {close_time, lift, lift_speed, speed_fraction}, planning
+// {planner, time_limit, resolution, simplify, margin}, physics (both arms; the right arm's step
+// is 1 ms unless given), hand, judge, and paper {trials, left: [...], right: [...]} (successes
+// per object, in the objects' order). Throws Error naming file, line and key.
+RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root);
+
+// One robot trial's record as a trials.jsonl line, and the part of it a summary reads back.
+nlohmann::json toJson(const RobotTrialRecord& r);
+TrialResult trialResultFromJson(const nlohmann::json& j);
 
 // The rotation whose `primary` column is `a` and whose `secondary` column is `b` made
 // orthogonal to it (right-handed); throws Error naming `what` when they are parallel or zero.

@@ -125,17 +125,38 @@ struct CollisionChecker::Impl {
   std::set<std::pair<int, int>> adjacent;         // node pairs, smaller first
   std::set<std::pair<int, std::string>> allowed;  // robot node, obstacle body
 
+  // The nodes a chain's joints move, and for each node the last of them above it (-1: none).
+  // Two links with the same label keep their snapshot distance whatever the chain does.
+  struct ChainNodes {
+    std::vector<int> joint_nodes, label;
+  };
+  mutable std::map<std::vector<std::string>, ChainNodes> chain_nodes;  // by joint names
+
+  const ChainNodes& nodesOf(const KinematicChain& chain) const {
+    std::vector<std::string> key;
+    for (const ChainJoint& j : chain.joints()) key.push_back(j.name);
+    auto it = chain_nodes.find(key);
+    if (it != chain_nodes.end()) return it->second;
+    ChainNodes c;
+    c.label.assign(nodes.size(), -1);
+    for (const std::string& name : key) {
+      const auto n = node_of_joint.find(name);
+      if (n == node_of_joint.end())
+        throw Error("collision check: the robot has no joint '" + name + "'");
+      c.joint_nodes.push_back(n->second);
+      c.label[std::size_t(n->second)] = n->second;
+    }
+    for (std::size_t i = 0; i < nodes.size(); ++i)  // parents come before their children
+      if (c.label[i] < 0 && nodes[i].parent >= 0) c.label[i] = c.label[std::size_t(nodes[i].parent)];
+    return chain_nodes.emplace(key, c).first->second;
+  }
+
   std::vector<Pose> poses(const KinematicChain* chain, const JointVector* q) const {
     std::vector<double> values(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) values[i] = nodes[i].value;
     if (chain) {
-      for (int k = 0; k < chain->dof(); ++k) {
-        const auto it = node_of_joint.find(chain->joints()[std::size_t(k)].name);
-        if (it == node_of_joint.end())
-          throw Error("collision check: the robot has no joint '" +
-                      chain->joints()[std::size_t(k)].name + "'");
-        values[std::size_t(it->second)] = (*q)[k];
-      }
+      const ChainNodes& c = nodesOf(*chain);
+      for (int k = 0; k < chain->dof(); ++k) values[std::size_t(c.joint_nodes[std::size_t(k)])] = (*q)[k];
     }
     std::vector<Pose> out(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -181,7 +202,10 @@ struct CollisionChecker::Impl {
     }
   }
 
-  bool check(const std::vector<Pose>& link_poses, Collision* why, bool self_only = false) {
+  // `label`, when given, skips the self pairs that the chain cannot move relative to each other
+  // (ChainNodes): their distance is the snapshot's, which the snapshot contacts account for.
+  bool check(const std::vector<Pose>& link_poses, Collision* why, bool self_only = false,
+             const std::vector<int>* label = nullptr) {
     const double grow = options.margin / 2;  // two boxes grown by half the margin each
     for (Solid& r : robot) r.place(toBt(link_poses[std::size_t(r.node)] * r.offset), grow);
     for (std::size_t i = 0; i < robot.size(); ++i) {
@@ -189,6 +213,7 @@ struct CollisionChecker::Impl {
       for (std::size_t j = i + 1; j < robot.size(); ++j) {
         const Solid& b = robot[j];
         if (adjacent.count({a.node, b.node})) continue;
+        if (label && (*label)[std::size_t(a.node)] == (*label)[std::size_t(b.node)]) continue;
         const double d = distance(a, b);
         if (d < options.margin) return report(why, a.name, b.name, d);
       }
@@ -300,7 +325,7 @@ CollisionChecker::~CollisionChecker() = default;
 bool CollisionChecker::isFree(const KinematicChain& chain, const JointVector& q,
                               Collision* why) const {
   chain.requireJointCount(q);
-  return impl_->check(impl_->poses(&chain, &q), why);
+  return impl_->check(impl_->poses(&chain, &q), why, false, &impl_->nodesOf(chain).label);
 }
 
 bool CollisionChecker::isFree(Collision* why) const {

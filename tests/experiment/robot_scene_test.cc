@@ -31,6 +31,16 @@ TEST(RobotScene, TheHomePostureIsClearOfTheTableAndOfItself) {
   EXPECT_TRUE(checker.isFree(&why)) << why.a << " / " << why.b << " at " << why.distance << " m";
   for (const auto& pair : selfContacts(checker))
     EXPECT_TRUE(at_zero.count(pair)) << pair.first << " touches " << pair.second << " at home";
+  // Either arm's plan may lower the torso: the arms stay clear of the table all the way down.
+  const plan::KinematicChain chain =
+      plan::KinematicChain::fromUrdf(robot.urdf(), "base_footprint", "gripper_grasping_frame");
+  plan::JointVector q(chain.dof());
+  for (int k = 0; k < chain.dof(); ++k) q[k] = robot.jointPosition(chain.joints()[std::size_t(k)].name);
+  for (double torso = 0.35; torso > -1e-9; torso -= 0.01) {
+    q[0] = torso;
+    EXPECT_TRUE(checker.isFree(chain, q, &why))
+        << "torso at " << torso << " m: " << why.a << " / " << why.b << " at " << why.distance;
+  }
   for (const auto& [joint, position] : robotHomePosture()) {
     const sim::Joint& j = robot.joint(joint);
     EXPECT_GE(position, j.lower) << joint;

@@ -1,0 +1,25 @@
+# The paper's robot experiment: the five YCB objects, five trials each, for the left arm (parallel
+# gripper) and the right arm (underactuated hand). Each trial places the object in front of the
+# robot with a random yaw and up to 3 cm of position noise; the head camera looks at it, the
+# shipped ORANGE model proposes the best grasp of each orientation bin, the arm plans torso and
+# arm to the best feasible one, grasps, lifts it 0.2 m and must hold it for 10 s.
+# Run: build/orangesim run experiments/ycb_per_arm.yaml --jobs 2   (results/ycb_per_arm/)
+name: ycb_per_arm
+objects: [001_chips_can, 003_cracker_box, 016_pear, 025_mug, 061_foam_brick]
+arms: [left, right]
+trials: 5
+seed: 1
+placement:
+  position: [0.6, 0.0]   # m on the table (world x, y); the robot stands at the origin facing +x
+  noise: 0.03            # m, uniform in +-noise along x and y
+  yaw: random            # rad, or random (uniform over a full turn)
+table: {height: 0.72}
+approach: {along: ray, speed: 0.05}
+motion: {close_time: 1.5, lift: 0.2, lift_speed: 0.05}
+planning: {planner: rrtconnect, time_limit: 1.0, margin: 0.01}
+judge: {hold_time: 10.0}
+# The paper's successes per object (same order as objects), of 5 trials each.
+paper:
+  trials: 5
+  left: [4, 5, 4, 3, 5]
+  right: [0, 4, 2, 4, 5]

@@ -1,0 +1,88 @@
+// cli: `orangesim run EXPERIMENT.yaml` — the robot experiment: head camera, the shipped ORANGE
+// model's per-bin grasps, planning for each arm, execution and the 10 s hold, trial by trial into
+// results/NAME/trials.jsonl, then summary.md and summary.csv beside the paper's table.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "experiment/robot_experiment.h"
+#include "experiment/scenario_io.h"
+#include "orange/model.h"
+#include "orange/predictor.h"
+
+namespace orangesim::cli {
+namespace {
+
+struct RunArgs {
+  std::string experiment, out, model;
+  std::string root = defaultProjectRoot();
+  int trials = -1, jobs = 1;
+  long long seed = -1;
+  bool resume = false, no_images = false;
+};
+
+// ORANGE's best grasp of each bin, with the model's own crop and decoding; one thread per
+// process (the workers are the parallelism).
+experiment::BinGraspProposer modelProposer(const std::string& folder) {
+  auto model = std::make_shared<orange::Model>(orange::Model::load(folder));
+  if (model->card().network.heads != orange::Heads::kOrange)
+    throw Error(folder + ": the robot experiment needs a model with ORANGE maps (per-bin grasps)");
+  auto predictor = std::make_shared<orange::Predictor>(*model, 1);
+  return [model, predictor](const cv::Mat& depth) { return predictor->predict(depth).per_bin; };
+}
+
+void runRunCommand(const RunArgs& a) {
+  const experiment::RobotExperiment e = experiment::loadRobotExperiment(a.experiment, a.root);
+  const std::string model = modelFolderOrDefault(a.model.empty() ? e.model : a.model);
+  experiment::RobotRunOptions o;
+  o.out = a.out.empty() ? a.root + "/results/" + e.name : a.out;
+  o.trials = a.trials;
+  if (a.seed >= 0) o.seed = std::uint64_t(a.seed);
+  o.resume = a.resume;
+  o.jobs = a.jobs;
+  o.images = !a.no_images;
+  log().info("run {}: model {}", e.name, model);
+  const experiment::RobotRunSummary s =
+      experiment::runRobotExperiment(e, a.root, o, [&] { return modelProposer(model); });
+  const std::string md = experiment::summaryMarkdown(e, s);
+  writeFileAtomically(o.out + "/summary.md", md);
+  writeFileAtomically(o.out + "/summary.csv", experiment::summaryCsv(e, s));
+  std::cout << md;
+  log().info("run {}: wrote {}/summary.md and summary.csv", e.name, o.out);
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "run",
+      "The robot experiment: head camera -> ORANGE per-bin grasps -> planning per arm -> "
+      "execution -> 10 s hold (trials.jsonl, summary.md, summary.csv)");
+  sub->add_option("experiment", args->experiment, "experiment YAML (experiments/ycb_per_arm.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--out", args->out, "results folder (default results/NAME)");
+  sub->add_option("--trials", args->trials, "trials per object and arm (default: the file's)")
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--seed", args->seed, "random seed (default: the file's)")
+      ->check(CLI::Range(0LL, 1LL << 62));
+  sub->add_flag("--resume", args->resume, "go on with the trials of a stopped run");
+  sub->add_option("--jobs", args->jobs, "worker processes")->check(CLI::Range(1, 256));
+  sub->add_option("--model", args->model, "model folder (default: the file's, else models/default)")
+      ->check(CLI::ExistingDirectory);
+  sub->add_flag("--no-images", args->no_images, "do not write the per-trial images");
+  sub->add_option("--root", args->root, "project folder holding robots/ and objects/")
+      ->check(CLI::ExistingDirectory)
+      ->capture_default_str();
+  sub->callback([args] { runRunCommand(*args); });
+}
+
+}  // namespace orangesim::cli
