@@ -10,7 +10,7 @@ arms: [left, right]
 trials: 5
 seed: 1
 placement:
-  position: [0.6, 0.0]   # m on the table (world x, y); the robot stands at the origin facing +x
+  position: [0.65, 0.0]  # m on the table (world x, y); the robot stands at the origin facing +x
   noise: 0.03            # m, uniform in +-noise along x and y
   yaw: random            # rad, or random (uniform over a full turn)
 table: {height: 0.72}

@@ -1,15 +1,11 @@
 #!/usr/bin/env bash
-# Set-up (Debian packages + build) and the main job. For now: the map-reconstruction
-# experiment on a 1,000-image sample dataset generated here (the paper's Table I);
-# results go to results/maps/. Later the per-arm YCB robot experiment replaces it.
+# Set-up (Debian packages + build) and the main job: the paper's per-arm YCB robot experiment
+# (experiments/ycb_per_arm.yaml) with the shipped default model, on every core. Results go to
+# results/ycb_per_arm/: trials.jsonl (one line per trial), summary.md and summary.csv (the
+# per-object, per-arm table beside the paper's), images/. A stopped run goes on where it was
+# when started again (--resume); delete the folder to run it afresh.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$here/scripts/setup.sh"
-bin="$here/build/orangesim"
-data="$here/results/sample_dataset"
-if [ ! -f "$data/.complete" ]; then
-  rm -rf "$data"
-  "$bin" dataset synth --out "$data" --images 1000 --seed 1
-  touch "$data/.complete"
-fi
-"$bin" maps --dataset "$data" --size 320 --bins 3 --out "$here/results/maps"
+"$here/scripts/setup.sh" "$@"
+"$here/build/orangesim" run "$here/experiments/ycb_per_arm.yaml" --out "$here/results/ycb_per_arm" \
+  --jobs "$(nproc)" --resume

@@ -350,14 +350,17 @@ def tiago_dual():
     out += link("base_link", inertial(28.0, cylinder_inertia(28.0, 0.27, 0.2), (0, 0, 0.05)) +
                 shape("cylinder", (0.27, 0.2), (0, 0, 0.05), color=(0.95, 0.95, 0.95, 1)))
     out += joint("torso_fixed_joint", "fixed", "base_link", "torso_fixed_link", xyz=(-0.062, 0, 0.193))
-    # The fixed column is narrower than the lift's shell (0.34 m): the shoulders (0.19 m aside,
-    # 4.5 cm in radius) slide down past it when the torso drops, as on the real robot.
-    out += link("torso_fixed_link", inertial(8.0, box_inertia(8.0, 0.23, 0.24, 0.6), (0, 0, 0.3)) +
-                shape("box", (0.23, 0.24, 0.6), (0, 0, 0.3), color=(0.9, 0.9, 0.9, 1)))
+    # The fixed column is narrower than the lift's shell and set back like it: the shoulders
+    # (0.19 m aside, 4.5 cm in radius) slide down past it when the torso drops.
+    out += link("torso_fixed_link", inertial(8.0, box_inertia(8.0, 0.18, 0.24, 0.6), (-0.04, 0, 0.3)) +
+                shape("box", (0.18, 0.24, 0.6), (-0.04, 0, 0.3), color=(0.9, 0.9, 0.9, 1)))
     out += joint("torso_lift_joint", "prismatic", "torso_fixed_link", "torso_lift_link", xyz=(0, 0, 0.597),
                  axis=(0, 0, 1), limit=(0, 0.35, 2000, 0.07), damping=100)
-    out += link("torso_lift_link", inertial(6.0, box_inertia(6.0, 0.25, 0.34, 0.28), (0, 0, -0.07)) +
-                shape("box", (0.25, 0.34, 0.28), (0, 0, -0.07), color=(0.95, 0.95, 0.95, 1)))
+    # The lift's shell stops short of the shoulders and of the arms' second joints: the first
+    # links (from 0.145 m aside) clear it by 1.5 cm, and an arm turned inwards to reach the
+    # middle of the table swings its second link in front of it, not through it.
+    out += link("torso_lift_link", inertial(6.0, box_inertia(6.0, 0.18, 0.26, 0.28), (-0.04, 0, -0.07)) +
+                shape("box", (0.18, 0.26, 0.28), (-0.04, 0, -0.07), color=(0.95, 0.95, 0.95, 1)))
     out += joint("head_1_joint", "revolute", "torso_lift_link", "head_1_link", xyz=(0.182, 0, 0), axis=(0, 0, 1),
                  limit=(-75 * DEG, 75 * DEG, 5.2, 3.0), damping=0.5)
     out += link("head_1_link", inertial(0.6, box_inertia(0.6, 0.08, 0.08, 0.08), (0, 0, 0.05)))

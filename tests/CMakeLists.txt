@@ -19,6 +19,7 @@ endfunction()
 
 orangesim_test(core_test
   SOURCES core/progress_test.cc core/table_test.cc core/rng_test.cc core/config_test.cc
+          core/worker_pool_test.cc
   LIBS orangesim::core)
 
 orangesim_test(grasp_test
@@ -55,7 +56,7 @@ orangesim_test(orange_training_test
 orangesim_test(experiment_test
   SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc experiment/render_scene_test.cc
           experiment/object_family_test.cc experiment/dataset_generation_test.cc
-          experiment/robot_scene_test.cc
+          experiment/robot_scene_test.cc experiment/robot_trial_test.cc
   LIBS orangesim::experiment orangesim::plan
   LABEL slow)
 

@@ -17,9 +17,9 @@
     <origin xyz="-0.062 0 0.193" rpy="0 0 0"/>
   </joint>
   <link name="torso_fixed_link">
-    <inertial><origin xyz="0 0 0.3"/><mass value="8"/><inertia ixx="0.2784" ixy="0" ixz="0" iyy="0.2752666667" iyz="0" izz="0.07366666667"/></inertial>
-    <visual><origin xyz="0 0 0.3" rpy="0 0 0"/><geometry><box size="0.23 0.24 0.6"/></geometry><material name="ce5e5e5"><color rgba="0.9 0.9 0.9 1"/></material></visual>
-    <collision><origin xyz="0 0 0.3" rpy="0 0 0"/><geometry><box size="0.23 0.24 0.6"/></geometry></collision>
+    <inertial><origin xyz="-0.04 0 0.3"/><mass value="8"/><inertia ixx="0.2784" ixy="0" ixz="0" iyy="0.2616" iyz="0" izz="0.06"/></inertial>
+    <visual><origin xyz="-0.04 0 0.3" rpy="0 0 0"/><geometry><box size="0.18 0.24 0.6"/></geometry><material name="ce5e5e5"><color rgba="0.9 0.9 0.9 1"/></material></visual>
+    <collision><origin xyz="-0.04 0 0.3" rpy="0 0 0"/><geometry><box size="0.18 0.24 0.6"/></geometry></collision>
   </link>
   <joint name="torso_lift_joint" type="prismatic">
     <parent link="torso_fixed_link"/><child link="torso_lift_link"/>
@@ -29,9 +29,9 @@
     <dynamics damping="100"/>
   </joint>
   <link name="torso_lift_link">
-    <inertial><origin xyz="0 0 -0.07"/><mass value="6"/><inertia ixx="0.097" ixy="0" ixz="0" iyy="0.07045" iyz="0" izz="0.08905"/></inertial>
-    <visual><origin xyz="0 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.34 0.28"/></geometry><material name="cf2f2f2"><color rgba="0.95 0.95 0.95 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.07" rpy="0 0 0"/><geometry><box size="0.25 0.34 0.28"/></geometry></collision>
+    <inertial><origin xyz="-0.04 0 -0.07"/><mass value="6"/><inertia ixx="0.073" ixy="0" ixz="0" iyy="0.0554" iyz="0" izz="0.05"/></inertial>
+    <visual><origin xyz="-0.04 0 -0.07" rpy="0 0 0"/><geometry><box size="0.18 0.26 0.28"/></geometry><material name="cf2f2f2"><color rgba="0.95 0.95 0.95 1"/></material></visual>
+    <collision><origin xyz="-0.04 0 -0.07" rpy="0 0 0"/><geometry><box size="0.18 0.26 0.28"/></geometry></collision>
   </link>
   <joint name="head_1_joint" type="revolute">
     <parent link="torso_lift_link"/><child link="head_1_link"/>

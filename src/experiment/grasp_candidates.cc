@@ -34,7 +34,8 @@ double centreDepth(const cv::Mat& depth, double row, double col) {
 }  // namespace
 
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
-                   const CandidateOptions& o, GraspCandidate& out, const GraspPlacement& placement) {
+                   const CandidateOptions& o, GraspCandidate& out,
+                   const GraspPlacement& placement) {
   const double d = centreDepth(depth, rect.center.row, rect.center.col);
   if (d <= 0) return false;
   const render::CameraIntrinsics& k = camera.intrinsics();

@@ -93,9 +93,9 @@ RobotRunSummary runRobotExperiment(const RobotExperiment& e, const std::string& 
   }
   summary.resumed = int(summary.results.size());
   if (summary.resumed > 0 && !o.resume)
-    throw Error(fmt::format(
-        "{}: holds {} trials already; pass --resume to go on or choose another folder",
-        trials_path, summary.resumed));
+    throw Error(
+        fmt::format("{}: holds {} trials already; pass --resume to go on or choose another folder",
+                    trials_path, summary.resumed));
 
   std::vector<TrialSlot> slots;
   std::vector<int> todo;
@@ -106,8 +106,8 @@ RobotRunSummary runRobotExperiment(const RobotExperiment& e, const std::string& 
         slots.push_back({object, arm, k});
       }
   summary.jobs = std::max(1, std::min(o.jobs, int(todo.size())));
-  log().info("run {}: {} trials to run into {} ({} done before), {} process{}", e.name,
-             todo.size(), o.out, summary.resumed, summary.jobs, summary.jobs > 1 ? "es" : "");
+  log().info("run {}: {} trials to run into {} ({} done before), {} process{}", e.name, todo.size(),
+             o.out, summary.resumed, summary.jobs, summary.jobs > 1 ? "es" : "");
 
   std::ofstream out(trials_path, std::ios::app);
   if (!out) throw Error(trials_path + ": cannot write");
@@ -124,7 +124,8 @@ RobotRunSummary runRobotExperiment(const RobotExperiment& e, const std::string& 
     if (o.images) {
       const std::string stem = o.out + "/images/" + trialName(s.object, s.arm, s.trial);
       writeImage(stem + "_grasps.png", images.grasps);
-      if (!images.head_depth.empty()) grasp::writeDepthTiff(stem + "_depth.tiff", images.head_depth);
+      if (!images.head_depth.empty())
+        grasp::writeDepthTiff(stem + "_depth.tiff", images.head_depth);
       writeImage(stem + "_final.png", images.final_frame);
     }
     return toJson(r).dump();
@@ -138,8 +139,8 @@ RobotRunSummary runRobotExperiment(const RobotExperiment& e, const std::string& 
     ++finished;
     if (o.progress)
       log().info("trial {}/{} {}: {} ({:.1f} s simulated in {:.1f} s)", finished, total,
-                 trialName(t.object, t.arm, t.trial), t.success ? "held" : t.reason,
-                 t.sim_seconds, t.wall_seconds);
+                 trialName(t.object, t.arm, t.trial), t.success ? "held" : t.reason, t.sim_seconds,
+                 t.wall_seconds);
   });
   summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -236,10 +237,11 @@ std::string summaryMarkdown(const RobotExperiment& e, const RobotRunSummary& s) 
   }
   const double n = std::max<std::size_t>(1, s.results.size());
   md += "\n## Time per trial (mean, s)\n\n| phase | wall time |\n| --- | --- |\n";
-  md += fmt::format("| build and settle | {:.3f} |\n| render the head camera | {:.3f} |\n", settle / n,
-                    render / n);
-  md += fmt::format("| propose grasps (network) | {:.3f} |\n| IK and planning, both arms | {:.3f} |\n",
-                    propose / n, plan / n);
+  md += fmt::format("| build and settle | {:.3f} |\n| render the head camera | {:.3f} |\n",
+                    settle / n, render / n);
+  md += fmt::format(
+      "| propose grasps (network) | {:.3f} |\n| IK and planning, both arms | {:.3f} |\n",
+      propose / n, plan / n);
   md += fmt::format("| execute and hold (physics) | {:.3f} |\n| **trial** | **{:.3f}** |\n",
                     execute / n, wall / n);
   md += fmt::format("\nSimulated {:.1f} s per trial ({:.0f}x real time per process). ", sim / n,

@@ -35,9 +35,9 @@ struct RobotRunOptions {
   int trials = -1;  // per object and arm; < 0 keeps the experiment's
   std::optional<std::uint64_t> seed;
   bool resume = false;
-  int jobs = 1;         // worker processes
-  bool images = true;   // images/<trial>_grasps.png and _final.png
-  bool progress = true; // a line per trial on the log
+  int jobs = 1;          // worker processes
+  bool images = true;    // images/<trial>_grasps.png and _final.png
+  bool progress = true;  // a line per trial on the log
 };
 
 // One finished trial as the summary needs it (read back from trials.jsonl).
@@ -67,8 +67,7 @@ std::string trialName(const std::string& object, Arm arm, int trial);
 // this experiment already without `resume`, one made with another seed, or a failing worker
 // (after every finished trial is written).
 RobotRunSummary runRobotExperiment(const RobotExperiment& experiment,
-                                   const std::string& project_root,
-                                   const RobotRunOptions& options,
+                                   const std::string& project_root, const RobotRunOptions& options,
                                    const std::function<BinGraspProposer()>& make_proposer);
 
 // The per-object, per-arm table beside the paper's, failure reasons and time per phase.

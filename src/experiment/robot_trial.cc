@@ -42,8 +42,9 @@ const char* tipOf(Arm arm) {
 // what counts as touching it after closing. The hand's palm is among them: a power grasp closes
 // with the palm on the object.
 bool isEffectorLink(Arm arm, const std::string& link) {
-  return arm == Arm::kLeft ? link.rfind("gripper_", 0) == 0 && link.find("finger") != std::string::npos
-                           : link.rfind("hand_", 0) == 0;
+  return arm == Arm::kLeft
+             ? link.rfind("gripper_", 0) == 0 && link.find("finger") != std::string::npos
+             : link.rfind("hand_", 0) == 0;
 }
 
 // The arm's TCP pose that executes a grasp given in the gripper's convention (x approach, y
@@ -139,6 +140,7 @@ ArmGraspSettings defaultGraspSettings(Arm arm) {
     s.placement.plane_clearance = 0.012;
   } else {
     s.pregrasp = 0.10;
+    s.min_pregrasp = 0.08;
     // The hand's grasp frame is 1 cm in front of the palm: 1 cm past the surface puts the palm
     // on it. The open fingers reach about 3 cm beyond the frame towards the object.
     s.placement.descent = 0.01;
@@ -185,7 +187,8 @@ struct RobotTrials::Impl {
 
   const sim::UrdfFile& object(const std::string& id) {
     auto it = objects.find(id);
-    if (it == objects.end()) it = objects.emplace(id, sim::loadUrdf(objectUrdfPath(root, id))).first;
+    if (it == objects.end())
+      it = objects.emplace(id, sim::loadUrdf(objectUrdfPath(root, id))).first;
     return it->second;
   }
 
@@ -193,9 +196,8 @@ struct RobotTrials::Impl {
                           plan::CollisionChecker& checker, const plan::JointVector& home,
                           std::uint64_t seed, Motion* motion) const;
   void draw(const sim::World& world, const RobotTrialRecord& record, TrialImages& images);
-  void execute(const RobotTrialScenario& sc, sim::World& world, sim::Body& robot,
-               sim::Body& object, const Motion& motion, const BinCandidate& c,
-               RobotTrialRecord& record) const;
+  void execute(const RobotTrialScenario& sc, sim::World& world, sim::Body& robot, sim::Body& object,
+               const Motion& motion, const BinCandidate& c, RobotTrialRecord& record) const;
 };
 
 RobotTrials::RobotTrials(const std::string& root, BinGraspProposer propose)
@@ -204,7 +206,8 @@ RobotTrials::RobotTrials(const std::string& root, BinGraspProposer propose)
   impl_->propose = std::move(propose);
   impl_->robot_urdf = sim::loadUrdf(root + "/robots/tiago_dual/tiago_dual.urdf");
   for (Arm arm : {Arm::kLeft, Arm::kRight})
-    impl_->chains.emplace(arm, plan::KinematicChain::fromUrdf(impl_->robot_urdf, kRoot, tipOf(arm)));
+    impl_->chains.emplace(arm,
+                          plan::KinematicChain::fromUrdf(impl_->robot_urdf, kRoot, tipOf(arm)));
   impl_->head = std::make_unique<render::DepthCamera>(render::astraIntrinsics());
 }
 
@@ -223,78 +226,93 @@ ArmFeasibility RobotTrials::Impl::evaluate(Arm arm, const BinCandidate& c,
   std::vector<std::string> effector_links;
   for (const std::string& link : checker.linkNames())
     if (isEffectorLink(arm, link)) effector_links.push_back(link);
-  for (int side = 0; side < 2 && !f.feasible; ++side) {
-    const Pose tcp = effectorPose(arm, side == 0 ? c.tcp : flipped(c.tcp));
-    const Eigen::Vector3d approach = tcp.rotation() * approachAxis(arm);
-    const Pose pre = shifted(tcp, -gs.pregrasp * approach);
-    plan::IkOptions ik;
-    ik.seed = seed + std::uint64_t(side);
-    ik.restarts = 100; ik.iterations = 400;
-    int rejected = 0;
-    plan::Collision hit;
-    ik.accept = [&](const plan::JointVector& q) {
-      if (checker.isFree(chain, q, &hit)) return true;
-      ++rejected;
-      return false;
-    };
-    const plan::IkResult pre_ik = plan::solveIk(chain, pre, home, ik);
-    if (!pre_ik.reached()) {
-      if (rejected > 0)
-        f.why_not = fmt::format("pregrasp_in_collision: {} touches {}", hit.a, hit.b);
-      else if (f.why_not.rfind("no_ik", 0) == 0)
-        f.why_not = fmt::format("no_ik: the pre-grasp is {:.0f} mm and {:.0f} deg out of reach",
-                                1000 * pre_ik.best_position_error,
-                                pre_ik.best_angle_error * 180 / kPi);
-      continue;
+  // The pre-grasp distance ROBOT.md gives, then its minimum: a steep approach from high up puts
+  // the full distance out of the arm's reach.
+  for (double distance : {gs.pregrasp, gs.min_pregrasp}) {
+    for (int side = 0; side < 2 && !f.feasible; ++side) {
+      const Pose tcp = effectorPose(arm, side == 0 ? c.tcp : flipped(c.tcp));
+      const Eigen::Vector3d approach = tcp.rotation() * approachAxis(arm);
+      const Pose pre = shifted(tcp, -distance * approach);
+      const Pose lifted = shifted(tcp, Eigen::Vector3d(0, 0, sc.lift));
+      // IK restarts go on until a pre-grasp has a free straight approach and a lift: a solution
+      // that fails either is no use to the planner.
+      struct Accepted {
+        plan::JointVector q;
+        std::vector<plan::JointVector> approach, lift;
+      };
+      std::vector<Accepted> accepted;
+      int rejected = 0;
+      std::string rejection;
+      plan::IkOptions ik;
+      ik.seed = seed + std::uint64_t(side);
+      ik.accept = [&](const plan::JointVector& q) {
+        plan::Collision hit;
+        ++rejected;
+        if (!checker.isFree(chain, q, &hit)) {
+          rejection = fmt::format("pregrasp_in_collision: {} touches {}", hit.a, hit.b);
+          return false;
+        }
+        auto approach_path = straightPath(chain, q, pre, tcp);
+        if (!approach_path) {
+          rejection = "approach_unreachable: no straight approach from the pre-grasp";
+          return false;
+        }
+        // The end effector may touch the object and come close to the table on the last
+        // stretch (the placement keeps its fingers above the table top).
+        for (const std::string& link : effector_links) {
+          checker.allowContact(link, "object");
+          checker.allowContact(link, "table");
+        }
+        bool free = true;
+        for (std::size_t i = 1; i < approach_path->size() && free; ++i)
+          free = plan::segmentIsFree(chain, checker, (*approach_path)[i - 1], (*approach_path)[i],
+                                     sc.planning.resolution, &hit);
+        for (const std::string& link : effector_links) {
+          checker.allowContact(link, "object", false);
+          checker.allowContact(link, "table", false);
+        }
+        if (!free) {
+          rejection = fmt::format("approach_in_collision: {} touches {}", hit.a, hit.b);
+          return false;
+        }
+        auto lift_path = straightPath(chain, approach_path->back(), tcp, lifted);
+        if (!lift_path) {
+          rejection = fmt::format("lift_unreachable: the arm cannot lift {:.2f} m", sc.lift);
+          return false;
+        }
+        --rejected;
+        accepted.push_back({q, std::move(*approach_path), std::move(*lift_path)});
+        return true;
+      };
+      const plan::IkResult pre_ik = plan::solveIk(chain, pre, home, ik);
+      if (!pre_ik.reached()) {
+        if (rejected > 0)
+          f.why_not = rejection;
+        else if (f.why_not.rfind("no_ik", 0) == 0)
+          f.why_not =
+              fmt::format("no_ik: the pre-grasp is {:.0f} mm and {:.0f} deg out of reach",
+                          1000 * pre_ik.best_position_error, pre_ik.best_angle_error * 180 / kPi);
+        continue;
+      }
+      for (std::size_t k = 0; k < accepted.size() && k < 4 && !f.feasible; ++k) {
+        plan::PlanOptions po = sc.planning;
+        po.seed = seed;
+        const plan::PlanResult plan = plan::planMotion(chain, checker, home, accepted[k].q, po);
+        if (!plan.solved()) {
+          f.why_not = fmt::format("plan_failed: {} {}", plan::toString(plan.status), plan.detail);
+          continue;
+        }
+        f.feasible = true;
+        f.why_not.clear();
+        if (motion) {
+          motion->to_pregrasp = plan.path;
+          motion->approach = accepted[k].approach;
+          motion->lift = accepted[k].lift;
+          motion->approach_length = distance;
+        }
+      }
     }
-    for (const plan::JointVector& q_pre : pre_ik.solutions) {
-      const auto approach_path = straightPath(chain, q_pre, pre, tcp);
-      if (!approach_path) {
-        f.why_not = "approach_unreachable: no straight approach from the pre-grasp";
-        continue;
-      }
-      // The end effector may touch the object and come close to the table on the last stretch
-      // (the placement keeps its fingers above the table top).
-      for (const std::string& link : effector_links) {
-        checker.allowContact(link, "object");
-        checker.allowContact(link, "table");
-      }
-      plan::Collision why;
-      bool free = true;
-      for (std::size_t i = 1; i < approach_path->size() && free; ++i)
-        free = plan::segmentIsFree(chain, checker, (*approach_path)[i - 1], (*approach_path)[i],
-                                   sc.planning.resolution, &why);
-      for (const std::string& link : effector_links) {
-        checker.allowContact(link, "object", false);
-        checker.allowContact(link, "table", false);
-      }
-      if (!free) {
-        f.why_not = fmt::format("approach_in_collision: {} touches {}", why.a, why.b);
-        continue;
-      }
-      const auto lift_path = straightPath(chain, approach_path->back(), tcp,
-                                          shifted(tcp, Eigen::Vector3d(0, 0, sc.lift)));
-      if (!lift_path) {
-        f.why_not = fmt::format("lift_unreachable: the arm cannot lift {:.2f} m", sc.lift);
-        continue;
-      }
-      plan::PlanOptions po = sc.planning;
-      po.seed = seed;
-      const plan::PlanResult plan = plan::planMotion(chain, checker, home, q_pre, po);
-      if (!plan.solved()) {
-        f.why_not = fmt::format("plan_failed: {} {}", plan::toString(plan.status), plan.detail);
-        continue;
-      }
-      f.feasible = true;
-      f.why_not.clear();
-      if (motion) {
-        motion->to_pregrasp = plan.path;
-        motion->approach = *approach_path;
-        motion->lift = *lift_path;
-        motion->approach_length = gs.pregrasp;
-      }
-      break;
-    }
+    if (f.feasible) break;
   }
   f.plan_seconds = secondsSince(start);
   return f;
@@ -307,7 +325,8 @@ void follow(sim::World& world, sim::JointPositionController& servos,
             const plan::KinematicChain& chain, const plan::Trajectory& t, double settle) {
   const double dt = world.settings().time_step;
   auto command = [&](const plan::JointVector& q) {
-    for (int k = 0; k < chain.dof(); ++k) servos.setTarget(chain.joints()[std::size_t(k)].name, q[k]);
+    for (int k = 0; k < chain.dof(); ++k)
+      servos.setTarget(chain.joints()[std::size_t(k)].name, q[k]);
   };
   const long steps = long(std::ceil(t.duration() / dt));
   for (long i = 1; i <= steps; ++i) {
@@ -330,8 +349,8 @@ void RobotTrials::Impl::execute(const RobotTrialScenario& sc, sim::World& world,
   std::unique_ptr<sim::UnderactuatedHandController> hand;
   const double per_finger = std::clamp(c.opening / 2, 0.0, kStroke);
   if (arm == Arm::kLeft) {
-    gripper = std::make_unique<sim::ParallelGripperController>(world, robot, kLeftFinger,
-                                                               kRightFinger);
+    gripper =
+        std::make_unique<sim::ParallelGripperController>(world, robot, kLeftFinger, kRightFinger);
   }
   // The other hand stays open and still; the hand's springs hold its fingers open.
   hand = std::make_unique<sim::UnderactuatedHandController>(
@@ -342,8 +361,7 @@ void RobotTrials::Impl::execute(const RobotTrialScenario& sc, sim::World& world,
     gripper->open(per_finger);
     world.stepFor(per_finger / 0.05 + 0.1);  // the fingers' 0.05 m/s
   }
-  follow(world, servos, chain, evenlyTimed(m.approach, m.approach_length / sc.approach_speed),
-         0.5);
+  follow(world, servos, chain, evenlyTimed(m.approach, m.approach_length / sc.approach_speed), 0.5);
   const Eigen::Vector3d before_close = object.linkPose(-1).translation();
   if (gripper) gripper->close();
   if (arm == Arm::kRight) hand->close();
@@ -354,9 +372,9 @@ void RobotTrials::Impl::execute(const RobotTrialScenario& sc, sim::World& world,
   const double pushed = (object.linkPose(-1).translation() - before_close).norm();
   if (!touching) {
     record.reason = "missed";
-    record.detail = fmt::format(
-        "no finger touches the object after closing; it moved {:.1f} mm while closing",
-        1000 * pushed);
+    record.detail =
+        fmt::format("no finger touches the object after closing; it moved {:.1f} mm while closing",
+                    1000 * pushed);
     return;
   }
   follow(world, servos, chain, evenlyTimed(m.lift, sc.lift / sc.lift_speed), 1.0);
@@ -372,7 +390,7 @@ void RobotTrials::Impl::execute(const RobotTrialScenario& sc, sim::World& world,
 }
 
 void RobotTrials::Impl::draw(const sim::World& world, const RobotTrialRecord& record,
-                              TrialImages& images) {
+                             TrialImages& images) {
   if (!images.head_depth.empty()) {
     // The middle of the head view (where the network looks), doubled, each bin's grasp in its
     // own colour and the executed one thickest.
@@ -381,7 +399,8 @@ void RobotTrials::Impl::draw(const sim::World& world, const RobotTrialRecord& re
     for (const BinCandidate& c : record.candidates) {
       const cv::Scalar colour = colours[std::max(0, c.bin) % 4];
       grasp::drawGrasp(bgr, c.rect, colour);
-      if (c.bin == record.executed_bin) cv::circle(bgr, {int(c.rect.center.col), int(c.rect.center.row)}, 6, colour, 2);
+      if (c.bin == record.executed_bin)
+        cv::circle(bgr, {int(c.rect.center.col), int(c.rect.center.row)}, 6, colour, 2);
     }
     const int side = std::min({240, bgr.cols, bgr.rows});
     const cv::Rect middle((bgr.cols - side) / 2, (bgr.rows - side) / 2, side, side);
@@ -477,13 +496,18 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
       GraspCandidate placed;
       GraspPlacement where{sc.table_height, sc.approach_along_ray};
       c.placed = graspFromRect(g.rect, depth, camera, sc.grasp.at(sc.arm).placement, placed, where);
-      if (c.placed) {
+      if (!c.placed) {
+        for (Arm arm : {Arm::kLeft, Arm::kRight})
+          c.arms[arm].why_not =
+              "not_placed: no depth at its centre, or the fingers cannot reach down the object";
+      } else {
         c.tcp = placed.tcp;
         c.opening = placed.opening;
         for (Arm arm : {Arm::kLeft, Arm::kRight}) {
           Motion m;
           const bool wanted = arm == sc.arm && !chosen;
-          c.arms[arm] = im.evaluate(arm, c, sc, checker, home[arm], plan_seed, wanted ? &m : nullptr);
+          c.arms[arm] =
+              im.evaluate(arm, c, sc, checker, home[arm], plan_seed, wanted ? &m : nullptr);
           if (wanted && c.arms[arm].feasible) {
             chosen = m;
             record.executed_bin = c.bin;
@@ -501,11 +525,10 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
         if (c.arms.count(sc.arm) && c.arms.at(sc.arm).why_not.rfind("plan_failed", 0) == 0)
           any_plan_failure = true;
       record.reason = any_plan_failure ? "plan_failed" : "no_feasible_grasp";
-      record.detail =
-          record.candidates.empty()
-              ? "the proposer gave no grasp"
-              : fmt::format("none of the {} grasps is feasible for the {} arm",
-                            record.candidates.size(), toString(sc.arm));
+      record.detail = record.candidates.empty()
+                          ? "the proposer gave no grasp"
+                          : fmt::format("none of the {} grasps is feasible for the {} arm",
+                                        record.candidates.size(), toString(sc.arm));
     } else {
       const BinCandidate* executed = nullptr;
       for (const BinCandidate& c : record.candidates)

@@ -29,13 +29,14 @@ namespace orangesim::experiment {
 
 // The left arm carries the parallel gripper, the right arm the underactuated hand.
 enum class Arm { kLeft, kRight };
-const char* toString(Arm arm);                // "left" or "right"
-Arm parseArm(const std::string& name);        // "left"/"gripper" or "right"/"hand"; else Error
-const char* effectorOf(Arm arm);              // "gripper" or "hand"
+const char* toString(Arm arm);          // "left" or "right"
+Arm parseArm(const std::string& name);  // "left"/"gripper" or "right"/"hand"; else Error
+const char* effectorOf(Arm arm);        // "gripper" or "hand"
 
 // How one arm turns an image grasp into a motion.
 struct ArmGraspSettings {
-  double pregrasp = 0.20;  // m back along the approach (ROBOT.md: gripper 0.20, hand 0.10)
+  double pregrasp = 0.20;      // m back along the approach (ROBOT.md: gripper 0.20, hand 0.10)
+  double min_pregrasp = 0.12;  // m, tried when the first is out of reach (ROBOT.md's minimum)
   // How the TCP is placed from the depth (grasp_candidates.h): how far beyond the surface, how
   // far the fingers reach beyond the TCP, the widest opening.
   CandidateOptions placement;
@@ -44,15 +45,15 @@ ArmGraspSettings defaultGraspSettings(Arm arm);
 
 struct RobotTrialScenario {
   std::string name = "robot_trial";
-  std::string object_id = "001_chips_can";  // a folder of objects/
-  Arm arm = Arm::kLeft;                     // the arm that executes
+  std::string object_id = "001_chips_can";    // a folder of objects/
+  Arm arm = Arm::kLeft;                       // the arm that executes
   Eigen::Vector2d object_position{0.6, 0.0};  // m on the table (world x, y), before the noise
-  double position_noise = 0.03;  // m: uniform within +- this along world x and y (seeded)
-  bool random_yaw = true;        // uniform over a full turn (seeded), else object_yaw
-  double object_yaw = 0;         // rad
-  double table_height = 0.72;    // m, top surface
-  double object_friction = -1;   // lateral, overrides the URDF's when >= 0
-  double settle_time = 0.5;      // s before the camera looks
+  double position_noise = 0.03;    // m: uniform within +- this along world x and y (seeded)
+  bool random_yaw = true;          // uniform over a full turn (seeded), else object_yaw
+  double object_yaw = 0;           // rad
+  double table_height = 0.72;      // m, top surface
+  double object_friction = -1;     // lateral, overrides the URDF's when >= 0
+  double settle_time = 0.5;        // s before the camera looks
   bool approach_along_ray = true;  // else along the optical axis
   std::map<Arm, ArmGraspSettings> grasp{{Arm::kLeft, defaultGraspSettings(Arm::kLeft)},
                                         {Arm::kRight, defaultGraspSettings(Arm::kRight)}};
@@ -71,7 +72,7 @@ struct RobotTrialScenario {
 // Why a grasp cannot be executed by one arm ("" when it can).
 struct ArmFeasibility {
   bool feasible = false;
-  std::string why_not;  // "no_ik ...", "approach_in_collision ...", "plan_failed ...", ...
+  std::string why_not;      // "no_ik ...", "approach_in_collision ...", "plan_failed ...", ...
   double plan_seconds = 0;  // wall time of IK and planning for this candidate
 };
 
@@ -80,7 +81,7 @@ struct BinCandidate {
   int bin = -1;
   grasp::GraspRect rect;  // head camera pixels
   double score = 0;
-  bool placed = false;  // false: no depth at its centre
+  bool placed = false;          // false: no depth at its centre
   Pose tcp = Pose::Identity();  // gripper convention: x approach, y closing (world)
   double opening = 0;           // m
   std::map<Arm, ArmFeasibility> arms;
@@ -92,7 +93,7 @@ struct RobotTrialRecord {
   std::uint64_t seed = 0;
   int trial = 0;
   Eigen::Vector3d object_position = Eigen::Vector3d::Zero();  // m, settled, world
-  double object_yaw = 0;                                       // rad, as placed
+  double object_yaw = 0;                                      // rad, as placed
   std::vector<BinCandidate> candidates;
   int executed_bin = -1;
   bool success = false;
@@ -109,9 +110,9 @@ struct RobotTrialRecord {
 using BinGraspProposer = std::function<std::vector<grasp::DecodedGrasp>(const cv::Mat& depth)>;
 
 struct TrialImages {
-  cv::Mat head_depth;  // CV_32F metres
-  cv::Mat grasps;      // BGR: the head depth with each bin's grasp drawn (the executed thick)
-  cv::Mat final_frame; // BGR: the scene from the side when the trial ended
+  cv::Mat head_depth;   // CV_32F metres
+  cv::Mat grasps;       // BGR: the head depth with each bin's grasp drawn (the executed thick)
+  cv::Mat final_frame;  // BGR: the scene from the side when the trial ended
 };
 
 class RobotTrials {
@@ -122,8 +123,9 @@ class RobotTrials {
   ~RobotTrials();
 
   // Runs trial `trial` of `scenario` from `seed` (the object's noise and the planner's samples
-  // come from a random stream of the seed, the object, the arm and the trial number). Physics blow-ups and unreachable grasps are records, never
-  // exceptions; throws Error for an unknown object. `images`, when given, receives the pictures.
+  // come from a random stream of the seed, the object, the arm and the trial number). Physics
+  // blow-ups and unreachable grasps are records, never exceptions; throws Error for an unknown
+  // object. `images`, when given, receives the pictures.
   RobotTrialRecord run(const RobotTrialScenario& scenario, std::uint64_t seed, int trial,
                        TrialImages* images = nullptr);
 

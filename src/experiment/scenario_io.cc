@@ -310,12 +310,14 @@ nlohmann::json toJson(const HoldRecord& r) {
 namespace {
 
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
-  c.allowOnly({"pregrasp", "descent", "pad_reach", "clearance"});
+  c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance"});
   g.pregrasp = c.number("pregrasp", g.pregrasp);
+  g.min_pregrasp = c.number("min_pregrasp", g.min_pregrasp);
   g.placement.descent = c.number("descent", g.placement.descent);
   g.placement.pad_reach = c.number("pad_reach", g.placement.pad_reach);
   g.placement.plane_clearance = c.number("clearance", g.placement.plane_clearance);
-  if (!(g.pregrasp > 0)) throw Error(c.where("pregrasp") + ": must be positive");
+  if (!(g.pregrasp > 0) || !(g.min_pregrasp > 0))
+    throw Error(c.where("pregrasp") + ": pre-grasp distances must be positive");
   return g;
 }
 
@@ -370,8 +372,7 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   const Config approach = c.section("approach");
   approach.allowOnly({"along", "speed"});
   const std::string along = approach.text("along", "ray");
-  if (along != "ray" && along != "axis")
-    throw Error(approach.where("along") + ": use ray or axis");
+  if (along != "ray" && along != "axis") throw Error(approach.where("along") + ": use ray or axis");
   base.approach_along_ray = along == "ray";
   base.approach_speed = approach.number("speed", base.approach_speed);
   const Config grasp = c.section("grasp");
@@ -431,8 +432,8 @@ nlohmann::json toJson(const RobotTrialRecord& r) {
   for (const BinCandidate& c : r.candidates) {
     json arms = json::object();
     for (const auto& [arm, f] : c.arms)
-      arms[toString(arm)] = {{"feasible", f.feasible}, {"why_not", f.why_not},
-                             {"plan_s", f.plan_seconds}};
+      arms[toString(arm)] = {
+          {"feasible", f.feasible}, {"why_not", f.why_not}, {"plan_s", f.plan_seconds}};
     json jc = {{"bin", c.bin},
                {"pixel", {c.rect.center.row, c.rect.center.col}},
                {"angle_rad", c.rect.angle},

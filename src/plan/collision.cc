@@ -147,7 +147,8 @@ struct CollisionChecker::Impl {
       c.label[std::size_t(n->second)] = n->second;
     }
     for (std::size_t i = 0; i < nodes.size(); ++i)  // parents come before their children
-      if (c.label[i] < 0 && nodes[i].parent >= 0) c.label[i] = c.label[std::size_t(nodes[i].parent)];
+      if (c.label[i] < 0 && nodes[i].parent >= 0)
+        c.label[i] = c.label[std::size_t(nodes[i].parent)];
     return chain_nodes.emplace(key, c).first->second;
   }
 
@@ -156,7 +157,8 @@ struct CollisionChecker::Impl {
     for (std::size_t i = 0; i < nodes.size(); ++i) values[i] = nodes[i].value;
     if (chain) {
       const ChainNodes& c = nodesOf(*chain);
-      for (int k = 0; k < chain->dof(); ++k) values[std::size_t(c.joint_nodes[std::size_t(k)])] = (*q)[k];
+      for (int k = 0; k < chain->dof(); ++k)
+        values[std::size_t(c.joint_nodes[std::size_t(k)])] = (*q)[k];
     }
     std::vector<Pose> out(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) {

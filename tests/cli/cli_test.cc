@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -15,6 +17,7 @@ namespace {
 
 using orangesim::testing::TempDir;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 struct CommandResult {
   int status;
@@ -33,6 +36,13 @@ CommandResult run(const std::string& args, const std::string& env = "") {
 }
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 TEST(Cli, HelpListsSubcommands) {
   const CommandResult r = run("--help");
@@ -313,6 +323,89 @@ TEST(Cli, ShippedModelGraspsNewObjects) {
   table >> bar >> all >> bar >> images >> bar >> successes;
   EXPECT_EQ(images, 24) << r.out;
   EXPECT_GE(successes, kShippedModelMinSuccesses) << r.out;
+}
+
+// The reasons trials.jsonl may give, and how many trials of each a results folder holds.
+std::map<std::string, int> trialReasons(const std::string& trials_jsonl, int* held = nullptr) {
+  std::ifstream in(trials_jsonl);
+  std::map<std::string, int> reasons;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t at = line.find("\"reason\":\"");
+    if (at == std::string::npos) continue;
+    const std::size_t start = at + 10;
+    reasons[line.substr(start, line.find('"', start) - start)]++;
+    if (held && line.find("\"success\":true") != std::string::npos) ++*held;
+  }
+  return reasons;
+}
+
+const std::set<std::string> kTrialReasons{"held",    "no_feasible_grasp", "plan_failed", "missed",
+                                          "slipped", "dropped",           "sim_error"};
+
+// experiments/ci/one_object.yaml: one trial per arm end to end (camera, shipped model, planner,
+// physics) with a known outcome each, the summary beside the paper's table, and --resume.
+TEST(Cli, RunOneObjectPerArmWritesTrialsAndResumes) {
+  TempDir dir;
+  const std::string out = dir / "one";
+  const std::string cmd =
+      "run " + std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ci/one_object.yaml --out " + out;
+  CommandResult r = run(cmd);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("| 016_pear |"));
+  EXPECT_THAT(r.out, HasSubstr("trial 2/2"));
+  const auto reasons = trialReasons(out + "/trials.jsonl");
+  int trials = 0;
+  for (const auto& [reason, n] : reasons) {
+    EXPECT_TRUE(kTrialReasons.count(reason)) << reason;
+    trials += n;
+  }
+  EXPECT_EQ(trials, 2);
+  EXPECT_TRUE(std::filesystem::exists(out + "/summary.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/images/016_pear_left_0_grasps.png"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/images/016_pear_right_0_final.png"));
+  // Again: the folder holds the trials; --resume has nothing left to do.
+  r = run(cmd);
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.out, HasSubstr("--resume"));
+  r = run(cmd + " --resume");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("0 trials to run"));
+  EXPECT_EQ(lines(readFile(out + "/trials.jsonl")), 2);
+  r = run(cmd + " --resume --seed 9");
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.out, HasSubstr("seed"));
+}
+
+// experiments/ci/unreachable.yaml: the object beyond both arms' reach.
+TEST(Cli, RunUnreachableObjectHasNoFeasibleGrasp) {
+  TempDir dir;
+  const CommandResult r =
+      run("run " + std::string(ORANGESIM_SOURCE_DIR) +
+          "/experiments/ci/unreachable.yaml --no-images --out " + std::string(dir / "far"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(trialReasons(std::string(dir / "far") + "/trials.jsonl"),
+            (std::map<std::string, int>{{"no_feasible_grasp", 2}}));
+  const std::string trials = readFile(std::string(dir / "far") + "/trials.jsonl");
+  EXPECT_THAT(trials, Not(HasSubstr("\"feasible\":true")));
+  EXPECT_THAT(trials, Not(HasSubstr("\"executed_bin\":0")));
+  EXPECT_THAT(trials, Not(HasSubstr("\"executed_bin\":1")));
+  EXPECT_THAT(trials, Not(HasSubstr("\"executed_bin\":2")));
+}
+
+// experiments/ci/low_friction.yaml: with friction 0.01 nothing is held, on two worker processes.
+TEST(Cli, RunNearZeroFrictionHoldsNothing) {
+  TempDir dir;
+  const CommandResult r = run("run " + std::string(ORANGESIM_SOURCE_DIR) +
+                              "/experiments/ci/low_friction.yaml --jobs 2 --no-images --out " +
+                              std::string(dir / "slippery"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  int held = 0;
+  const auto reasons = trialReasons(std::string(dir / "slippery") + "/trials.jsonl", &held);
+  int trials = 0;
+  for (const auto& [reason, n] : reasons) trials += n;
+  EXPECT_EQ(trials, 2);
+  EXPECT_EQ(held, 0);
+  EXPECT_EQ(reasons.count("held"), 0u);
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ TEST(RobotScene, TheHomePostureIsClearOfTheTableAndOfItself) {
   const plan::KinematicChain chain =
       plan::KinematicChain::fromUrdf(robot.urdf(), "base_footprint", "gripper_grasping_frame");
   plan::JointVector q(chain.dof());
-  for (int k = 0; k < chain.dof(); ++k) q[k] = robot.jointPosition(chain.joints()[std::size_t(k)].name);
+  for (int k = 0; k < chain.dof(); ++k)
+    q[k] = robot.jointPosition(chain.joints()[std::size_t(k)].name);
   for (double torso = 0.35; torso > -1e-9; torso -= 0.01) {
     q[0] = torso;
     EXPECT_TRUE(checker.isFree(chain, q, &why))

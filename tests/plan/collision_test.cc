@@ -29,10 +29,17 @@ TEST(CollisionChecker, TheStartPoseIsFreeAndItsSelfContactsAreListed) {
   const CollisionChecker checker(world, "tiago");
   Collision why;
   EXPECT_TRUE(checker.isFree(&why)) << why.a << " / " << why.b;
-  bool shoulder = false;
-  for (const Collision& c : checker.snapshotContacts())
-    shoulder |= c.a == "torso_fixed_link" && c.b == "arm_left_1_link";
-  EXPECT_TRUE(shoulder) << "the left shoulder sits in the torso in the start pose";
+  // At the zero posture the stretched arms' wrist links overlap (arm 5 and arm 7 are one link
+  // apart); the shoulders, 1.5 cm clear of the torso with the lift down, are not listed.
+  EXPECT_FALSE(checker.snapshotContacts().empty());
+  bool wrist = false;
+  for (const Collision& c : checker.snapshotContacts()) {
+    EXPECT_LT(c.distance, CollisionOptions{}.margin) << c.a << " / " << c.b;
+    EXPECT_FALSE(c.a.rfind("torso", 0) == 0 && c.b.find("_1_link") != std::string::npos)
+        << c.a << " / " << c.b;
+    wrist |= c.a == "arm_left_5_link" && c.b == "arm_left_7_link";
+  }
+  EXPECT_TRUE(wrist) << "the left wrist's links overlap in the start pose";
 }
 
 TEST(CollisionChecker, LinksAreWhereBulletPutsThem) {
