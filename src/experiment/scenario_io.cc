@@ -21,6 +21,16 @@ double fraction(const Config& c, const std::string& key, double fallback) {
   return v;
 }
 
+// A scenario's `hand` section: the tendons of the underactuated hand.
+sim::HandSettings readHand(const Config& c, sim::HandSettings h) {
+  c.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring"});
+  h.max_tension = c.number("max_tension", h.max_tension);
+  h.tendon_speed = c.number("tendon_speed", h.tendon_speed);
+  h.tendon_stiffness = c.number("tendon_stiffness", h.tendon_stiffness);
+  h.spring = c.number("spring", h.spring);
+  return h;
+}
+
 // The scenario's `name`, by default its file name without the extension.
 std::string scenarioName(const Config& c) {
   return c.text("name", fs::path(c.origin()).stem().string());
@@ -183,12 +193,7 @@ HoldScenario parseHoldScenario(const Config& c, const std::string& project_root)
 
   s.judge = readJudge(c.section("judge"));
 
-  const Config hand = c.section("hand");
-  hand.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring"});
-  s.hand.max_tension = hand.number("max_tension", s.hand.max_tension);
-  s.hand.tendon_speed = hand.number("tendon_speed", s.hand.tendon_speed);
-  s.hand.tendon_stiffness = hand.number("tendon_stiffness", s.hand.tendon_stiffness);
-  s.hand.spring = hand.number("spring", s.hand.spring);
+  s.hand = readHand(c.section("hand"), s.hand);
   return s;
 }
 
@@ -398,12 +403,7 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   base.collision.margin = planning.number("margin", base.collision.margin);
   if (!(base.planning.time_limit > 0) || !(base.planning.resolution > 0))
     throw Error(c.where("planning") + ": time_limit and resolution must be positive");
-  const Config hand = c.section("hand");
-  hand.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring"});
-  base.hand.max_tension = hand.number("max_tension", base.hand.max_tension);
-  base.hand.tendon_speed = hand.number("tendon_speed", base.hand.tendon_speed);
-  base.hand.tendon_stiffness = hand.number("tendon_stiffness", base.hand.tendon_stiffness);
-  base.hand.spring = hand.number("spring", base.hand.spring);
+  base.hand = readHand(c.section("hand"), base.hand);
   base.judge = readJudge(c.section("judge"));
   for (Arm arm : {Arm::kLeft, Arm::kRight}) {
     RobotTrialScenario s = base;
