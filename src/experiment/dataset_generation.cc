@@ -16,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/atomic_file.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "core/progress.h"
@@ -39,10 +40,6 @@ constexpr double kPi = 3.14159265358979323846;
 const char* kYcbObjects[] = {"001_chips_can", "003_cracker_box", "016_pear", "025_mug",
                              "061_foam_brick"};
 constexpr int kYcbCount = 5;
-
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 // Which object an image shows, and its view number. Procedural objects are numbered in order
 // (views consecutive images of one object); the YCB set cycles through its five objects.

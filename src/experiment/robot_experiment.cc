@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -28,10 +27,6 @@ struct TrialSlot {
   Arm arm;
   int trial;
 };
-
-std::string keyOf(const std::string& object, Arm arm, int trial) {
-  return trialName(object, arm, trial);
-}
 
 // The finished trials of a results folder; a last line cut short by a stop is dropped (the file
 // is rewritten without it), any other bad line is an error.
@@ -57,10 +52,6 @@ std::vector<TrialResult> readTrials(const std::string& path) {
     }
   }
   return out;
-}
-
-void writeImage(const std::string& path, const cv::Mat& image) {
-  if (!image.empty() && !cv::imwrite(path, image)) throw Error(path + ": cannot write the image");
 }
 
 }  // namespace
@@ -89,7 +80,7 @@ RobotRunSummary runRobotExperiment(const RobotExperiment& e, const std::string& 
       throw Error(fmt::format(
           "{}: holds trials run with seed {}, not {}; choose another folder or the same seed",
           trials_path, t.seed, seed));
-    done.insert(keyOf(t.object, t.arm, t.trial));
+    done.insert(trialName(t.object, t.arm, t.trial));
   }
   summary.resumed = int(summary.results.size());
   if (summary.resumed > 0 && !o.resume)
@@ -102,7 +93,7 @@ RobotRunSummary runRobotExperiment(const RobotExperiment& e, const std::string& 
   for (Arm arm : e.arms)
     for (const std::string& object : e.objects)
       for (int k = 0; k < trials; ++k) {
-        if (!done.count(keyOf(object, arm, k))) todo.push_back(int(slots.size()));
+        if (!done.count(trialName(object, arm, k))) todo.push_back(int(slots.size()));
         slots.push_back({object, arm, k});
       }
   summary.jobs = std::max(1, std::min(o.jobs, int(todo.size())));
@@ -123,10 +114,10 @@ RobotRunSummary runRobotExperiment(const RobotExperiment& e, const std::string& 
     const RobotTrialRecord r = runner->run(sc, seed, s.trial, o.images ? &images : nullptr);
     if (o.images) {
       const std::string stem = o.out + "/images/" + trialName(s.object, s.arm, s.trial);
-      writeImage(stem + "_grasps.png", images.grasps);
+      if (!images.grasps.empty()) grasp::writeImage(stem + "_grasps.png", images.grasps);
       if (!images.head_depth.empty())
         grasp::writeDepthTiff(stem + "_depth.tiff", images.head_depth);
-      writeImage(stem + "_final.png", images.final_frame);
+      if (!images.final_frame.empty()) grasp::writeImage(stem + "_final.png", images.final_frame);
     }
     return toJson(r).dump();
   };

@@ -6,10 +6,17 @@
 
 namespace orangesim::experiment {
 
-sim::Body& addRobotAtTable(sim::World& world, const std::string& root, double table_height) {
+std::string robotUrdfPath(const std::string& root) {
+  return root + "/robots/tiago_dual/tiago_dual.urdf";
+}
+
+sim::Body& addRobotAtTable(sim::World& world, const sim::UrdfFile& robot, double table_height) {
   world.addStaticBox("table", {1.2, 0.8, 0.04}, poseAt(0.8, 0, table_height - 0.02));
-  return world.addBody(sim::loadUrdf(root + "/robots/tiago_dual/tiago_dual.urdf"), Pose::Identity(),
-                       true, "robot");
+  return world.addBody(robot, Pose::Identity(), true, "robot");
+}
+
+sim::Body& addRobotAtTable(sim::World& world, const std::string& root, double table_height) {
+  return addRobotAtTable(world, sim::loadUrdf(robotUrdfPath(root)), table_height);
 }
 
 std::vector<std::pair<std::string, double>> robotHomePosture() {

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/urdf_loader.h"
 #include "sim/world.h"
 
 namespace orangesim::experiment {
@@ -13,6 +14,10 @@ namespace orangesim::experiment {
 // Adds the 1.2 x 0.8 m table (top at `table_height`, centred 0.8 m ahead) and the TIAGo++-like
 // robot ("robot") to `world`; returns the robot.
 sim::Body& addRobotAtTable(sim::World& world, const std::string& project_root, double table_height);
+// The same with the robot's URDF parsed already (robotUrdfPath), for many trials.
+sim::Body& addRobotAtTable(sim::World& world, const sim::UrdfFile& robot, double table_height);
+// The robot's URDF under project_root/robots/.
+std::string robotUrdfPath(const std::string& project_root);
 
 // The robot's posture before a trial: the torso lifted (0.35 m), both arms folded out beside the
 // body, clear of the table and of each other by more than the planner's 1 cm margin at every

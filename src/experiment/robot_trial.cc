@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "experiment/free_effector.h"
@@ -30,9 +31,6 @@ const char* const kRightFinger = "gripper_right_finger_joint";
 constexpr double kStroke = 0.045;  // m per finger
 
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 const char* tipOf(Arm arm) {
   return arm == Arm::kLeft ? "gripper_grasping_frame" : "hand_grasping_frame";
@@ -204,7 +202,7 @@ RobotTrials::RobotTrials(const std::string& root, BinGraspProposer propose)
     : impl_(std::make_unique<Impl>()) {
   impl_->root = root;
   impl_->propose = std::move(propose);
-  impl_->robot_urdf = sim::loadUrdf(root + "/robots/tiago_dual/tiago_dual.urdf");
+  impl_->robot_urdf = sim::loadUrdf(robotUrdfPath(root));
   for (Arm arm : {Arm::kLeft, Arm::kRight})
     impl_->chains.emplace(arm,
                           plan::KinematicChain::fromUrdf(impl_->robot_urdf, kRoot, tipOf(arm)));
@@ -241,13 +239,11 @@ ArmFeasibility RobotTrials::Impl::evaluate(Arm arm, const BinCandidate& c,
         std::vector<plan::JointVector> approach, lift;
       };
       std::vector<Accepted> accepted;
-      int rejected = 0;
-      std::string rejection;
+      std::string rejection;  // why the last converged pre-grasp was turned down
       plan::IkOptions ik;
       ik.seed = seed + std::uint64_t(side);
       ik.accept = [&](const plan::JointVector& q) {
         plan::Collision hit;
-        ++rejected;
         if (!checker.isFree(chain, q, &hit)) {
           rejection = fmt::format("pregrasp_in_collision: {} touches {}", hit.a, hit.b);
           return false;
@@ -280,13 +276,12 @@ ArmFeasibility RobotTrials::Impl::evaluate(Arm arm, const BinCandidate& c,
           rejection = fmt::format("lift_unreachable: the arm cannot lift {:.2f} m", sc.lift);
           return false;
         }
-        --rejected;
         accepted.push_back({q, std::move(*approach_path), std::move(*lift_path)});
         return true;
       };
       const plan::IkResult pre_ik = plan::solveIk(chain, pre, home, ik);
       if (!pre_ik.reached()) {
-        if (rejected > 0)
+        if (!rejection.empty())
           f.why_not = rejection;
         else if (f.why_not.rfind("no_ik", 0) == 0)
           f.why_not =
@@ -345,16 +340,12 @@ void RobotTrials::Impl::execute(const RobotTrialScenario& sc, sim::World& world,
   const Arm arm = sc.arm;
   const plan::KinematicChain& chain = chains.at(arm);
   sim::JointPositionController servos(world, robot, robotServoedJoints());
-  std::unique_ptr<sim::ParallelGripperController> gripper;
-  std::unique_ptr<sim::UnderactuatedHandController> hand;
+  std::optional<sim::ParallelGripperController> gripper;
   const double per_finger = std::clamp(c.opening / 2, 0.0, kStroke);
-  if (arm == Arm::kLeft) {
-    gripper =
-        std::make_unique<sim::ParallelGripperController>(world, robot, kLeftFinger, kRightFinger);
-  }
-  // The other hand stays open and still; the hand's springs hold its fingers open.
-  hand = std::make_unique<sim::UnderactuatedHandController>(
-      world, robot, sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
+  if (arm == Arm::kLeft) gripper.emplace(world, robot, kLeftFinger, kRightFinger);
+  // Under the left arm's trials the hand stays open: its springs hold its fingers open.
+  sim::UnderactuatedHandController hand(world, robot,
+                                        sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
   // The gripper travels closed (as the planner saw it) and opens at the pre-grasp.
   follow(world, servos, chain, plan::timePath(chain, m.to_pregrasp, sc.speed_fraction), 1.0);
   if (gripper) {
@@ -364,7 +355,7 @@ void RobotTrials::Impl::execute(const RobotTrialScenario& sc, sim::World& world,
   follow(world, servos, chain, evenlyTimed(m.approach, m.approach_length / sc.approach_speed), 0.5);
   const Eigen::Vector3d before_close = object.linkPose(-1).translation();
   if (gripper) gripper->close();
-  if (arm == Arm::kRight) hand->close();
+  if (arm == Arm::kRight) hand.close();
   world.stepFor(sc.close_time);
   bool touching = false;
   for (const sim::ContactPoint& p : world.contacts("object", "robot"))
@@ -443,7 +434,7 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
 
   sim::World world(sc.physics);
   try {
-    sim::Body& robot = addRobotAtTable(world, im.root, sc.table_height);
+    sim::Body& robot = addRobotAtTable(world, im.robot_urdf, sc.table_height);
     setRobotHome(robot);
     Pose object_pose = poseAt(xy.x(), xy.y(), sc.table_height + 0.001);
     object_pose.rotate(Eigen::AngleAxisd(record.object_yaw, Eigen::Vector3d::UnitZ()));
