@@ -57,6 +57,7 @@ orangesim_test(experiment_test
   SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc experiment/render_scene_test.cc
           experiment/object_family_test.cc experiment/dataset_generation_test.cc
           experiment/robot_scene_test.cc experiment/robot_trial_test.cc
+          experiment/grasp_candidates_test.cc
   LIBS orangesim::experiment orangesim::plan
   LABEL slow)
 

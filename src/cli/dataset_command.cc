@@ -29,6 +29,7 @@ void runSynth(const SynthArgs& a) {
 struct GenerateArgs {
   experiment::DatasetOptions o;
   std::string objects = "all";
+  std::vector<double> distance{o.min_distance, o.max_distance};
   std::string root = defaultProjectRoot();
   bool no_progress = false;
 };
@@ -39,6 +40,8 @@ void runGenerate(GenerateArgs& a) {
   } else {
     a.o.families = experiment::parseObjectFamilies(a.objects);
   }
+  a.o.min_distance = a.distance.at(0);
+  a.o.max_distance = a.distance.at(1);
   a.o.progress = !a.no_progress;
   const experiment::DatasetSummary s = experiment::generateDataset(a.o, a.root);
   const int made = s.images - s.resumed;
@@ -118,6 +121,16 @@ void addDatasetCommand(CLI::App& app) {
   g->add_option("--max-tilt", o.max_tilt_deg,
                 "camera tilt from straight down, drawn up to this many degrees (the robot's "
                 "head camera looks down at about 40)")
+      ->capture_default_str();
+  g->add_option("--min-tilt", o.min_tilt_deg, "the least camera tilt drawn, degrees")
+      ->capture_default_str();
+  g->add_option("--distance", gen->distance, "camera distance to the object's centre, MIN,MAX in m")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str();
+  g->add_option("--upright", o.upright,
+                "share of the objects stood upright as made (a random turn about the vertical) "
+                "instead of dropped from a random orientation")
       ->capture_default_str();
   g->add_option("--centers", o.candidates.centers, "grasp centres drawn per image")
       ->check(CLI::PositiveNumber)

@@ -125,7 +125,11 @@ sim::SceneDescription planeScene(const std::string& urdf, const Pose& pose,
 // pose change above 0.5 mm or 0.005 rad over 0.1 s), then moves it over the origin. Throws
 // SimulationError on a blow-up.
 Pose dropObject(const std::string& urdf, const DatasetOptions& o, Rng& rng) {
-  const Eigen::Matrix3d rotation = randomRotation(rng);
+  Eigen::Matrix3d rotation = randomRotation(rng);
+  // Drawn only when asked for, so that datasets without upright objects keep their streams.
+  const bool upright = o.upright > 0 && uniform(rng, 0, 1) < o.upright;
+  if (upright)
+    rotation = Eigen::AngleAxisd(uniform(rng, -kPi, kPi), Eigen::Vector3d::UnitZ()).matrix();
   Pose start = Pose::Identity();
   start.linear() = rotation;
   double bottom = 0;
@@ -133,7 +137,8 @@ Pose dropObject(const std::string& urdf, const DatasetOptions& o, Rng& rng) {
     const auto probe = sim::SceneModel(planeScene(urdf, start, o.trial, 1.0)).build();
     bottom = probe->body("object").worldBounds().min().z();
   }
-  start.translation().z() = 0.03 - bottom;
+  // An upright object is set down (2 mm): a 3 cm fall topples tall, narrow ones.
+  start.translation().z() = (upright ? 0.002 : 0.03) - bottom;
   const auto world = sim::SceneModel(planeScene(urdf, start, o.trial, 1.0)).build();
   const sim::Body& object = world->body("object");
   const double dt = world->settings().time_step;
@@ -181,7 +186,7 @@ View renderView(const DatasetOptions& o, const TrialScene& scene, Rng& rng) {
                          .build();
   const Eigen::Vector3d target = world->body("object").worldBounds().center();
   const double distance = uniform(rng, o.min_distance, o.max_distance);
-  const double tilt = uniform(rng, 0, o.max_tilt_deg) * kPi / 180;
+  const double tilt = uniform(rng, o.min_tilt_deg, o.max_tilt_deg) * kPi / 180;
   const double azimuth = uniform(rng, 0, 2 * kPi);
   const Eigen::Vector3d position =
       target + distance * Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth),
@@ -251,23 +256,27 @@ json contentOptions(const DatasetOptions& o) {
   for (ObjectFamily f : o.families) families.push_back(toString(f));
   const CandidateOptions& c = o.candidates;
   const ObjectRanges& r = o.ranges;
-  return {{"generator", kGeneratorVersion},
-          {"families", o.ycb ? json("ycb") : families},
-          {"views", o.views},
-          {"seed", o.seed},
-          {"image_size", o.image_size},
-          {"fov_deg", o.fov_deg},
-          {"distance", {o.min_distance, o.max_distance}},
-          {"max_tilt_deg", o.max_tilt_deg},
-          {"candidates",
-           {c.centers, c.angles, c.margin, c.max_opening, c.min_width, c.descent, c.pad_reach,
-            c.plane_clearance}},
-          {"jaws_cm", o.jaws},
-          {"trial", trialJson(o.trial)},
-          {"ranges",
-           {r.max_stroke, r.max_length, r.density_min, r.density_max, r.max_mass, r.friction_min,
-            r.friction_max}},
-          {"settle_time", o.settle_time}};
+  json j = {{"generator", kGeneratorVersion},
+            {"families", o.ycb ? json("ycb") : families},
+            {"views", o.views},
+            {"seed", o.seed},
+            {"image_size", o.image_size},
+            {"fov_deg", o.fov_deg},
+            {"distance", {o.min_distance, o.max_distance}},
+            {"max_tilt_deg", o.max_tilt_deg},
+            {"candidates",
+             {c.centers, c.angles, c.margin, c.max_opening, c.min_width, c.descent, c.pad_reach,
+              c.plane_clearance}},
+            {"jaws_cm", o.jaws},
+            {"trial", trialJson(o.trial)},
+            {"ranges",
+             {r.max_stroke, r.max_length, r.density_min, r.density_max, r.max_mass, r.friction_min,
+              r.friction_max}},
+            {"settle_time", o.settle_time}};
+  // Recorded only when used: datasets made before these options existed stay resumable.
+  if (o.upright > 0) j["upright"] = o.upright;
+  if (o.min_tilt_deg > 0) j["min_tilt_deg"] = o.min_tilt_deg;
+  return j;
 }
 
 // A dataset folder records the options its images were made with (generation.json); going on
@@ -283,12 +292,16 @@ void checkSameOptions(const DatasetOptions& o) {
     } catch (const json::exception& e) {
       throw Error(path + ": unreadable (" + e.what() + ")");
     }
-    for (const auto& [key, value] : now.items()) {
-      if (!before.contains(key) || before[key] != value)
+    // Both ways: an option recorded only when used (upright, say) may be missing from either.
+    json keys = now;
+    keys.update(before);
+    for (const auto& [key, unused] : keys.items()) {
+      const json was = before.value(key, json()), is = now.value(key, json());
+      if (was != is)
         throw Error(
             fmt::format("{}: this dataset was made with {} = {}, not {}; use the same "
                         "options to go on, or another folder",
-                        o.out, key, before.value(key, json()).dump(), value.dump()));
+                        o.out, key, was.dump(), is.dump()));
     }
   } else {
     writeFileAtomically(path, now.dump(1) + "\n");
@@ -306,6 +319,10 @@ void checkOptions(const DatasetOptions& o) {
     throw Error("dataset generate: the camera distance range is empty");
   if (o.max_tilt_deg < 0 || o.max_tilt_deg > 60)
     throw Error("dataset generate: --max-tilt must be within 0 to 60 degrees");
+  if (o.min_tilt_deg < 0 || o.min_tilt_deg > o.max_tilt_deg)
+    throw Error("dataset generate: --min-tilt must be within 0 and --max-tilt");
+  if (!(o.upright >= 0 && o.upright <= 1))
+    throw Error("dataset generate: --upright must be a share within 0 and 1");
 }
 
 SceneFile sceneFromJson(const json& j, const std::string& dir) {

@@ -1,9 +1,9 @@
 // experiment: Jacquard-style dataset generation in the simulator. Each image is one object
-// dropped from a random pose onto a plane and left to settle, seen by a camera from 0.5 to 1 m
-// (optionally tilted), rendered as perfect and sensor depth, RGB and mask; grasp candidates are
-// drawn over it (grasp_candidates.h) and each is executed by the free-floating parallel gripper
-// (grasp_trial.h). The successful ones are written as Jacquard rectangles, one line per jaw size
-// that succeeded. Files per image, under DIR/<object>/ (Jacquard's layout):
+// dropped from a random pose onto a plane (or stood upright on it) and left to settle, seen by a
+// camera from 0.5 to 1 m (optionally tilted), rendered as perfect and sensor depth, RGB and mask;
+// grasp candidates are drawn over it (grasp_candidates.h) and each is executed by the free-floating
+// parallel gripper (grasp_trial.h). The successful ones are written as Jacquard rectangles, one
+// line per jaw size that succeeded. Files per image, under DIR/<object>/ (Jacquard's layout):
 //   <view>_<object>_perfect_depth.tiff, _stereo_depth.tiff, _RGB.png, _mask.png
 //   <view>_<object>_scene.json   the scene (object, pose, camera) and the image's statistics
 //   <view>_<object>_grasps.txt   written last: an image is done once it exists (--resume)
@@ -29,13 +29,17 @@ struct DatasetOptions {
   std::vector<ObjectFamily> families = allObjectFamilies();
   bool ycb = false;
   int views = 2;  // images per object, each a new drop and camera
+  // The share of images whose object is stood on the plane as made (upright, a random turn about
+  // the vertical) instead of dropped from a random orientation: the robot's table holds objects
+  // standing, as the YCB experiment places them.
+  double upright = 0;
   std::uint64_t seed = 1;
   int jobs = 1;         // processes
   bool resume = false;  // skip the images that are done
   int image_size = 1024;
   double fov_deg = 40;                            // horizontal (and vertical: square images)
   double min_distance = 0.5, max_distance = 1.0;  // m from the camera to the object
-  double max_tilt_deg = 0;                        // from straight down
+  double min_tilt_deg = 0, max_tilt_deg = 0;      // from straight down, drawn between
   CandidateOptions candidates;
   // Jaw sizes (cm): every candidate is executed with the first; those that succeed, with the
   // others too. Every written line was executed and succeeded.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 namespace orangesim::experiment {
 namespace {
 
@@ -31,6 +33,33 @@ double centreDepth(const cv::Mat& depth, double row, double col) {
   return values[values.size() / 2];
 }
 
+// The unit normal, towards the camera, of the surface seen within `radius` m of the centre
+// pixel (points within 2 cm of its depth, so that a silhouette's background is left out); the
+// zero vector when fewer than 12 points are seen.
+Eigen::Vector3d surfaceNormal(const cv::Mat& depth, const render::Camera& camera, double row,
+                              double col, double d, double radius) {
+  const double px = radius * camera.intrinsics().fx / d;
+  const int reach = std::max(2, int(std::ceil(px)));
+  const int r0 = int(std::lround(row)), c0 = int(std::lround(col));
+  std::vector<Eigen::Vector3d> points;
+  for (int r = r0 - reach; r <= r0 + reach; ++r)
+    for (int c = c0 - reach; c <= c0 + reach; ++c) {
+      if ((r - r0) * (r - r0) + (c - c0) * (c - c0) > px * px) continue;
+      const float z = valueAt(depth, r, c);
+      if (!(z > 0) || !std::isfinite(z) || std::abs(z - d) > 0.02) continue;
+      points.push_back(camera.deproject(c + 0.5, r + 0.5, z));
+    }
+  if (points.size() < 12) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p / double(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) scatter += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+  Eigen::Vector3d n = eig.eigenvectors().col(0);  // the smallest spread
+  if (n.dot(camera.worldFromOptical().translation() - mean) < 0) n = -n;
+  return n;
+}
+
 }  // namespace
 
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
@@ -44,9 +73,14 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   const Eigen::Vector3d surface = camera.deproject(rect.center.col + 0.5, rect.center.row + 0.5, d);
   // Along the ray, the depths below measured along the optical axis are short by the cosine of
   // the ray's angle to it: under 1 % within 8 degrees of the image centre.
-  const Eigen::Vector3d approach =
-      placement.along_ray ? (surface - camera.worldFromOptical().translation()).normalized()
-                          : Eigen::Vector3d(r.col(2));
+  const Eigen::Vector3d ray = (surface - camera.worldFromOptical().translation()).normalized();
+  Eigen::Vector3d approach = r.col(2);
+  if (placement.approach == ApproachAxis::kRay) approach = ray;
+  if (placement.approach == ApproachAxis::kSurfaceNormal) {
+    const Eigen::Vector3d n =
+        surfaceNormal(depth, camera, rect.center.row, rect.center.col, d, 0.015);
+    approach = n.isZero() ? ray : Eigen::Vector3d(-n);
+  }
   const Eigen::Vector2d dir = openingDirection(rect.angle);
   Eigen::Vector3d closing = r * Eigen::Vector3d(dir.x(), dir.y(), 0);
   closing = (closing - closing.dot(approach) * approach).normalized();

@@ -45,11 +45,19 @@ std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mas
 // the depth at the centre (the median of the valid depths around it), less where the depth
 // under the pads shows something they would hit first, and kept clear of the plane. Returns
 // false when the centre has no valid depth or the pads could not reach 1 cm down the material.
-// `placement` says where the floor is and whether the approach follows the optical axis (the
-// dataset's protocol) or the camera ray through the centre pixel (the robot's).
+// `placement` says where the floor is and what the approach follows: the optical axis (the
+// dataset's protocol), the camera ray through the centre pixel, or the surface normal there.
+enum class ApproachAxis {
+  kOpticalAxis,
+  kRay,
+  // Into the surface, against the normal of a plane fitted to the depth within 1.5 cm of the
+  // centre: a side grasp on a can's wall, a top grasp on its lid. The ray where too little of
+  // the surface is seen.
+  kSurfaceNormal,
+};
 struct GraspPlacement {
-  double floor_z = 0;      // m, world height of the surface the object stands on
-  bool along_ray = false;  // approach along the centre pixel's ray instead of the optical axis
+  double floor_z = 0;  // m, world height of the surface the object stands on
+  ApproachAxis approach = ApproachAxis::kOpticalAxis;
 };
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                    const CandidateOptions& options, GraspCandidate& out,

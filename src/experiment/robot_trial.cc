@@ -190,7 +190,7 @@ struct RobotTrials::Impl {
     return it->second;
   }
 
-  ArmFeasibility evaluate(Arm arm, const BinCandidate& c, const RobotTrialScenario& sc,
+  ArmFeasibility evaluate(Arm arm, const Pose& grasp_tcp, const RobotTrialScenario& sc,
                           plan::CollisionChecker& checker, const plan::JointVector& home,
                           std::uint64_t seed, Motion* motion) const;
   void draw(const sim::World& world, const RobotTrialRecord& record, TrialImages& images);
@@ -211,7 +211,7 @@ RobotTrials::RobotTrials(const std::string& root, BinGraspProposer propose)
 
 RobotTrials::~RobotTrials() = default;
 
-ArmFeasibility RobotTrials::Impl::evaluate(Arm arm, const BinCandidate& c,
+ArmFeasibility RobotTrials::Impl::evaluate(Arm arm, const Pose& grasp_tcp,
                                            const RobotTrialScenario& sc,
                                            plan::CollisionChecker& checker,
                                            const plan::JointVector& home, std::uint64_t seed,
@@ -228,7 +228,7 @@ ArmFeasibility RobotTrials::Impl::evaluate(Arm arm, const BinCandidate& c,
   // the full distance out of the arm's reach.
   for (double distance : {gs.pregrasp, gs.min_pregrasp}) {
     for (int side = 0; side < 2 && !f.feasible; ++side) {
-      const Pose tcp = effectorPose(arm, side == 0 ? c.tcp : flipped(c.tcp));
+      const Pose tcp = effectorPose(arm, side == 0 ? grasp_tcp : flipped(grasp_tcp));
       const Eigen::Vector3d approach = tcp.rotation() * approachAxis(arm);
       const Pose pre = shifted(tcp, -distance * approach);
       const Pose lifted = shifted(tcp, Eigen::Vector3d(0, 0, sc.lift));
@@ -242,6 +242,9 @@ ArmFeasibility RobotTrials::Impl::evaluate(Arm arm, const BinCandidate& c,
       std::string rejection;  // why the last converged pre-grasp was turned down
       plan::IkOptions ik;
       ik.seed = seed + std::uint64_t(side);
+      // Reaching a pre-grasp near the head and torso takes many starts: most solutions there
+      // put a link into the body.
+      ik.restarts = 150;
       ik.accept = [&](const plan::JointVector& q) {
         plan::Collision hit;
         if (!checker.isFree(chain, q, &hit)) {
@@ -361,6 +364,12 @@ void RobotTrials::Impl::execute(const RobotTrialScenario& sc, sim::World& world,
   for (const sim::ContactPoint& p : world.contacts("object", "robot"))
     touching = touching || isEffectorLink(arm, p.link_a) || isEffectorLink(arm, p.link_b);
   const double pushed = (object.linkPose(-1).translation() - before_close).norm();
+  // Closing fingers move an object by centimetres; half a metre is the solver throwing it.
+  if (!(pushed < 0.5)) {
+    record.reason = "sim_error";
+    record.detail = fmt::format("the object flew {:.2f} m while the fingers closed", pushed);
+    return;
+  }
   if (!touching) {
     record.reason = "missed";
     record.detail =
@@ -484,25 +493,29 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
       c.bin = g.bin;
       c.rect = g.rect;
       c.score = g.score;
-      GraspCandidate placed;
-      GraspPlacement where{sc.table_height, sc.approach_along_ray};
-      c.placed = graspFromRect(g.rect, depth, camera, sc.grasp.at(sc.arm).placement, placed, where);
-      if (!c.placed) {
-        for (Arm arm : {Arm::kLeft, Arm::kRight})
+      // The executing arm's placement is the candidate's record; the other arm's feasibility is
+      // judged on its own placement.
+      for (Arm arm : {sc.arm, sc.arm == Arm::kLeft ? Arm::kRight : Arm::kLeft}) {
+        const ArmGraspSettings& gs = sc.grasp.at(arm);
+        GraspCandidate placed;
+        if (!graspFromRect(g.rect, depth, camera, gs.placement, placed,
+                           GraspPlacement{sc.table_height, gs.approach})) {
           c.arms[arm].why_not =
               "not_placed: no depth at its centre, or the fingers cannot reach down the object";
-      } else {
-        c.tcp = placed.tcp;
-        c.opening = placed.opening;
-        for (Arm arm : {Arm::kLeft, Arm::kRight}) {
-          Motion m;
-          const bool wanted = arm == sc.arm && !chosen;
-          c.arms[arm] =
-              im.evaluate(arm, c, sc, checker, home[arm], plan_seed, wanted ? &m : nullptr);
-          if (wanted && c.arms[arm].feasible) {
-            chosen = m;
-            record.executed_bin = c.bin;
-          }
+          continue;
+        }
+        if (arm == sc.arm) {
+          c.placed = true;
+          c.tcp = placed.tcp;
+          c.opening = placed.opening;
+        }
+        Motion m;
+        const bool wanted = arm == sc.arm && !chosen;
+        c.arms[arm] =
+            im.evaluate(arm, placed.tcp, sc, checker, home[arm], plan_seed, wanted ? &m : nullptr);
+        if (wanted && c.arms[arm].feasible) {
+          chosen = m;
+          record.executed_bin = c.bin;
         }
       }
       record.candidates.push_back(c);

@@ -40,6 +40,7 @@ struct ArmGraspSettings {
   // How the TCP is placed from the depth (grasp_candidates.h): how far beyond the surface, how
   // far the fingers reach beyond the TCP, the widest opening.
   CandidateOptions placement;
+  ApproachAxis approach = ApproachAxis::kRay;  // what the approach follows
 };
 ArmGraspSettings defaultGraspSettings(Arm arm);
 
@@ -48,13 +49,12 @@ struct RobotTrialScenario {
   std::string object_id = "001_chips_can";    // a folder of objects/
   Arm arm = Arm::kLeft;                       // the arm that executes
   Eigen::Vector2d object_position{0.6, 0.0};  // m on the table (world x, y), before the noise
-  double position_noise = 0.03;    // m: uniform within +- this along world x and y (seeded)
-  bool random_yaw = true;          // uniform over a full turn (seeded), else object_yaw
-  double object_yaw = 0;           // rad
-  double table_height = 0.72;      // m, top surface
-  double object_friction = -1;     // lateral, overrides the URDF's when >= 0
-  double settle_time = 0.5;        // s before the camera looks
-  bool approach_along_ray = true;  // else along the optical axis
+  double position_noise = 0.03;  // m: uniform within +- this along world x and y (seeded)
+  bool random_yaw = true;        // uniform over a full turn (seeded), else object_yaw
+  double object_yaw = 0;         // rad
+  double table_height = 0.72;    // m, top surface
+  double object_friction = -1;   // lateral, overrides the URDF's when >= 0
+  double settle_time = 0.5;      // s before the camera looks
   std::map<Arm, ArmGraspSettings> grasp{{Arm::kLeft, defaultGraspSettings(Arm::kLeft)},
                                         {Arm::kRight, defaultGraspSettings(Arm::kRight)}};
   double approach_speed = 0.05;  // m/s for the straight approach (ROBOT.md: at most 0.08)
@@ -81,7 +81,8 @@ struct BinCandidate {
   int bin = -1;
   grasp::GraspRect rect;  // head camera pixels
   double score = 0;
-  bool placed = false;          // false: no depth at its centre
+  // As the executing arm places it (each arm places it its own way, ArmGraspSettings):
+  bool placed = false;          // false: no depth at its centre, or no room for the fingers
   Pose tcp = Pose::Identity();  // gripper convention: x approach, y closing (world)
   double opening = 0;           // m
   std::map<Arm, ArmFeasibility> arms;

@@ -314,8 +314,17 @@ nlohmann::json toJson(const HoldRecord& r) {
 
 namespace {
 
+ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
+  const std::string along = c.text(key);
+  if (along == "ray") return ApproachAxis::kRay;
+  if (along == "axis") return ApproachAxis::kOpticalAxis;
+  if (along == "normal") return ApproachAxis::kSurfaceNormal;
+  throw Error(c.where(key) + ": '" + along + "' is not an approach (use ray, axis or normal)");
+}
+
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
-  c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance"});
+  c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance", "approach"});
+  if (c.has("approach")) g.approach = parseApproachAxis(c, "approach");
   g.pregrasp = c.number("pregrasp", g.pregrasp);
   g.min_pregrasp = c.number("min_pregrasp", g.min_pregrasp);
   g.placement.descent = c.number("descent", g.placement.descent);
@@ -376,9 +385,11 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   base.settle_time = c.number("settle_time", base.settle_time);
   const Config approach = c.section("approach");
   approach.allowOnly({"along", "speed"});
-  const std::string along = approach.text("along", "ray");
-  if (along != "ray" && along != "axis") throw Error(approach.where("along") + ": use ray or axis");
-  base.approach_along_ray = along == "ray";
+  // The arms' approach, unless an arm's grasp section names its own.
+  if (approach.has("along")) {
+    const ApproachAxis along = parseApproachAxis(approach, "along");
+    for (auto& [arm, g] : base.grasp) g.approach = along;
+  }
   base.approach_speed = approach.number("speed", base.approach_speed);
   const Config grasp = c.section("grasp");
   grasp.allowOnly({"left", "right"});

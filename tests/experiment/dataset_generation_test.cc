@@ -133,6 +133,43 @@ TEST(DatasetGeneration, YcbObjectsAreCopiedAndEachIsItsOwnFamily) {
             contents(kRoot + "/objects/001_chips_can/001_chips_can.urdf"));
 }
 
+// The robot's view: objects standing as made (a pure turn about the vertical) and the camera
+// tilted within the range asked for, both recorded for --resume.
+TEST(DatasetGeneration, UprightObjectsStandAndTheTiltStaysInItsRange) {
+  testing::TempDir dir;
+  DatasetOptions o = tiny(dir / "u");
+  o.images = 2;
+  o.families = {ObjectFamily::kBottle, ObjectFamily::kMug};
+  o.upright = 1;
+  o.min_tilt_deg = 35;
+  o.max_tilt_deg = 45;
+  o.min_distance = 0.55;
+  o.max_distance = 0.6;
+  o.candidates.centers = 1;
+  o.jaws = {2};
+  generateDataset(o, kRoot);
+  for (const char* stem : {"u/00000_bottle/0_00000_bottle", "u/00001_mug/0_00001_mug"}) {
+    const SceneFile sf = readSceneFile(dir / (std::string(stem) + "_scene.json"));
+    // Standing: the object's z axis is the world's.
+    EXPECT_GT(sf.scene.object_pose.rotation().col(2).z(), 0.999) << stem;
+    const Eigen::Vector3d axis = sf.camera_pose.rotation().col(2);  // optical axis, world
+    const double tilt = std::acos(-axis.z()) * 180 / 3.14159265358979;
+    EXPECT_GE(tilt, 35 - 0.5) << stem;
+    EXPECT_LE(tilt, 45 + 0.5) << stem;
+    const Eigen::Vector3d camera = sf.camera_pose.translation();
+    const double distance = (camera - sf.scene.object_pose.translation()).norm();
+    EXPECT_GT(distance, 0.5) << stem;  // to the bounds' centre 0.55-0.6 m, the base near it
+    EXPECT_LT(distance, 0.75) << stem;
+  }
+  const nlohmann::json g = nlohmann::json::parse(contents(dir / "u/generation.json"));
+  EXPECT_EQ(g.at("upright"), 1.0);
+  EXPECT_EQ(g.at("min_tilt_deg"), 35.0);
+  o.upright = 0.5;
+  o.resume = true;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("upright"));
+}
+
 TEST(DatasetGeneration, BadOptionsAreNamed) {
   DatasetOptions o = tiny("/tmp/unused");
   o.images = 0;
@@ -142,6 +179,15 @@ TEST(DatasetGeneration, BadOptionsAreNamed) {
   o.max_tilt_deg = 75;
   EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
               ::testing::HasSubstr("--max-tilt"));
+  o.max_tilt_deg = 30;
+  o.min_tilt_deg = 40;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("--min-tilt"));
+  o.min_tilt_deg = 0;
+  o.upright = 1.5;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("--upright"));
+  o.upright = 0;
   o.max_tilt_deg = 0;
   o.jaws = {5};
   EXPECT_THAT(testing::errorOf([&] { generateImage(o, kRoot, 0); }),

@@ -66,6 +66,22 @@ TEST(RobotTrial, BadExperimentFilesNameTheirMistake) {
               ::testing::ThrowsMessage<Error>(HasSubstr("999_nothing")));
   EXPECT_THAT([&] { load("objects: [016_pear]\npaper: {trials: 5, left: [1, 2]}\n"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("paper.left")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\napproach: {along: sideways}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("approach.along")));
+}
+
+// The approach for both arms, and an arm's own where its grasp section names one.
+TEST(RobotTrial, EachArmMayApproachItsOwnWay) {
+  testing::TempDir dir;
+  const std::string path = dir / "e.yaml";
+  std::ofstream(path) << "objects: [016_pear]\napproach: {along: axis}\n"
+                         "grasp: {right: {approach: normal}}\n";
+  const RobotExperiment e = loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
+  for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+    const auto& grasp = e.scenarios.at(arm).grasp;
+    EXPECT_EQ(grasp.at(Arm::kLeft).approach, ApproachAxis::kOpticalAxis);
+    EXPECT_EQ(grasp.at(Arm::kRight).approach, ApproachAxis::kSurfaceNormal);
+  }
 }
 
 // A grasp across the middle of the head image, where the head looks: the object's centre.
