@@ -1,8 +1,8 @@
 # The paper's robot experiment: the five YCB objects, five trials each, for the left arm (parallel
 # gripper) and the right arm (underactuated hand). Each trial places the object in front of the
 # robot with a random yaw and up to 3 cm of position noise; the head camera looks at it, the
-# shipped ORANGE model proposes the best grasp of each orientation bin, the arm plans torso and
-# arm to the best feasible one, grasps, lifts it 0.2 m and must hold it for 10 s.
+# shipped ORANGE model (models/default) proposes the best grasp of each orientation bin, the arm
+# plans torso and arm to the best feasible one, grasps, lifts it 0.2 m and must hold it for 10 s.
 # Run: build/orangesim run experiments/ycb_per_arm.yaml --jobs 2   (results/ycb_per_arm/)
 name: ycb_per_arm
 objects: [001_chips_can, 003_cracker_box, 016_pear, 025_mug, 061_foam_brick]
@@ -10,7 +10,10 @@ arms: [left, right]
 trials: 5
 seed: 1
 placement:
-  position: [0.65, 0.0]  # m on the table (world x, y); the robot stands at the origin facing +x
+  # m on the table (world x, y); the robot stands at the origin facing +x. At 0.75 m the arm
+  # reaches pre-grasps along the head camera's rays; nearer, they crowd the head and torso (at
+  # 0.65 m the gripper held 8 of 25, docs/RESULTS.md).
+  position: [0.75, 0.0]
   noise: 0.03            # m, uniform in +-noise along x and y
   yaw: random            # rad, or random (uniform over a full turn)
 table: {height: 0.72}

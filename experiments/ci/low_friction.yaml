@@ -5,5 +5,5 @@ objects: [061_foam_brick]
 arms: [left, right]
 trials: 1
 seed: 2
-placement: {position: [0.65, 0.0], noise: 0.03, yaw: random}
+placement: {position: [0.75, 0.0], noise: 0.03, yaw: random}
 object_friction: 0.01

@@ -5,4 +5,4 @@ objects: [016_pear]
 arms: [left, right]
 trials: 1
 seed: 3
-placement: {position: [0.65, 0.0], noise: 0.03, yaw: random}
+placement: {position: [0.75, 0.0], noise: 0.03, yaw: random}

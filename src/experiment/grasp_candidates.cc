@@ -84,7 +84,8 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   const Eigen::Vector2d dir = openingDirection(rect.angle);
   Eigen::Vector3d closing = r * Eigen::Vector3d(dir.x(), dir.y(), 0);
   closing = (closing - closing.dot(approach) * approach).normalized();
-  out.opening = std::clamp(rect.opening * d / k.fx, 0.0, o.max_opening);
+  out.opening =
+      std::clamp(rect.opening * d / k.fx + 2 * placement.opening_margin, 0.0, o.max_opening);
   // The pads come down beside the material: where they land, the depth image says how far they
   // can go before they meet something (a mug's floor, the plane inside a torus). The TCP stops
   // so that their tips stay `plane_clearance` short of it; a grasp whose pads would then not

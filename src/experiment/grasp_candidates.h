@@ -58,6 +58,10 @@ enum class ApproachAxis {
 struct GraspPlacement {
   double floor_z = 0;  // m, world height of the surface the object stands on
   ApproachAxis approach = ApproachAxis::kOpticalAxis;
+  // m added on each side of the rectangle's opening (within options.max_opening): a robot opens
+  // wider than a regressed width, which errs short, so that its pads come down clear of the
+  // material.
+  double opening_margin = 0;
 };
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                    const CandidateOptions& options, GraspCandidate& out,

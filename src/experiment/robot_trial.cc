@@ -499,7 +499,7 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
         const ArmGraspSettings& gs = sc.grasp.at(arm);
         GraspCandidate placed;
         if (!graspFromRect(g.rect, depth, camera, gs.placement, placed,
-                           GraspPlacement{sc.table_height, gs.approach})) {
+                           GraspPlacement{sc.table_height, gs.approach, gs.opening_margin})) {
           c.arms[arm].why_not =
               "not_placed: no depth at its centre, or the fingers cannot reach down the object";
           continue;

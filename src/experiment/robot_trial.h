@@ -41,6 +41,7 @@ struct ArmGraspSettings {
   // far the fingers reach beyond the TCP, the widest opening.
   CandidateOptions placement;
   ApproachAxis approach = ApproachAxis::kRay;  // what the approach follows
+  double opening_margin = 0.015;               // m opened beyond the proposed width on each side
 };
 ArmGraspSettings defaultGraspSettings(Arm arm);
 

@@ -323,7 +323,10 @@ ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
 }
 
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
-  c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance", "approach"});
+  c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance", "approach",
+               "opening_margin"});
+  g.opening_margin = c.number("opening_margin", g.opening_margin);
+  if (!(g.opening_margin >= 0)) throw Error(c.where("opening_margin") + ": must not be negative");
   if (c.has("approach")) g.approach = parseApproachAxis(c, "approach");
   g.pregrasp = c.number("pregrasp", g.pregrasp);
   g.min_pregrasp = c.number("min_pregrasp", g.min_pregrasp);

@@ -91,6 +91,23 @@ TEST(GraspFromRect, TheNormalApproachGoesIntoAWallSidewaysAndOntoATopFaceFromAbo
   EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), ray), 1.0);
 }
 
+// A robot opens wider than the rectangle, within its stroke.
+TEST(GraspFromRect, TheOpeningMarginWidensTheOpeningUpToTheStroke) {
+  const Scene s = boxScene();
+  CandidateOptions o;
+  o.plane_clearance = 0.01;
+  grasp::GraspRect rect = rectAt(s, {0.55, 0.0, 0.2});
+  GraspCandidate g;
+  ASSERT_TRUE(graspFromRect(rect, s.depth, s.camera, o, g, {0.0, ApproachAxis::kRay, 0.003}));
+  EXPECT_NEAR(g.opening, 0.08 + 0.006, 0.002);
+  ASSERT_TRUE(graspFromRect(rect, s.depth, s.camera, o, g, {0.0, ApproachAxis::kRay, 0.02}));
+  EXPECT_DOUBLE_EQ(g.opening, o.max_opening);
+  // Too narrow for the box: the pads would land on it, unless the margin opens them past it.
+  rect.opening *= 0.5;
+  EXPECT_FALSE(graspFromRect(rect, s.depth, s.camera, o, g, {0.0, ApproachAxis::kRay, 0.0}));
+  EXPECT_TRUE(graspFromRect(rect, s.depth, s.camera, o, g, {0.0, ApproachAxis::kRay, 0.025}));
+}
+
 TEST(GraspFromRect, TheFloorKeepsThePadsAboveItAndNoDepthIsNoGrasp) {
   const Scene s = boxScene();
   CandidateOptions o;
