@@ -18,6 +18,9 @@ placement:
   yaw: random            # rad, or random (uniform over a full turn)
 table: {height: 0.72}
 approach: {along: ray, speed: 0.05}
+# The hand wraps the object from the side at half its height (the free hand's hold); along the ray
+# its palm came down on the top, and it held 1 of 25.
+grasp: {right: {approach: side}}
 motion: {close_time: 1.5, lift: 0.2, lift_speed: 0.05}
 planning: {planner: rrtconnect, time_limit: 1.0, margin: 0.01}
 judge: {hold_time: 10.0}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <Eigen/Eigenvalues>
 
@@ -60,6 +61,42 @@ Eigen::Vector3d surfaceNormal(const cv::Mat& depth, const render::Camera& camera
   return n;
 }
 
+// kSide: from the surface point seen at the centre, a level line at half the object's height
+// there, marched towards the object in 2 mm steps until it passes behind the surface the depth
+// image shows: the object's front at that height.
+bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
+               const CandidateOptions& o, const GraspPlacement& placement,
+               const Eigen::Vector3d& surface, const Eigen::Vector3d& ray, GraspCandidate& out) {
+  Eigen::Vector3d approach(ray.x(), ray.y(), 0);
+  if (approach.norm() < 1e-6) return false;  // looking straight down: no side to come from
+  approach.normalize();
+  const double height = std::max(0.5 * (surface.z() - placement.floor_z), placement.side_clearance);
+  const Eigen::Vector3d start =
+      Eigen::Vector3d(surface.x(), surface.y(), placement.floor_z + height) - 0.3 * approach;
+  const Pose optical_from_world = camera.worldFromOptical().inverse();
+  std::optional<Eigen::Vector3d> front;
+  for (double t = 0; t < 0.6 && !front; t += 0.002) {
+    const Eigen::Vector3d q = start + t * approach;
+    const Eigen::Vector3d uv = camera.project(q);
+    if (uv.z() <= 0) continue;
+    const float seen = valueAt(depth, int(std::floor(uv.y())), int(std::floor(uv.x())));
+    // Within 3 mm of what the camera sees, or behind it: the line has reached the object.
+    if (seen > 0 && (optical_from_world * q).z() >= seen - 0.003) front = q;
+  }
+  if (!front) return false;
+  const double d = (optical_from_world * *front).z();
+  out.opening = std::clamp(rect.opening * d / camera.intrinsics().fx + 2 * placement.opening_margin,
+                           0.0, o.max_opening);
+  Eigen::Matrix3d frame;
+  frame.col(0) = approach;
+  frame.col(1) = Eigen::Vector3d::UnitZ().cross(approach);
+  frame.col(2) = approach.cross(frame.col(1));
+  out.tcp = Pose::Identity();
+  out.tcp.linear() = frame;
+  out.tcp.translation() = *front + o.descent * approach;
+  return true;
+}
+
 }  // namespace
 
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
@@ -76,6 +113,8 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   const Eigen::Vector3d ray = (surface - camera.worldFromOptical().translation()).normalized();
   Eigen::Vector3d approach = r.col(2);
   if (placement.approach == ApproachAxis::kRay) approach = ray;
+  if (placement.approach == ApproachAxis::kSide)
+    return sideGrasp(rect, depth, camera, o, placement, surface, ray, out);
   if (placement.approach == ApproachAxis::kSurfaceNormal) {
     const Eigen::Vector3d n =
         surfaceNormal(depth, camera, rect.center.row, rect.center.col, d, 0.015);

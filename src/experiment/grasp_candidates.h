@@ -54,6 +54,11 @@ enum class ApproachAxis {
   // centre: a side grasp on a can's wall, a top grasp on its lid. The ray where too little of
   // the surface is seen.
   kSurfaceNormal,
+  // Level, along the ray's horizontal part, into the object's front at half its height below the
+  // centre's surface point (from the depth and floor_z; at least side_clearance above the
+  // floor), the closing level too: the side wrap of a power grasp, where the free hand holds
+  // the YCB objects. The rectangle gives the place and the opening; its angle is not used.
+  kSide,
 };
 struct GraspPlacement {
   double floor_z = 0;  // m, world height of the surface the object stands on
@@ -62,6 +67,7 @@ struct GraspPlacement {
   // wider than a regressed width, which errs short, so that its pads come down clear of the
   // material.
   double opening_margin = 0;
+  double side_clearance = 0.05;  // m, kSide: the TCP's least height above the floor
 };
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                    const CandidateOptions& options, GraspCandidate& out,

@@ -48,7 +48,7 @@ bool isEffectorLink(Arm arm, const std::string& link) {
 // The arm's TCP pose that executes a grasp given in the gripper's convention (x approach, y
 // closing). The hand's grasp frame has the approach along y (out of the palm) and squeezes along
 // x (fingers against the thumb), so its x takes the closing direction.
-Pose effectorPose(Arm arm, const Pose& gripper_tcp) {
+Pose effectorPose(Arm arm, const Pose& gripper_tcp, double palm_shift) {
   if (arm == Arm::kLeft) return gripper_tcp;
   const Eigen::Matrix3d g = gripper_tcp.rotation();
   Eigen::Matrix3d r;
@@ -57,7 +57,7 @@ Pose effectorPose(Arm arm, const Pose& gripper_tcp) {
   r.col(2) = r.col(0).cross(r.col(1));
   Pose p = Pose::Identity();
   p.linear() = r;
-  p.translation() = gripper_tcp.translation();
+  p.translation() = gripper_tcp.translation() + palm_shift * r.col(0);
   return p;
 }
 
@@ -145,6 +145,7 @@ ArmGraspSettings defaultGraspSettings(Arm arm) {
     s.placement.pad_reach = 0.03;
     s.placement.max_opening = 0.2;
     s.placement.plane_clearance = 0.012;
+    s.palm_shift = 0.015;
   }
   return s;
 }
@@ -228,7 +229,7 @@ ArmFeasibility RobotTrials::Impl::evaluate(Arm arm, const Pose& grasp_tcp,
   // the full distance out of the arm's reach.
   for (double distance : {gs.pregrasp, gs.min_pregrasp}) {
     for (int side = 0; side < 2 && !f.feasible; ++side) {
-      const Pose tcp = effectorPose(arm, side == 0 ? grasp_tcp : flipped(grasp_tcp));
+      const Pose tcp = effectorPose(arm, side == 0 ? grasp_tcp : flipped(grasp_tcp), gs.palm_shift);
       const Eigen::Vector3d approach = tcp.rotation() * approachAxis(arm);
       const Pose pre = shifted(tcp, -distance * approach);
       const Pose lifted = shifted(tcp, Eigen::Vector3d(0, 0, sc.lift));
@@ -499,7 +500,8 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
         const ArmGraspSettings& gs = sc.grasp.at(arm);
         GraspCandidate placed;
         if (!graspFromRect(g.rect, depth, camera, gs.placement, placed,
-                           GraspPlacement{sc.table_height, gs.approach, gs.opening_margin})) {
+                           GraspPlacement{sc.table_height, gs.approach, gs.opening_margin,
+                                          gs.side_clearance})) {
           c.arms[arm].why_not =
               "not_placed: no depth at its centre, or the fingers cannot reach down the object";
           continue;

@@ -42,6 +42,11 @@ struct ArmGraspSettings {
   CandidateOptions placement;
   ApproachAxis approach = ApproachAxis::kRay;  // what the approach follows
   double opening_margin = 0.015;               // m opened beyond the proposed width on each side
+  double side_clearance = 0.06;  // m, the side approach's least height above the table
+  // m the hand's grasp frame moves along its closing axis (towards the fingers) so that the
+  // object sits deeper in the hand, towards the thumb: with the object centred on the frame the
+  // fingertips alone reached it, 1.5 cm deeper the hand on the arm held the chips can.
+  double palm_shift = 0;
 };
 ArmGraspSettings defaultGraspSettings(Arm arm);
 

@@ -319,13 +319,17 @@ ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
   if (along == "ray") return ApproachAxis::kRay;
   if (along == "axis") return ApproachAxis::kOpticalAxis;
   if (along == "normal") return ApproachAxis::kSurfaceNormal;
-  throw Error(c.where(key) + ": '" + along + "' is not an approach (use ray, axis or normal)");
+  if (along == "side") return ApproachAxis::kSide;
+  throw Error(c.where(key) + ": '" + along +
+              "' is not an approach (use ray, axis, normal or side)");
 }
 
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
   c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance", "approach",
-               "opening_margin"});
+               "opening_margin", "side_clearance", "palm_shift"});
   g.opening_margin = c.number("opening_margin", g.opening_margin);
+  g.side_clearance = c.number("side_clearance", g.side_clearance);
+  g.palm_shift = c.number("palm_shift", g.palm_shift);
   if (!(g.opening_margin >= 0)) throw Error(c.where("opening_margin") + ": must not be negative");
   if (c.has("approach")) g.approach = parseApproachAxis(c, "approach");
   g.pregrasp = c.number("pregrasp", g.pregrasp);

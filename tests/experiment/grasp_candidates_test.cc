@@ -91,6 +91,29 @@ TEST(GraspFromRect, TheNormalApproachGoesIntoAWallSidewaysAndOntoATopFaceFromAbo
   EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), ray), 1.0);
 }
 
+// The side wrap: level, into the box's front at half its height, closing level across it.
+TEST(GraspFromRect, TheSideApproachComesLevelIntoTheFrontAtHalfTheHeight) {
+  const Scene s = boxScene();
+  CandidateOptions o;
+  GraspCandidate g;
+  GraspPlacement side{0.0, ApproachAxis::kSide};
+  side.side_clearance = 0.03;
+  // Whether the rectangle sits on the top face or high on the front, the wrap goes to the
+  // front at half the height seen there.
+  for (const Eigen::Vector3d& at :
+       {Eigen::Vector3d(0.55, 0.0, 0.2), Eigen::Vector3d(0.5, 0.0, 0.16)}) {
+    ASSERT_TRUE(graspFromRect(rectAt(s, at), s.depth, s.camera, o, g, side)) << at.transpose();
+    EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), {1, 0, 0}), 1.0);
+    EXPECT_NEAR(std::abs(g.tcp.rotation().col(1).y()), 1.0, 1e-9);
+    EXPECT_NEAR(g.tcp.translation().x(), 0.5 + o.descent, 0.003) << at.transpose();
+    EXPECT_NEAR(g.tcp.translation().z(), at.z() / 2, 0.002) << at.transpose();
+  }
+  // A low object: the TCP stays side_clearance above the floor.
+  side.side_clearance = 0.15;
+  ASSERT_TRUE(graspFromRect(rectAt(s, {0.55, 0.0, 0.2}), s.depth, s.camera, o, g, side));
+  EXPECT_NEAR(g.tcp.translation().z(), 0.15, 1e-9);
+}
+
 // A robot opens wider than the rectangle, within its stroke.
 TEST(GraspFromRect, TheOpeningMarginWidensTheOpeningUpToTheStroke) {
   const Scene s = boxScene();

@@ -75,13 +75,19 @@ TEST(RobotTrial, EachArmMayApproachItsOwnWay) {
   testing::TempDir dir;
   const std::string path = dir / "e.yaml";
   std::ofstream(path) << "objects: [016_pear]\napproach: {along: axis}\n"
-                         "grasp: {right: {approach: normal}}\n";
+                         "grasp: {right: {approach: normal, palm_shift: 0.02}}\n";
   const RobotExperiment e = loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
   for (Arm arm : {Arm::kLeft, Arm::kRight}) {
     const auto& grasp = e.scenarios.at(arm).grasp;
     EXPECT_EQ(grasp.at(Arm::kLeft).approach, ApproachAxis::kOpticalAxis);
     EXPECT_EQ(grasp.at(Arm::kRight).approach, ApproachAxis::kSurfaceNormal);
+    EXPECT_DOUBLE_EQ(grasp.at(Arm::kRight).palm_shift, 0.02);
   }
+  // The YCB experiment's hand wraps from the side, the gripper along the ray.
+  const RobotExperiment ycb = loadRobotExperiment(
+      std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ycb_per_arm.yaml", ORANGESIM_SOURCE_DIR);
+  EXPECT_EQ(ycb.scenarios.at(Arm::kRight).grasp.at(Arm::kRight).approach, ApproachAxis::kSide);
+  EXPECT_EQ(ycb.scenarios.at(Arm::kLeft).grasp.at(Arm::kLeft).approach, ApproachAxis::kRay);
 }
 
 // A grasp across the middle of the head image, where the head looks: the object's centre.
