@@ -34,6 +34,25 @@ double centreDepth(const cv::Mat& depth, double row, double col) {
   return values[values.size() / 2];
 }
 
+// The rectangle's opening in metres at `depth`, widened by the placement's margin on each side
+// and kept within the stroke.
+double metricOpening(const grasp::GraspRect& rect, double depth, const render::Camera& camera,
+                     const CandidateOptions& o, const GraspPlacement& placement) {
+  return std::clamp(rect.opening * depth / camera.intrinsics().fx + 2 * placement.opening_margin,
+                    0.0, o.max_opening);
+}
+
+// The gripper-convention TCP pose: x along the approach, y along the closing.
+Pose tcpPose(const Eigen::Vector3d& approach, const Eigen::Vector3d& closing,
+             const Eigen::Vector3d& position) {
+  Pose p = Pose::Identity();
+  p.linear().col(0) = approach;
+  p.linear().col(1) = closing;
+  p.linear().col(2) = approach.cross(closing);
+  p.translation() = position;
+  return p;
+}
+
 // The unit normal, towards the camera, of the surface seen within `radius` m of the centre
 // pixel (points within 2 cm of its depth, so that a silhouette's background is left out); the
 // zero vector when fewer than 12 points are seen.
@@ -84,16 +103,9 @@ bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render:
     if (seen > 0 && (optical_from_world * q).z() >= seen - 0.003) front = q;
   }
   if (!front) return false;
-  const double d = (optical_from_world * *front).z();
-  out.opening = std::clamp(rect.opening * d / camera.intrinsics().fx + 2 * placement.opening_margin,
-                           0.0, o.max_opening);
-  Eigen::Matrix3d frame;
-  frame.col(0) = approach;
-  frame.col(1) = Eigen::Vector3d::UnitZ().cross(approach);
-  frame.col(2) = approach.cross(frame.col(1));
-  out.tcp = Pose::Identity();
-  out.tcp.linear() = frame;
-  out.tcp.translation() = *front + o.descent * approach;
+  out.opening = metricOpening(rect, (optical_from_world * *front).z(), camera, o, placement);
+  out.tcp =
+      tcpPose(approach, Eigen::Vector3d::UnitZ().cross(approach), *front + o.descent * approach);
   return true;
 }
 
@@ -111,10 +123,10 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   // Along the ray, the depths below measured along the optical axis are short by the cosine of
   // the ray's angle to it: under 1 % within 8 degrees of the image centre.
   const Eigen::Vector3d ray = (surface - camera.worldFromOptical().translation()).normalized();
-  Eigen::Vector3d approach = r.col(2);
-  if (placement.approach == ApproachAxis::kRay) approach = ray;
   if (placement.approach == ApproachAxis::kSide)
     return sideGrasp(rect, depth, camera, o, placement, surface, ray, out);
+  Eigen::Vector3d approach = r.col(2);
+  if (placement.approach == ApproachAxis::kRay) approach = ray;
   if (placement.approach == ApproachAxis::kSurfaceNormal) {
     const Eigen::Vector3d n =
         surfaceNormal(depth, camera, rect.center.row, rect.center.col, d, 0.015);
@@ -123,8 +135,7 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   const Eigen::Vector2d dir = openingDirection(rect.angle);
   Eigen::Vector3d closing = r * Eigen::Vector3d(dir.x(), dir.y(), 0);
   closing = (closing - closing.dot(approach) * approach).normalized();
-  out.opening =
-      std::clamp(rect.opening * d / k.fx + 2 * placement.opening_margin, 0.0, o.max_opening);
+  out.opening = metricOpening(rect, d, camera, o, placement);
   // The pads come down beside the material: where they land, the depth image says how far they
   // can go before they meet something (a mug's floor, the plane inside a torus). The TCP stops
   // so that their tips stay `plane_clearance` short of it; a grasp whose pads would then not
@@ -151,13 +162,7 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   const double clearance = placement.floor_z + o.plane_clearance;
   if (lowest < clearance && approach.z() < -1e-6)
     tcp -= approach * ((clearance - lowest) / -approach.z());
-  Eigen::Matrix3d frame;
-  frame.col(0) = approach;
-  frame.col(1) = closing;
-  frame.col(2) = approach.cross(closing);
-  out.tcp = Pose::Identity();
-  out.tcp.linear() = frame;
-  out.tcp.translation() = tcp;
+  out.tcp = tcpPose(approach, closing, tcp);
   return true;
 }
 

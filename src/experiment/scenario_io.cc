@@ -327,18 +327,18 @@ ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
   c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance", "approach",
                "opening_margin", "side_clearance", "palm_shift"});
-  g.opening_margin = c.number("opening_margin", g.opening_margin);
-  g.side_clearance = c.number("side_clearance", g.side_clearance);
-  g.palm_shift = c.number("palm_shift", g.palm_shift);
-  if (!(g.opening_margin >= 0)) throw Error(c.where("opening_margin") + ": must not be negative");
-  if (c.has("approach")) g.approach = parseApproachAxis(c, "approach");
   g.pregrasp = c.number("pregrasp", g.pregrasp);
   g.min_pregrasp = c.number("min_pregrasp", g.min_pregrasp);
   g.placement.descent = c.number("descent", g.placement.descent);
   g.placement.pad_reach = c.number("pad_reach", g.placement.pad_reach);
   g.placement.plane_clearance = c.number("clearance", g.placement.plane_clearance);
+  if (c.has("approach")) g.approach = parseApproachAxis(c, "approach");
+  g.opening_margin = c.number("opening_margin", g.opening_margin);
+  g.side_clearance = c.number("side_clearance", g.side_clearance);
+  g.palm_shift = c.number("palm_shift", g.palm_shift);
   if (!(g.pregrasp > 0) || !(g.min_pregrasp > 0))
     throw Error(c.where("pregrasp") + ": pre-grasp distances must be positive");
+  if (!(g.opening_margin >= 0)) throw Error(c.where("opening_margin") + ": must not be negative");
   return g;
 }
 
