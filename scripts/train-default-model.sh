@@ -52,17 +52,8 @@ epochs=30
 train=(train --dataset "$data" --backbone ggcnn2 --bins 3 --size 160 --crop 160 --width-scale 100
   --masked-geometry --epochs "$epochs" --batch 8 --precision bf16 --seed 1 --threads 1)
 # Trains MAPS into OUT, going on from a checkpoint, and doing nothing when it is over.
-train_maps() {
-  local maps="$1" out="$2" state="$2/checkpoint/state.json"
-  if [ ! -f "$state" ]; then
-    "$bin" "${train[@]}" --maps "$maps" --out "$out"
-  elif grep -q '"stopped": true' "$state" ||
-    [ "$(sed -n 's/^  "epoch": \([0-9]*\).*/\1/p' "$state")" -ge $((epochs - 1)) ]; then
-    echo "$out: trained already"
-  else
-    "$bin" "${train[@]}" --maps "$maps" --out "$out" --resume
-  fi
-}
+source "$here/scripts/train_resumable.sh"
+train_maps() { train_resumable "$epochs" "$2" "$bin" "${train[@]}" --maps "$1"; }
 trained="$here/results/training/default_orange_maps"
 if [ "$baseline" = 1 ]; then
   train_maps ggcnn "$here/results/training/default_ggcnn_maps" &

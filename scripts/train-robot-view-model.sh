@@ -37,14 +37,7 @@ epochs=30
 out="$here/results/training/robot_view"
 train=(train --dataset "$data" --backbone ggcnn2 --bins 3 --size 160 --crop 160 --width-scale 100
   --masked-geometry --epochs "$epochs" --batch 8 --precision bf16 --seed 1 --threads 2
-  --maps orange --out "$out")
-state="$out/checkpoint/state.json"
-if [ ! -f "$state" ]; then
-  "$bin" "${train[@]}"
-elif grep -q '"stopped": true' "$state" ||
-  [ "$(sed -n 's/^  "epoch": \([0-9]*\).*/\1/p' "$state")" -ge $((epochs - 1)) ]; then
-  echo "$out: trained already"
-else
-  "$bin" "${train[@]}" --resume
-fi
+  --maps orange)
+source "$here/scripts/train_resumable.sh"
+train_resumable "$epochs" "$out" "$bin" "${train[@]}"
 echo "$out: $(sed -n 's/.*"val_iou_0.25": *\([0-9.]*\).*/val IoU@0.25 \1/p' "$out/card.json")"
