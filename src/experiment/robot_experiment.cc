@@ -140,8 +140,8 @@ RobotRunSummary runRobotExperiment(const RobotExperiment& e, const std::string& 
 
 namespace {
 
-const char* const kReasons[] = {"held",    "no_feasible_grasp", "plan_failed", "missed",
-                                "slipped", "dropped",           "sim_error"};
+const char* const kReasons[] = {"held",        "no_feasible_grasp", "plan_failed", "missed",
+                                "knocked_off", "slipped",           "dropped",     "sim_error"};
 
 struct Tally {
   int trials = 0, successes = 0;

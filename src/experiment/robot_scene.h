@@ -1,5 +1,5 @@
 // experiment: the robot's standard scene, shared by the robot hold and the robot view: the robot
-// at the origin facing +x, fixed base, and the table in front of it.
+// at the origin facing +x, fixed base, the table in front of it and the floor under both.
 #pragma once
 
 #include <string>
@@ -11,8 +11,8 @@
 
 namespace orangesim::experiment {
 
-// Adds the 1.2 x 0.8 m table (top at `table_height`, centred 0.8 m ahead) and the TIAGo++-like
-// robot ("robot") to `world`; returns the robot.
+// Adds the 1.2 x 0.8 m table (top at `table_height`, centred 0.8 m ahead), the 6 x 6 m floor
+// (top at z = 0) and the TIAGo++-like robot ("robot") to `world`; returns the robot.
 sim::Body& addRobotAtTable(sim::World& world, const std::string& project_root, double table_height);
 // The same with the robot's URDF parsed already (robotUrdfPath), for many trials.
 sim::Body& addRobotAtTable(sim::World& world, const sim::UrdfFile& robot, double table_height);

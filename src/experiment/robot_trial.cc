@@ -365,6 +365,18 @@ void RobotTrials::Impl::execute(const RobotTrialScenario& sc, sim::World& world,
   for (const sim::ContactPoint& p : world.contacts("object", "robot"))
     touching = touching || isEffectorLink(arm, p.link_a) || isEffectorLink(arm, p.link_b);
   const double pushed = (object.linkPose(-1).translation() - before_close).norm();
+  // An object under the table top has been pushed off it (by the approach or the closing) and
+  // lies on the floor: a physical failure, told apart from the solver throwing it.
+  const double below_table = sc.table_height - object.worldBounds().min().z();
+  if (below_table > 0.05) {
+    const Eigen::Vector3d now = object.linkPose(-1).translation();
+    record.reason = "knocked_off";
+    record.detail = fmt::format(
+        "the arm pushed the object off the table: it lies at ({:.2f}, {:.2f}, {:.2f}) m, "
+        "{:.2f} m from where it stood",
+        now.x(), now.y(), now.z(), (now - record.object_position).norm());
+    return;
+  }
   // Closing fingers move an object by centimetres; half a metre is the solver throwing it.
   if (!(pushed < 0.5)) {
     record.reason = "sim_error";

@@ -104,7 +104,8 @@ struct RobotTrialRecord {
   std::vector<BinCandidate> candidates;
   int executed_bin = -1;
   bool success = false;
-  // "held", "no_feasible_grasp", "plan_failed", "missed", "slipped", "dropped", "sim_error"
+  // "held", "no_feasible_grasp", "plan_failed", "missed", "knocked_off" (pushed off the table
+  // before the lift), "slipped", "dropped", "sim_error"
   std::string reason, detail;
   HoldRecord hold;  // the judge's record when the hold was judged
   // Wall time per phase (s) and in all; simulated time (s).

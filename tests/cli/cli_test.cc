@@ -339,8 +339,9 @@ std::map<std::string, int> trialReasons(const std::string& trials_jsonl, int* he
   return reasons;
 }
 
-const std::set<std::string> kTrialReasons{"held",    "no_feasible_grasp", "plan_failed", "missed",
-                                          "slipped", "dropped",           "sim_error"};
+const std::set<std::string> kTrialReasons{"held",    "no_feasible_grasp", "plan_failed",
+                                          "missed",  "knocked_off",       "slipped",
+                                          "dropped", "sim_error"};
 
 // experiments/ci/one_object.yaml: one trial per arm end to end (camera, shipped model, planner,
 // physics) with a known outcome each, the summary beside the paper's table, and --resume.

@@ -1,13 +1,16 @@
 // The robot's home posture at its table: collision-free with the planner's margin, touching
 // itself nowhere it does not already touch at the zero posture, and inside the joint limits.
+// The floor catches what falls off the table.
 #include "experiment/robot_scene.h"
 
 #include <set>
 
 #include <gtest/gtest.h>
 
+#include "experiment/hold.h"
 #include "plan/collision.h"
 #include "sim/body.h"
+#include "sim/joint_controller.h"
 
 namespace orangesim::experiment {
 namespace {
@@ -48,6 +51,22 @@ TEST(RobotScene, TheHomePostureIsClearOfTheTableAndOfItself) {
     EXPECT_LE(position, j.upper) << joint;
     EXPECT_NEAR(robot.jointPosition(joint), position, 1e-6) << joint;
   }
+}
+
+// An object pushed off the table lands on the floor (top at z = 0) and stays there, where the
+// trial can see it and call it knocked off, instead of falling without end.
+TEST(RobotScene, TheFloorCatchesWhatFallsOffTheTable) {
+  sim::World world;
+  sim::Body& robot = addRobotAtTable(world, ORANGESIM_SOURCE_DIR, 0.72);
+  setRobotHome(robot);
+  sim::JointPositionController servos(world, robot, robotServoedJoints());  // as in a trial
+  // Beside the table (its edge at y = 0.4 m), at the table's height.
+  sim::Body& can =
+      world.addBody(sim::loadUrdf(objectUrdfPath(ORANGESIM_SOURCE_DIR, "001_chips_can")),
+                    poseAt(0.8, 0.6, 0.75), false, "object");
+  world.stepFor(2.0);
+  EXPECT_NEAR(can.worldBounds().min().z(), 0.0, 0.01);
+  EXPECT_LT(can.baseLinearVelocity().norm(), 0.05);
 }
 
 }  // namespace
