@@ -12,7 +12,7 @@ HoldJudge::HoldJudge(const JudgeSettings& settings, double table_height, std::st
       effector_(std::move(effector)) {}
 
 double HoldJudge::lowestAboveTable(const sim::Body& object) const {
-  return object.worldBounds().min().z() - table_height_;
+  return object.lowestZ() - table_height_;
 }
 
 void HoldJudge::start(const sim::World& world, const sim::Body& object, const Pose& tcp) {

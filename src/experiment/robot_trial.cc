@@ -367,7 +367,7 @@ void RobotTrials::Impl::execute(const RobotTrialScenario& sc, sim::World& world,
   const double pushed = (object.linkPose(-1).translation() - before_close).norm();
   // An object under the table top has been pushed off it (by the approach or the closing) and
   // lies on the floor: a physical failure, told apart from the solver throwing it.
-  const double below_table = sc.table_height - object.worldBounds().min().z();
+  const double below_table = sc.table_height - object.lowestZ();
   if (below_table > 0.05) {
     const Eigen::Vector3d now = object.linkPose(-1).translation();
     record.reason = "knocked_off";

@@ -1,9 +1,12 @@
 #include "sim/body.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
@@ -94,6 +97,41 @@ Eigen::AlignedBox3d Body::worldBounds() const {
     box.extend(toEigen(hi));
   }
   return box;
+}
+
+namespace {
+
+// The lowest world z of `shape` at `pose`: a convex shape's support point along -z, a compound's
+// lowest child; other shapes (none in a URDF body) by their bounding box.
+double lowestZOf(const btCollisionShape* shape, const btTransform& pose) {
+  if (shape->isCompound()) {
+    const auto* compound = static_cast<const btCompoundShape*>(shape);
+    double lowest = INFINITY;
+    for (int i = 0; i < compound->getNumChildShapes(); ++i)
+      lowest = std::min(
+          lowest, lowestZOf(compound->getChildShape(i), pose * compound->getChildTransform(i)));
+    return lowest;
+  }
+  if (shape->isConvex()) {
+    const btVector3 down = pose.getBasis().transpose() * btVector3(0, 0, -1);
+    const btVector3 support =
+        static_cast<const btConvexShape*>(shape)->localGetSupportingVertex(down);
+    return double((pose * support).z());
+  }
+  btVector3 lo, hi;
+  shape->getAabb(pose, lo, hi);
+  return double(lo.z());
+}
+
+}  // namespace
+
+double Body::lowestZ() const {
+  double lowest = INFINITY;
+  for (const btMultiBodyLinkCollider* c : colliders_) {
+    if (c->getBroadphaseHandle() && c->getBroadphaseHandle()->m_collisionFilterMask == 0) continue;
+    lowest = std::min(lowest, lowestZOf(c->getCollisionShape(), c->getWorldTransform()));
+  }
+  return lowest;
 }
 
 btMultiBodyLinkCollider* Body::collider(int link) const {

@@ -73,8 +73,12 @@ class Body {
   void resetJoint(const std::string& joint, double position, double velocity = 0);
 
   Eigen::Vector3d baseLinearVelocity() const;
-  // World-frame bounding box of all colliders (m), for judging heights above a table.
+  // World-frame bounding box of all colliders (m). Bullet bounds a turned shape by its turned
+  // local box, so it can reach centimetres past the shape itself.
   Eigen::AlignedBox3d worldBounds() const;
+  // The height (m, world z) of the body's lowest point: exact for convex shapes (their support
+  // point, collision margin included), for judging heights above a table.
+  double lowestZ() const;
 
   // Friction coefficients of one link's collider (-1: root); a negative coefficient keeps the
   // current one. Bullet multiplies the two bodies' lateral coefficients in a contact.

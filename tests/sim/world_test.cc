@@ -7,6 +7,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "sim/mesh.h"
+#include "testutil/temp_dir.h"
+
 namespace orangesim::sim {
 namespace {
 
@@ -37,6 +40,31 @@ TEST(World, BoxSettlesOnTheTable) {
   double force = 0;
   for (const auto& c : contacts) force += c.normal_force;
   EXPECT_NEAR(force, 0.5 * 9.81, 0.2);  // the table carries the box's weight
+}
+
+// A turned hull's lowest point is its support point; its bounding box reaches lower. An
+// octahedron of half-diagonal a turned 45 degrees about x has vertices a / sqrt(2) below its
+// centre, while Bullet's box about it (the turned local box) reaches a * sqrt(2) down.
+TEST(World, LowestPointOfATurnedHullIsItsSupportPoint) {
+  testing::TempDir dir;
+  const double a = 0.05;
+  TriangleMesh octahedron;
+  octahedron.vertices = {{a, 0, 0}, {-a, 0, 0}, {0, a, 0}, {0, -a, 0}, {0, 0, a}, {0, 0, -a}};
+  octahedron.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                          {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  writeObj(dir / "octahedron.obj", {octahedron});
+  const UrdfFile urdf = parseUrdf(
+      "<robot name='o'><link name='o'><inertial><mass value='0.1'/><inertia ixx='1e-4' ixy='0' "
+      "ixz='0' iyy='1e-4' iyz='0' izz='1e-4'/></inertial><collision><geometry><mesh filename='" +
+          (dir / "octahedron.obj") + "'/></geometry></collision></link></robot>",
+      dir / "o.urdf");
+  World world;
+  Pose pose = poseAt(0, 0, 0.5);
+  pose.rotate(Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitX()));
+  const Body& body = world.addBody(urdf, pose, false, "o");
+  const double margin = world.settings().collision_margin;
+  EXPECT_NEAR(body.lowestZ(), 0.5 - a / std::sqrt(2.0) - margin, 1e-4);
+  EXPECT_LT(body.worldBounds().min().z(), 0.5 - 1.2 * a);
 }
 
 // A box on a plane tilted by `deg` slides once tan(angle) exceeds the friction coefficient
