@@ -14,13 +14,18 @@ placement:
   # reaches pre-grasps along the head camera's rays; nearer, they crowd the head and torso (at
   # 0.65 m the gripper held 8 of 25, docs/RESULTS.md).
   position: [0.75, 0.0]
+  # m sideways towards the arm under test (+y for the left, -y for the right), in its own half of
+  # the workspace.
+  toward_arm: 0.2
   noise: 0.03            # m, uniform in +-noise along x and y
   yaw: random            # rad, or random (uniform over a full turn)
 table: {height: 0.72}
 approach: {along: ray, speed: 0.05}
 # The hand wraps the object from the side at half its height (the free hand's hold); along the ray
 # its palm came down on the top, and it held 1 of 25.
-grasp: {right: {approach: side}}
+# Objects too low to wrap level at half their height (the pear, the mug, the brick) are wrapped
+# pitched 46 degrees down, the TCP down to 4 cm over the table.
+grasp: {right: {approach: side, low_pitch: 0.8, low_clearance: 0.04}}
 motion: {close_time: 1.5, lift: 0.2, lift_speed: 0.05}
 planning: {planner: rrtconnect, time_limit: 1.0, margin: 0.01}
 judge: {hold_time: 10.0}

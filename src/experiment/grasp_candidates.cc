@@ -80,16 +80,48 @@ Eigen::Vector3d surfaceNormal(const cv::Mat& depth, const render::Camera& camera
   return n;
 }
 
+// The highest point the depth image shows within `radius` m (horizontally) of `surface`: the top
+// of the object there, wherever on it the grasp centre fell.
+double highestNear(const cv::Mat& depth, const render::Camera& camera, double row, double col,
+                   const Eigen::Vector3d& surface, double radius) {
+  const double d = (camera.worldFromOptical().inverse() * surface).z();
+  const int reach = std::max(2, int(std::ceil(2 * radius * camera.intrinsics().fx / d)));
+  const int r0 = int(std::lround(row)), c0 = int(std::lround(col));
+  double top = surface.z();
+  for (int r = r0 - reach; r <= r0 + reach; ++r)
+    for (int c = c0 - reach; c <= c0 + reach; ++c) {
+      const float z = valueAt(depth, r, c);
+      if (!(z > 0) || !std::isfinite(z)) continue;
+      const Eigen::Vector3d p = camera.deproject(c + 0.5, r + 0.5, z);
+      if ((p - surface).head<2>().norm() <= radius) top = std::max(top, p.z());
+    }
+  return top;
+}
+
 // kSide: from the surface point seen at the centre, a level line at half the object's height
-// there, marched towards the object in 2 mm steps until it passes behind the surface the depth
-// image shows: the object's front at that height.
+// there (pitched down for low objects), marched towards the object in 2 mm steps until it passes
+// behind the surface the depth image shows: the object's front at that height.
 bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                const CandidateOptions& o, const GraspPlacement& placement,
                const Eigen::Vector3d& surface, const Eigen::Vector3d& ray, GraspCandidate& out) {
   Eigen::Vector3d approach(ray.x(), ray.y(), 0);
   if (approach.norm() < 1e-6) return false;  // looking straight down: no side to come from
   approach.normalize();
-  const double height = std::max(0.5 * (surface.z() - placement.floor_z), placement.side_clearance);
+  const Eigen::Vector3d closing = Eigen::Vector3d::UnitZ().cross(approach);
+  // Too low to wrap level at half its height (its top within 5 cm, under twice the clearance):
+  // the wrap pitches down, its forearm higher above the table, so the TCP may come lower.
+  const double half = 0.5 * (surface.z() - placement.floor_z);
+  double clearance = placement.side_clearance;
+  const bool low = placement.low_pitch > 0 &&
+                   highestNear(depth, camera, rect.center.row, rect.center.col, surface, 0.05) -
+                           placement.floor_z <
+                       2 * clearance;
+  if (low) {
+    approach = std::cos(placement.low_pitch) * approach -
+               std::sin(placement.low_pitch) * Eigen::Vector3d::UnitZ();
+    clearance = placement.low_clearance;
+  }
+  const double height = std::max(half, clearance);
   const Eigen::Vector3d start =
       Eigen::Vector3d(surface.x(), surface.y(), placement.floor_z + height) - 0.3 * approach;
   const Pose optical_from_world = camera.worldFromOptical().inverse();
@@ -104,8 +136,7 @@ bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render:
   }
   if (!front) return false;
   out.opening = metricOpening(rect, (optical_from_world * *front).z(), camera, o, placement);
-  out.tcp =
-      tcpPose(approach, Eigen::Vector3d::UnitZ().cross(approach), *front + o.descent * approach);
+  out.tcp = tcpPose(approach, closing, *front + o.descent * approach);
   return true;
 }
 

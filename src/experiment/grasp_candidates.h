@@ -58,6 +58,7 @@ enum class ApproachAxis {
   // centre's surface point (from the depth and floor_z; at least side_clearance above the
   // floor), the closing level too: the side wrap of a power grasp, where the free hand holds
   // the YCB objects. The rectangle gives the place and the opening; its angle is not used.
+  // Objects too low for that are wrapped pitched down (GraspPlacement::low_pitch).
   kSide,
 };
 struct GraspPlacement {
@@ -68,6 +69,12 @@ struct GraspPlacement {
   // material.
   double opening_margin = 0;
   double side_clearance = 0.05;  // m, kSide: the TCP's least height above the floor
+  // kSide on an object too low to be wrapped level at half its height (the highest point seen
+  // within 5 cm of the centre under twice side_clearance): the approach pitches down by
+  // low_pitch (rad; 0 keeps it level), the closing stays level, and the TCP may come down to
+  // low_clearance above the floor.
+  double low_pitch = 0;
+  double low_clearance = 0.04;
 };
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                    const CandidateOptions& options, GraspCandidate& out,

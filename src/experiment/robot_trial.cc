@@ -511,9 +511,9 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
       for (Arm arm : {sc.arm, sc.arm == Arm::kLeft ? Arm::kRight : Arm::kLeft}) {
         const ArmGraspSettings& gs = sc.grasp.at(arm);
         GraspCandidate placed;
-        if (!graspFromRect(g.rect, depth, camera, gs.placement, placed,
-                           GraspPlacement{sc.table_height, gs.approach, gs.opening_margin,
-                                          gs.side_clearance})) {
+        GraspPlacement aim = gs.aim;
+        aim.floor_z = sc.table_height;
+        if (!graspFromRect(g.rect, depth, camera, gs.placement, placed, aim)) {
           c.arms[arm].why_not =
               "not_placed: no depth at its centre, or the fingers cannot reach down the object";
           continue;

@@ -40,9 +40,9 @@ struct ArmGraspSettings {
   // How the TCP is placed from the depth (grasp_candidates.h): how far beyond the surface, how
   // far the fingers reach beyond the TCP, the widest opening.
   CandidateOptions placement;
-  ApproachAxis approach = ApproachAxis::kRay;  // what the approach follows
-  double opening_margin = 0.015;               // m opened beyond the proposed width on each side
-  double side_clearance = 0.06;  // m, the side approach's least height above the table
+  // What the approach follows, the opening margin and the side wrap's heights; floor_z is the
+  // table's, set per trial. Defaults: along the ray, 1.5 cm margin, the side wrap 6 cm up.
+  GraspPlacement aim{0, ApproachAxis::kRay, 0.015, 0.06};
   // m the hand's grasp frame moves along its closing axis (towards the fingers) so that the
   // object sits deeper in the hand, towards the thumb: with the object centred on the frame the
   // fingertips alone reached it, 1.5 cm deeper the hand on the arm held the chips can.

@@ -1,5 +1,6 @@
 #include "experiment/scenario_io.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
@@ -326,19 +327,24 @@ ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
 
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
   c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance", "approach",
-               "opening_margin", "side_clearance", "palm_shift"});
+               "opening_margin", "side_clearance", "low_pitch", "low_clearance", "palm_shift"});
   g.pregrasp = c.number("pregrasp", g.pregrasp);
   g.min_pregrasp = c.number("min_pregrasp", g.min_pregrasp);
   g.placement.descent = c.number("descent", g.placement.descent);
   g.placement.pad_reach = c.number("pad_reach", g.placement.pad_reach);
   g.placement.plane_clearance = c.number("clearance", g.placement.plane_clearance);
-  if (c.has("approach")) g.approach = parseApproachAxis(c, "approach");
-  g.opening_margin = c.number("opening_margin", g.opening_margin);
-  g.side_clearance = c.number("side_clearance", g.side_clearance);
+  if (c.has("approach")) g.aim.approach = parseApproachAxis(c, "approach");
+  g.aim.opening_margin = c.number("opening_margin", g.aim.opening_margin);
+  g.aim.side_clearance = c.number("side_clearance", g.aim.side_clearance);
+  g.aim.low_pitch = c.number("low_pitch", g.aim.low_pitch);
+  g.aim.low_clearance = c.number("low_clearance", g.aim.low_clearance);
   g.palm_shift = c.number("palm_shift", g.palm_shift);
   if (!(g.pregrasp > 0) || !(g.min_pregrasp > 0))
     throw Error(c.where("pregrasp") + ": pre-grasp distances must be positive");
-  if (!(g.opening_margin >= 0)) throw Error(c.where("opening_margin") + ": must not be negative");
+  if (!(g.aim.opening_margin >= 0))
+    throw Error(c.where("opening_margin") + ": must not be negative");
+  if (!(g.aim.low_pitch >= 0 && g.aim.low_pitch < 1.5))
+    throw Error(c.where("low_pitch") + ": must be in [0, 1.5) rad (0 keeps the wrap level)");
   return g;
 }
 
@@ -376,11 +382,16 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
 
   RobotTrialScenario base;
   const Config placement = c.section("placement");
-  placement.allowOnly({"position", "noise", "yaw"});
+  placement.allowOnly({"position", "toward_arm", "noise", "yaw"});
   if (placement.has("position")) {
     const auto xy = placement.numbers("position", 2);
     base.object_position = {xy[0], xy[1]};
   }
+  // m sideways towards the executing arm: the left arm's trials put the object at +y, the
+  // right's at -y.
+  const double toward_arm = placement.number("toward_arm", 0.0);
+  if (!(std::abs(toward_arm) <= 0.4))
+    throw Error(placement.where("toward_arm") + ": must be within 0.4 m (the table's half width)");
   base.position_noise = placement.number("noise", base.position_noise);
   if (base.position_noise < 0) throw Error(placement.where("noise") + ": must not be negative");
   if (placement.has("yaw") && placement.text("yaw") != "random") {
@@ -395,7 +406,7 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   // The arms' approach, unless an arm's grasp section names its own.
   if (approach.has("along")) {
     const ApproachAxis along = parseApproachAxis(approach, "along");
-    for (auto& [arm, g] : base.grasp) g.approach = along;
+    for (auto& [arm, g] : base.grasp) g.aim.approach = along;
   }
   base.approach_speed = approach.number("speed", base.approach_speed);
   const Config grasp = c.section("grasp");
@@ -427,6 +438,7 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
     RobotTrialScenario s = base;
     s.name = e.name;
     s.arm = arm;
+    s.object_position.y() += arm == Arm::kLeft ? toward_arm : -toward_arm;
     // The hand's 10-20 g phalanges need a finer step than the gripper (PHYSICS.md).
     sim::WorldSettings physics;
     if (arm == Arm::kRight) physics.time_step = 1.0 / 1000;

@@ -114,6 +114,32 @@ TEST(GraspFromRect, TheSideApproachComesLevelIntoTheFrontAtHalfTheHeight) {
   EXPECT_NEAR(g.tcp.translation().z(), 0.15, 1e-9);
 }
 
+// An object too low to wrap level at half its height is wrapped pitched down: the approach
+// tilts by low_pitch, the closing stays level, and the line through half the height meets the
+// front higher up. A tall one stays level.
+TEST(GraspFromRect, TheSideApproachPitchesDownOnlyForLowObjects) {
+  const Scene s = boxScene();
+  CandidateOptions o;
+  GraspCandidate g;
+  GraspPlacement side{0.0, ApproachAxis::kSide};
+  side.low_pitch = 0.6;
+  side.low_clearance = 0.05;
+  side.side_clearance = 0.03;  // the 0.2 m box is more than twice that: level
+  ASSERT_TRUE(graspFromRect(rectAt(s, {0.55, 0.0, 0.2}), s.depth, s.camera, o, g, side));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), {1, 0, 0}), 1.0);
+
+  side.side_clearance = 0.15;  // now it is low
+  ASSERT_TRUE(graspFromRect(rectAt(s, {0.55, 0.0, 0.2}), s.depth, s.camera, o, g, side));
+  const Eigen::Vector3d pitched(std::cos(0.6), 0, -std::sin(0.6));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), pitched), 1.0);
+  EXPECT_NEAR(std::abs(g.tcp.rotation().col(1).y()), 1.0, 1e-9);
+  // Through (0.55, 0, 0.1), half the height at the centre (over low_clearance), down to the
+  // front at x = 0.5; then `descent` on along the approach.
+  const Eigen::Vector3d front(0.5, 0, 0.1 + 0.05 * std::tan(0.6));
+  EXPECT_LT((g.tcp.translation() - (front + o.descent * pitched)).norm(), 0.004)
+      << g.tcp.translation().transpose();
+}
+
 // A robot opens wider than the rectangle, within its stroke.
 TEST(GraspFromRect, TheOpeningMarginWidensTheOpeningUpToTheStroke) {
   const Scene s = boxScene();

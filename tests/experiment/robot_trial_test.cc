@@ -68,6 +68,21 @@ TEST(RobotTrial, BadExperimentFilesNameTheirMistake) {
               ::testing::ThrowsMessage<Error>(HasSubstr("paper.left")));
   EXPECT_THAT([&] { load("objects: [016_pear]\napproach: {along: sideways}\n"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("approach.along")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\nplacement: {toward_arm: 0.5}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("placement.toward_arm")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\ngrasp: {right: {low_pitch: 2}}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("grasp.right.low_pitch")));
+}
+
+// toward_arm puts the object on the executing arm's side: +y for the left arm, -y for the right.
+TEST(RobotTrial, TheObjectMayStandTowardsTheArmUnderTest) {
+  testing::TempDir dir;
+  const std::string path = dir / "e.yaml";
+  std::ofstream(path)
+      << "objects: [016_pear]\nplacement: {position: [0.7, 0.05], toward_arm: 0.2}\n";
+  const RobotExperiment e = loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
+  EXPECT_TRUE(e.scenarios.at(Arm::kLeft).object_position.isApprox(Eigen::Vector2d(0.7, 0.25)));
+  EXPECT_TRUE(e.scenarios.at(Arm::kRight).object_position.isApprox(Eigen::Vector2d(0.7, -0.15)));
 }
 
 // The approach for both arms, and an arm's own where its grasp section names one.
@@ -79,15 +94,16 @@ TEST(RobotTrial, EachArmMayApproachItsOwnWay) {
   const RobotExperiment e = loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
   for (Arm arm : {Arm::kLeft, Arm::kRight}) {
     const auto& grasp = e.scenarios.at(arm).grasp;
-    EXPECT_EQ(grasp.at(Arm::kLeft).approach, ApproachAxis::kOpticalAxis);
-    EXPECT_EQ(grasp.at(Arm::kRight).approach, ApproachAxis::kSurfaceNormal);
+    EXPECT_EQ(grasp.at(Arm::kLeft).aim.approach, ApproachAxis::kOpticalAxis);
+    EXPECT_EQ(grasp.at(Arm::kRight).aim.approach, ApproachAxis::kSurfaceNormal);
     EXPECT_DOUBLE_EQ(grasp.at(Arm::kRight).palm_shift, 0.02);
   }
   // The YCB experiment's hand wraps from the side, the gripper along the ray.
   const RobotExperiment ycb = loadRobotExperiment(
       std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ycb_per_arm.yaml", ORANGESIM_SOURCE_DIR);
-  EXPECT_EQ(ycb.scenarios.at(Arm::kRight).grasp.at(Arm::kRight).approach, ApproachAxis::kSide);
-  EXPECT_EQ(ycb.scenarios.at(Arm::kLeft).grasp.at(Arm::kLeft).approach, ApproachAxis::kRay);
+  EXPECT_EQ(ycb.scenarios.at(Arm::kRight).grasp.at(Arm::kRight).aim.approach, ApproachAxis::kSide);
+  EXPECT_GT(ycb.scenarios.at(Arm::kRight).grasp.at(Arm::kRight).aim.low_pitch, 0.0);
+  EXPECT_EQ(ycb.scenarios.at(Arm::kLeft).grasp.at(Arm::kLeft).aim.approach, ApproachAxis::kRay);
 }
 
 // A grasp across the middle of the head image, where the head looks: the object's centre.
