@@ -85,6 +85,7 @@ Eigen::Vector3d surfaceNormal(const cv::Mat& depth, const render::Camera& camera
 double highestNear(const cv::Mat& depth, const render::Camera& camera, double row, double col,
                    const Eigen::Vector3d& surface, double radius) {
   const double d = (camera.worldFromOptical().inverse() * surface).z();
+  // Twice the span at the centre's depth: what stands nearer the camera looks larger.
   const int reach = std::max(2, int(std::ceil(2 * radius * camera.intrinsics().fx / d)));
   const int r0 = int(std::lround(row)), c0 = int(std::lround(col));
   double top = surface.z();
@@ -108,8 +109,9 @@ bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render:
   if (approach.norm() < 1e-6) return false;  // looking straight down: no side to come from
   approach.normalize();
   const Eigen::Vector3d closing = Eigen::Vector3d::UnitZ().cross(approach);
-  // Too low to wrap level at half its height (its top within 5 cm, under twice the clearance):
-  // the wrap pitches down, its forearm higher above the table, so the TCP may come lower.
+  // Too low to wrap level at half its height (the highest point seen within 5 cm under twice the
+  // clearance): the wrap pitches down, the palm's lower edge and the forearm swing up off the
+  // table, so the TCP may come lower.
   const double half = 0.5 * (surface.z() - placement.floor_z);
   double clearance = placement.side_clearance;
   const bool low = placement.low_pitch > 0 &&
