@@ -4,5 +4,7 @@ name: ci_one_object
 objects: [016_pear]
 arms: [left, right]
 trials: 1
-seed: 3
-placement: {position: [0.75, 0.0], noise: 0.03, yaw: random}
+seed: 1
+# Placed and grasped as in experiments/ycb_per_arm.yaml.
+placement: {position: [0.75, 0.0], toward_arm: 0.2, noise: 0.03, yaw: random}
+grasp: {right: {approach: side, low_pitch: 0.8, low_clearance: 0.04}}

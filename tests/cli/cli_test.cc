@@ -361,6 +361,12 @@ TEST(Cli, RunOneObjectPerArmWritesTrialsAndResumes) {
     trials += n;
   }
   EXPECT_EQ(trials, 2);
+  // The gripper holds the pear: it did in each of the YCB experiment's five trials and in this
+  // file's seeds 1 to 3.
+  const std::string jsonl = readFile(out + "/trials.jsonl");
+  const std::string left = jsonl.substr(0, jsonl.find('\n'));
+  EXPECT_THAT(left, HasSubstr("\"arm\":\"left\""));
+  EXPECT_THAT(left, HasSubstr("\"reason\":\"held\""));
   EXPECT_TRUE(std::filesystem::exists(out + "/summary.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/images/016_pear_left_0_grasps.png"));
   EXPECT_TRUE(std::filesystem::exists(out + "/images/016_pear_right_0_final.png"));
