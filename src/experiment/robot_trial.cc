@@ -515,7 +515,10 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
         aim.floor_z = sc.table_height;
         if (!graspFromRect(g.rect, depth, camera, gs.placement, placed, aim)) {
           c.arms[arm].why_not =
-              "not_placed: no depth at its centre, or the fingers cannot reach down the object";
+              aim.approach == ApproachAxis::kSide
+                  ? "not_placed: no depth at its centre, or the side wrap's line meets no front"
+                  : "not_placed: no depth at its centre, or the fingers cannot reach down the "
+                    "object";
           continue;
         }
         if (arm == sc.arm) {
