@@ -13,8 +13,10 @@ std::string robotUrdfPath(const std::string& root) {
 sim::Body& addRobotAtTable(sim::World& world, const sim::UrdfFile& robot, double table_height) {
   world.addStaticBox("table", {1.2, 0.8, 0.04}, poseAt(0.8, 0, table_height - 0.02));
   // The floor catches what falls off the table, so the judge sees it land instead of falling
-  // without end. The base's underside is 5 cm above it, outside the planner's margin.
-  world.addStaticBox("floor", {6, 6, 0.02}, poseAt(0, 0, -0.01));
+  // without end. The base's underside is 5 cm above it, outside the planner's margin. Grey, so
+  // that the table stands out in pictures.
+  world.addStaticBox("floor", {6, 6, 0.02}, poseAt(0, 0, -0.01), 1.0,
+                     Eigen::Vector4f(0.35f, 0.35f, 0.37f, 1.0f));
   return world.addBody(robot, Pose::Identity(), true, "robot");
 }
 

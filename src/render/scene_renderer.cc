@@ -167,15 +167,11 @@ void SceneRenderer::draw(const sim::World& world, const Camera& camera, const Id
       drawMesh(*part.mesh, pose.matrix(), part.visual.rgba, id_of(int(b), part.visual.link));
     }
   }
-  // Static boxes carry no material: wood, but a floor grey, so the table stands out in pictures.
-  const Eigen::Vector4f table_colour(0.62f, 0.52f, 0.40f, 1.0f);
-  const Eigen::Vector4f floor_colour(0.35f, 0.35f, 0.37f, 1.0f);
   const auto& boxes = world.staticBoxes();
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     Eigen::Matrix4d m = boxes[i].pose.matrix();
     m.topLeftCorner<3, 3>() *= boxes[i].size.asDiagonal();
-    drawMesh(*unit_box_, m, boxes[i].name == "floor" ? floor_colour : table_colour,
-             id_of(int(bodies.size() + i), ""));
+    drawMesh(*unit_box_, m, boxes[i].rgba, id_of(int(bodies.size() + i), ""));
   }
   glBindVertexArray(0);
 }

@@ -92,7 +92,7 @@ double World::meanSolverIterations() const {
 btMultiBodyDynamicsWorld& World::bullet() { return impl_->world; }
 
 void World::addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Pose& pose,
-                         double friction) {
+                         double friction, const Eigen::Vector4f& rgba) {
   auto* shape = new btBoxShape(toBt(Eigen::Vector3d(size / 2)));
   shape->setMargin(btScalar(settings_.collision_margin));
   impl_->storage.shapes.emplace_back(shape);
@@ -105,7 +105,7 @@ void World::addStaticBox(const std::string& name, const Eigen::Vector3d& size, c
   impl_->storage.objects.emplace_back(body);
   impl_->world.addRigidBody(body);
   impl_->owners[body] = {name, ""};
-  static_boxes_.push_back({name, size, pose});
+  static_boxes_.push_back({name, size, pose, rgba});
 }
 
 Body& World::addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,

@@ -44,13 +44,17 @@ class World {
   const WorldSettings& settings() const { return settings_; }
   double time() const { return time_; }  // s since construction
 
-  // A static box of full `size` (m) centred at `pose`; lateral friction `friction`.
+  // The colour pictures give a static box unless told otherwise: the table's wood.
+  static Eigen::Vector4f woodColour() { return {0.62f, 0.52f, 0.40f, 1.0f}; }
+  // A static box of full `size` (m) centred at `pose`; lateral friction `friction`; drawn in
+  // `rgba` (it plays no part in the physics).
   void addStaticBox(const std::string& name, const Eigen::Vector3d& size, const Pose& pose,
-                    double friction = 1.0);
+                    double friction = 1.0, const Eigen::Vector4f& rgba = woodColour());
   struct StaticBox {
     std::string name;
     Eigen::Vector3d size;  // m, full extents
     Pose pose;             // of its centre
+    Eigen::Vector4f rgba;  // for pictures
   };
   const std::vector<StaticBox>& staticBoxes() const { return static_boxes_; }
 
