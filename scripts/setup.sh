@@ -34,8 +34,8 @@ packages=(
   libtorch-dev libgoogle-perftools-dev libopenblas0-openmp
   # orange/: oneDNN's headers (the library itself comes with libtorch), for inference plans
   libdnnl-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks (python3: the layout check and the golden records' script)
+  libgtest-dev libgmock-dev libbenchmark-dev python3
 )
 
 if [ "$install" = 1 ]; then

@@ -19,33 +19,41 @@ endfunction()
 
 orangesim_test(core_test
   SOURCES core/progress_test.cc core/table_test.cc core/rng_test.cc core/config_test.cc
-          core/worker_pool_test.cc
+          core/worker_pool_test.cc core/atomic_file_test.cc core/clock_test.cc core/error_test.cc
+          core/log_test.cc core/pose_test.cc core/units_test.cc
   LIBS orangesim::core)
 
 orangesim_test(grasp_test
   SOURCES grasp/rectangle_test.cc grasp/maps_test.cc grasp/decode_test.cc grasp/metric_test.cc
-          grasp/formats_test.cc grasp/reconstruction_test.cc grasp/evaluation_test.cc
-          grasp/split_test.cc
+          grasp/jacquard_test.cc grasp/cornell_test.cc
+          grasp/dataset_test.cc grasp/image_io_test.cc grasp/reconstruction_test.cc grasp/evaluation_test.cc
+          grasp/split_test.cc grasp/synthetic_dataset_test.cc grasp/parse_number_test.cc
+          grasp/view_test.cc grasp/rasterize_test.cc grasp/pictures_test.cc
   LIBS orangesim::grasp)
 
 orangesim_test(sim_test
   SOURCES sim/urdf_loader_test.cc sim/world_test.cc sim/mesh_test.cc sim/models_test.cc
-          sim/controllers_test.cc sim/ycb_object_test.cc sim/solver_rows_test.cc
+          sim/joint_controller_test.cc sim/gripper_controller_test.cc
+          sim/hand_controller_test.cc sim/body_test.cc sim/bullet_convert_test.cc
+          sim/scene_test.cc sim/world_settings_test.cc sim/ycb_object_test.cc sim/solver_rows_test.cc
   LIBS orangesim::sim)
 
 orangesim_test(plan_test
   SOURCES plan/kinematics_test.cc plan/collision_test.cc plan/planner_test.cc
+          plan/cartesian_path_test.cc
   LIBS orangesim::plan)
 
 orangesim_test(render_test
   SOURCES render/gl_context_test.cc render/camera_test.cc render/depth_camera_test.cc
-          render/depth_noise_test.cc
+          render/depth_noise_test.cc render/framebuffer_test.cc render/visual_model_test.cc
+          render/scene_renderer_test.cc
   LIBS orangesim::render)
 
 orangesim_test(orange_test
   SOURCES orange/network_test.cc orange/preprocess_test.cc orange/loss_test.cc
           orange/model_test.cc orange/predictor_test.cc orange/schedule_test.cc
-          orange/ablation_test.cc orange/onednn_test.cc
+          orange/ablation_test.cc orange/onednn_test.cc orange/evaluate_test.cc
+          orange/precision_test.cc orange/loss_switches_test.cc
   LIBS orangesim::orange ${TCMALLOC_LIBRARY})
 
 orangesim_test(orange_training_test
@@ -53,12 +61,41 @@ orangesim_test(orange_training_test
   LIBS orangesim::orange ${TCMALLOC_LIBRARY}
   LABEL slow)
 
+orangesim_test(scene_test
+  SOURCES scene/robot_model_test.cc scene/robot_scene_test.cc scene/robot_view_test.cc
+          scene/effector_test.cc scene/free_effector_test.cc
+  LIBS orangesim::scene orangesim::render
+  LABEL slow)
+
+orangesim_test(trial_test
+  SOURCES trial/hold_test.cc trial/robot_hold_test.cc trial/robot_trial_test.cc
+          trial/placement_test.cc trial/arm_grasp_test.cc trial/arm_motion_test.cc
+          trial/execution_test.cc trial/judge_test.cc trial/perception_test.cc
+          trial/pictures_test.cc trial/feasibility_test.cc
+  LIBS orangesim::trial orangesim::scenario orangesim::proposers
+  LABEL slow)
+
+orangesim_test(dataset_test
+  SOURCES dataset/solids_test.cc dataset/object_family_test.cc dataset/dataset_generation_test.cc
+          dataset/scene_file_test.cc dataset/candidates_test.cc dataset/annotation_trial_test.cc
+          dataset/sgt_test.cc
+  LIBS orangesim::dataset orangesim::proposers
+  LABEL slow)
+
+orangesim_test(scenario_test
+  SOURCES scenario/hold_file_test.cc scenario/experiment_file_test.cc scenario/readers_test.cc
+          scenario/records_test.cc
+  LIBS orangesim::scenario)
+
+orangesim_test(proposers_test
+  SOURCES proposers/orange_proposer_test.cc proposers/recorded_test.cc
+          proposers/conformance_test.cc
+  LIBS orangesim::proposers ${TCMALLOC_LIBRARY})
+
 orangesim_test(experiment_test
-  SOURCES experiment/hold_test.cc experiment/robot_hold_test.cc experiment/render_scene_test.cc
-          experiment/object_family_test.cc experiment/dataset_generation_test.cc
-          experiment/robot_scene_test.cc experiment/robot_trial_test.cc
-          experiment/grasp_candidates_test.cc
-  LIBS orangesim::experiment orangesim::plan
+  SOURCES experiment/render_scene_test.cc experiment/robot_experiment_test.cc
+          experiment/summary_test.cc
+  LIBS orangesim::experiment orangesim::proposers
   LABEL slow)
 
 orangesim_test(cli_test
@@ -66,21 +103,35 @@ orangesim_test(cli_test
   LIBS orangesim::core)
 add_dependencies(cli_test orangesim)
 
+# The layout rules of src/ (scripts/check_layout.py).
+orangesim_test(layout_test
+  SOURCES layout/layout_test.cc
+  LIBS orangesim::core)
+
+# The holds and the robot experiment held to their records (about 3 minutes on two cores).
+orangesim_test(golden_test
+  SOURCES cli/golden_records_test.cc
+  LIBS orangesim::core nlohmann_json::nlohmann_json
+  LABEL slow)
+add_dependencies(golden_test orangesim)
+
 if(ORANGESIM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(maps_benchmark benchmark/maps_benchmark.cc)
   target_link_libraries(maps_benchmark PRIVATE orangesim::grasp benchmark::benchmark)
   add_executable(sim_benchmark benchmark/sim_benchmark.cc)
-  target_link_libraries(sim_benchmark PRIVATE orangesim::experiment benchmark::benchmark)
+  target_link_libraries(sim_benchmark PRIVATE orangesim::scenario orangesim::trial
+                        benchmark::benchmark)
   target_compile_definitions(sim_benchmark PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(orange_benchmark benchmark/orange_benchmark.cc)
   target_link_libraries(orange_benchmark PRIVATE orangesim::orange benchmark::benchmark
                         ${TCMALLOC_LIBRARY})
   add_executable(plan_benchmark benchmark/plan_benchmark.cc)
-  target_link_libraries(plan_benchmark PRIVATE orangesim::plan orangesim::experiment
+  target_link_libraries(plan_benchmark PRIVATE orangesim::plan orangesim::scene
                         benchmark::benchmark)
   target_compile_definitions(plan_benchmark PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(render_benchmark benchmark/render_benchmark.cc)
-  target_link_libraries(render_benchmark PRIVATE orangesim::experiment benchmark::benchmark)
+  target_link_libraries(render_benchmark PRIVATE orangesim::scene orangesim::render
+                        benchmark::benchmark)
   target_compile_definitions(render_benchmark PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -8,7 +8,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/error.h"
-#include "experiment/dataset_generation.h"
+#include "dataset/dataset_generation.h"
 #include "grasp/synthetic_dataset.h"
 
 namespace orangesim::cli {
@@ -27,7 +27,7 @@ void runSynth(const SynthArgs& a) {
 }
 
 struct GenerateArgs {
-  experiment::DatasetOptions o;
+  dataset::DatasetOptions o;
   std::string objects = "all";
   std::vector<double> distance{o.min_distance, o.max_distance};
   std::string root = defaultProjectRoot();
@@ -38,12 +38,12 @@ void runGenerate(GenerateArgs& a) {
   if (a.objects == "ycb") {
     a.o.ycb = true;
   } else {
-    a.o.families = experiment::parseObjectFamilies(a.objects);
+    a.o.families = dataset::parseObjectFamilies(a.objects);
   }
   a.o.min_distance = a.distance.at(0);
   a.o.max_distance = a.distance.at(1);
   a.o.progress = !a.no_progress;
-  const experiment::DatasetSummary s = experiment::generateDataset(a.o, a.root);
+  const dataset::DatasetSummary s = dataset::generateDataset(a.o, a.root);
   const int made = s.images - s.resumed;
   if (made == 0) {
     std::cout << fmt::format("{}: complete already ({} images of {} objects), nothing to make\n",
@@ -60,12 +60,7 @@ void runGenerate(GenerateArgs& a) {
       double(s.lines) / std::max(1, made));
 }
 
-}  // namespace
-
-void addDatasetCommand(CLI::App& app) {
-  CLI::App* dataset = app.add_subcommand("dataset", "Make grasp datasets in Jacquard's layout");
-  dataset->require_subcommand(1, 1);
-
+void addSynthCommand(CLI::App* dataset) {
   auto args = std::make_shared<SynthArgs>();
   CLI::App* synth = dataset->add_subcommand(
       "synth", "Analytic sample: boxes and cylinders seen from above, dense antipodal annotations");
@@ -87,9 +82,32 @@ void addDatasetCommand(CLI::App& app) {
                   "also write _stereo_depth.tiff (depth + noise)");
   synth->add_flag("--no-progress", args->no_progress, "no progress bar");
   synth->callback([args] { runSynth(*args); });
+}
 
+// generate's options on the camera: size, field of view, tilt, distance.
+void addCameraOptions(CLI::App* g, GenerateArgs& gen) {
+  dataset::DatasetOptions& o = gen.o;
+  g->add_option("--size", o.image_size, "image size in pixels (square)")
+      ->check(CLI::Range(64, 4096))
+      ->capture_default_str();
+  g->add_option("--fov", o.fov_deg, "camera field of view, degrees")
+      ->check(CLI::Range(10.0, 120.0))
+      ->capture_default_str();
+  g->add_option("--max-tilt", o.max_tilt_deg,
+                "camera tilt from straight down, drawn up to this many degrees (the robot's "
+                "head camera looks down at about 40)")
+      ->capture_default_str();
+  g->add_option("--min-tilt", o.min_tilt_deg, "the least camera tilt drawn, degrees")
+      ->capture_default_str();
+  g->add_option("--distance", gen.distance, "camera distance to the object's centre, MIN,MAX in m")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str();
+}
+
+void addGenerateCommand(CLI::App* dataset) {
   auto gen = std::make_shared<GenerateArgs>();
-  experiment::DatasetOptions& o = gen->o;
+  dataset::DatasetOptions& o = gen->o;
   CLI::App* g = dataset->add_subcommand(
       "generate",
       "Jacquard's way in the simulator: drop objects, render, execute candidate grasps with the "
@@ -112,22 +130,7 @@ void addDatasetCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   g->add_flag("--resume", o.resume, "go on with a dataset that was stopped");
-  g->add_option("--size", o.image_size, "image size in pixels (square)")
-      ->check(CLI::Range(64, 4096))
-      ->capture_default_str();
-  g->add_option("--fov", o.fov_deg, "camera field of view, degrees")
-      ->check(CLI::Range(10.0, 120.0))
-      ->capture_default_str();
-  g->add_option("--max-tilt", o.max_tilt_deg,
-                "camera tilt from straight down, drawn up to this many degrees (the robot's "
-                "head camera looks down at about 40)")
-      ->capture_default_str();
-  g->add_option("--min-tilt", o.min_tilt_deg, "the least camera tilt drawn, degrees")
-      ->capture_default_str();
-  g->add_option("--distance", gen->distance, "camera distance to the object's centre, MIN,MAX in m")
-      ->delimiter(',')
-      ->expected(2)
-      ->capture_default_str();
+  addCameraOptions(g, *gen);
   g->add_option("--upright", o.upright,
                 "share of the objects stood upright as made (a random turn about the vertical) "
                 "instead of dropped from a random orientation")
@@ -147,6 +150,15 @@ void addDatasetCommand(CLI::App& app) {
   g->add_option("--root", gen->root, "project folder holding robots/ and objects/");
   g->add_flag("--no-progress", gen->no_progress, "no progress bar");
   g->callback([gen] { runGenerate(*gen); });
+}
+
+}  // namespace
+
+void addDatasetCommand(CLI::App& app) {
+  CLI::App* dataset = app.add_subcommand("dataset", "Make grasp datasets in Jacquard's layout");
+  dataset->require_subcommand(1, 1);
+  addSynthCommand(dataset);
+  addGenerateCommand(dataset);
 }
 
 }  // namespace orangesim::cli

@@ -7,7 +7,9 @@
 #include "cli/options.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "experiment/scenario_io.h"
+#include "scenario/hold_file.h"
+#include "scenario/records.h"
+#include "scene/robot_model.h"
 
 namespace orangesim::cli {
 namespace {
@@ -23,9 +25,10 @@ struct HoldArgs {
 void runRobotHold(const Config& c, const HoldArgs& a) {
   if (a.perturb > 0)
     throw Error(c.origin() + ": --perturb moves free-floating grasps; the robot's grasp is fixed");
-  experiment::RobotHoldScenario s = experiment::parseRobotHoldScenario(c, a.root);
+  trial::RobotHoldScenario s = scenario::parseRobotHoldScenario(c, a.root);
   if (a.friction >= 0) s.object_friction = a.friction;
-  nlohmann::json j = experiment::toJson(experiment::runRobotGripperHold(s, a.root));
+  nlohmann::json j =
+      scenario::toJson(trial::runRobotGripperHold(s, scene::RobotModel(a.root), a.root));
   j["scenario"] = s.name;
   j["effector"] = "robot_gripper";
   std::cout << j.dump() << std::endl;
@@ -34,24 +37,24 @@ void runRobotHold(const Config& c, const HoldArgs& a) {
 void runHoldCommand(const HoldArgs& a) {
   for (const std::string& path : a.scenarios) {
     const Config c = Config::load(path);
-    if (experiment::isRobotHoldScenario(c)) {
+    if (scenario::isRobotHoldScenario(c)) {
       runRobotHold(c, a);
       continue;
     }
-    experiment::HoldScenario s = experiment::parseHoldScenario(c, a.root);
+    trial::HoldScenario s = scenario::parseHoldScenario(c, a.root);
     if (a.friction >= 0) s.object_friction = a.friction;
     s.trace = a.trace;
-    const std::vector<Pose> grasps = a.perturb > 0 ? experiment::perturbedGrasps(s.grasp, a.perturb)
-                                                   : std::vector<Pose>{s.grasp};
+    const std::vector<Pose> grasps =
+        a.perturb > 0 ? trial::perturbedGrasps(s.grasp, a.perturb) : std::vector<Pose>{s.grasp};
     int held = 0;
     for (const Pose& grasp : grasps) {
-      experiment::HoldScenario variant = s;
+      trial::HoldScenario variant = s;
       variant.grasp = grasp;
-      const experiment::HoldRecord r = experiment::runHold(variant, a.root);
+      const trial::HoldRecord r = trial::runHold(variant, a.root);
       held += r.held;
-      nlohmann::json j = experiment::toJson(r);
+      nlohmann::json j = scenario::toJson(r);
       j["scenario"] = s.name;
-      j["effector"] = experiment::toString(s.effector);
+      j["effector"] = scene::toString(s.effector);
       const Eigen::Vector3d offset = grasp.translation() - s.grasp.translation();
       if (a.perturb > 0) j["grasp_offset_m"] = {offset.x(), offset.y(), offset.z()};
       std::cout << j.dump() << std::endl;

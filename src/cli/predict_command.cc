@@ -10,8 +10,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/commands.h"
+
 #include "cli/options.h"
 #include "core/error.h"
+#include "core/units.h"
 #include "grasp/image_io.h"
 #include "grasp/pictures.h"
 #include "orange/predictor.h"
@@ -87,7 +89,7 @@ void runPredict(const PredictArgs& a) {
         "best grasp: bin {}, score {:.3f}, at row {:.1f} col {:.1f}, angle "
         "{:.1f} deg, opening {:.1f} px\n",
         p.best->bin, p.best->score, p.best->rect.center.row, p.best->rect.center.col,
-        p.best->rect.angle * 180 / M_PI, p.best->rect.opening);
+        p.best->rect.angle * 180 / kPi, p.best->rect.opening);
   } else {
     std::cout << "no grasp found\n";
   }

@@ -13,9 +13,9 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "experiment/robot_experiment.h"
-#include "experiment/scenario_io.h"
-#include "orange/model.h"
-#include "orange/predictor.h"
+#include "experiment/summary.h"
+#include "proposers/orange_proposer.h"
+#include "scenario/experiment_file.h"
 
 namespace orangesim::cli {
 namespace {
@@ -30,16 +30,15 @@ struct RunArgs {
 
 // ORANGE's best grasp of each bin, with the model's own crop and decoding; one thread per
 // process (the workers are the parallelism).
-experiment::BinGraspProposer modelProposer(const std::string& folder) {
-  auto model = std::make_shared<orange::Model>(orange::Model::load(folder));
-  if (model->card().network.heads != orange::Heads::kOrange)
+std::unique_ptr<trial::GraspProposer> modelProposer(const std::string& folder) {
+  std::unique_ptr<proposers::OrangeProposer> p = proposers::OrangeProposer::load(folder, 1);
+  if (p->model().card().network.heads != orange::Heads::kOrange)
     throw Error(folder + ": the robot experiment needs a model with ORANGE maps (per-bin grasps)");
-  auto predictor = std::make_shared<orange::Predictor>(*model, 1);
-  return [model, predictor](const cv::Mat& depth) { return predictor->predict(depth).per_bin; };
+  return p;
 }
 
 void runRunCommand(const RunArgs& a) {
-  const experiment::RobotExperiment e = experiment::loadRobotExperiment(a.experiment, a.root);
+  const scenario::RobotExperiment e = scenario::loadRobotExperiment(a.experiment, a.root);
   const std::string model = modelFolderOrDefault(a.model.empty() ? e.model : a.model);
   experiment::RobotRunOptions o;
   o.out = a.out.empty() ? a.root + "/results/" + e.name : a.out;

@@ -11,11 +11,12 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/error.h"
-#include "experiment/sgt.h"
+#include "dataset/sgt.h"
 #include "grasp/evaluation.h"
 #include "grasp/split.h"
 #include "orange/model.h"
-#include "orange/predictor.h"
+#include "proposers/orange_proposer.h"
+#include "proposers/recorded.h"
 
 namespace orangesim::cli {
 namespace {
@@ -29,22 +30,43 @@ struct SgtArgs {
   DecodeFlags decode;
 };
 
-void runSgtCommand(const SgtArgs& a) {
+// The proposer the flags name: the oracle, a prediction file, or a model (the shipped one when
+// none is named); a model's training split is written to `split`.
+std::unique_ptr<trial::GraspProposer> proposerOf(const SgtArgs& a, const grasp::Dataset& dataset,
+                                                 grasp::SplitOptions& split) {
   const int methods = int(!a.model.empty()) + int(!a.predictions.empty()) + int(a.oracle);
   if (methods > 1) throw Error("sgt: give at most one of --model, --predictions and --oracle");
-  // Without any, the shipped model.
-  const std::string model_folder = methods == 0 ? modelFolderOrDefault("") : a.model;
+  if (a.oracle) return std::make_unique<proposers::AnnotationProposer>(dataset);
+  if (!a.predictions.empty())
+    return std::make_unique<proposers::PredictionProposer>(grasp::readPredictions(a.predictions),
+                                                           a.predictions);
+  const std::string folder = methods == 0 ? modelFolderOrDefault("") : a.model;
+  auto model = std::make_shared<orange::Model>(orange::Model::load(folder));
+  a.decode.apply(model->card());
+  split = model->card().trainingSplit();
+  return std::make_unique<proposers::OrangeProposer>(model, folder, a.threads,
+                                                     orange::parsePrecision(a.precision));
+}
+
+void writeSgtFiles(const std::string& out, const dataset::SgtSummary& s, const std::string& table) {
+  std::filesystem::create_directories(out);
+  std::ofstream lines(out + "/sgt.jsonl");
+  for (const auto& r : s.records)
+    lines << nlohmann::json{{"image", r.image},
+                            {"family", r.family},
+                            {"proposed", r.proposed},
+                            {"success", r.success},
+                            {"reason", r.reason}}
+                 .dump()
+          << "\n";
+  std::ofstream(out + "/sgt.md") << table;
+  if (!lines) throw Error(out + "/sgt.jsonl: cannot write");
+}
+
+void runSgtCommand(const SgtArgs& a) {
   const grasp::Dataset dataset = a.dataset.open();
-  std::unique_ptr<orange::Model> model;
-  std::unique_ptr<orange::Predictor> predictor;
   grasp::SplitOptions split;
-  if (!model_folder.empty()) {
-    model = std::make_unique<orange::Model>(orange::Model::load(model_folder));
-    a.decode.apply(model->card());
-    predictor =
-        std::make_unique<orange::Predictor>(*model, a.threads, orange::parsePrecision(a.precision));
-    split = model->card().trainingSplit();
-  }
+  const std::unique_ptr<trial::GraspProposer> proposer = proposerOf(a, dataset, split);
   std::vector<int> indices;
   if (a.split == "all") {
     for (std::size_t i = 0; i < dataset.size(); ++i) indices.push_back(int(i));
@@ -52,49 +74,17 @@ void runSgtCommand(const SgtArgs& a) {
     indices = grasp::splitByObject(dataset, split).part(a.split);
   }
   if (a.images > 0 && indices.size() > std::size_t(a.images)) indices.resize(std::size_t(a.images));
-
-  grasp::Predictions predictions;
-  experiment::GraspProposer propose;
-  std::string method;
-  if (a.oracle) {
-    propose = experiment::oracleProposer(dataset);
-    method = "oracle (first annotated grasp)";
-  } else if (!a.predictions.empty()) {
-    predictions = grasp::readPredictions(a.predictions);
-    propose = experiment::predictionProposer(predictions);
-    method = "predictions " + a.predictions;
-  } else {
-    propose = [&](const experiment::SgtImage& image) -> std::optional<grasp::GraspRect> {
-      const orange::Prediction p = predictor->predict(image.depth);
-      if (!p.best) return std::nullopt;
-      return p.best->rect;
-    };
-    method = "model " + model_folder;
-  }
-  experiment::SgtOptions options;
+  dataset::SgtOptions options;
   options.indices = indices;
   options.jaw_cm = a.jaw;
   options.progress = !a.no_progress;
-  const experiment::SgtSummary s = experiment::runSgt(dataset, a.root, options, propose);
-  const std::string table = experiment::sgtTable(s, method);
+  const dataset::SgtSummary s = dataset::runSgt(dataset, a.root, options, *proposer);
+  const std::string table = dataset::sgtTable(s, proposer->describe());
   std::cout << table
             << fmt::format("{} images of the {} split of {} in {:.1f} s ({:.1f} images/s)\n",
                            s.records.size(), a.split, a.dataset.folder, s.seconds,
                            double(s.records.size()) / std::max(1e-9, s.seconds));
-  if (!a.out.empty()) {
-    std::filesystem::create_directories(a.out);
-    std::ofstream lines(a.out + "/sgt.jsonl");
-    for (const auto& r : s.records)
-      lines << nlohmann::json{{"image", r.image},
-                              {"family", r.family},
-                              {"proposed", r.proposed},
-                              {"success", r.success},
-                              {"reason", r.reason}}
-                   .dump()
-            << "\n";
-    std::ofstream(a.out + "/sgt.md") << table;
-    if (!lines) throw Error(a.out + "/sgt.jsonl: cannot write");
-  }
+  if (!a.out.empty()) writeSgtFiles(a.out, s, table);
 }
 
 }  // namespace

@@ -52,21 +52,13 @@ void runTrain(TrainArgs& a) {
       100 * s.best_val_accuracy[0], 100 * s.best_val_accuracy[1], o.dataset, o.out);
 }
 
-}  // namespace
-
-void addTrainCommand(CLI::App& app) {
-  auto args = std::make_shared<TrainArgs>();
-  orange::TrainOptions& o = args->o;
-  CLI::App* sub = app.add_subcommand("train", "Train an ORANGE or GG-CNN model on a dataset");
-  sub->add_option("--dataset", o.dataset, "dataset folder (Jacquard or Cornell layout)")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  sub->add_option("--out", o.out, "model folder (card.json, model.pt, train_log.jsonl)")
-      ->required();
-  sub->add_option("--backbone", args->backbone, "ggcnn2 or unet")
+// The model's network, input and decoding.
+void addNetworkOptions(CLI::App* sub, TrainArgs& a) {
+  orange::TrainOptions& o = a.o;
+  sub->add_option("--backbone", a.backbone, "ggcnn2 or unet")
       ->check(CLI::IsMember({"ggcnn2", "unet"}))
       ->capture_default_str();
-  sub->add_option("--maps", args->maps, "orange (per-bin maps) or ggcnn (the baseline's)")
+  sub->add_option("--maps", a.maps, "orange (per-bin maps) or ggcnn (the baseline's)")
       ->check(CLI::IsMember({"orange", "ggcnn"}))
       ->capture_default_str();
   sub->add_option("--bins", o.card.network.bins, "orientation bins N")
@@ -83,13 +75,18 @@ void addTrainCommand(CLI::App& app) {
                   "whole shorter side); the model keeps it for inference")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  sub->add_option("--width-scale", args->width_scale,
+  sub->add_option("--width-scale", a.width_scale,
                   "map pixels that W = 1 stands for (default: 150 at S = 320, scaled to S)");
   sub->add_option("--decode-sigma", o.card.decode_sigma,
                   "ORANGE maps: the card's decoding filter, GG-CNN's Gaussian on each bin before "
                   "the argmax, in pixels (0: the paper's raw argmax)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+}
+
+// The schedule, the data and the split.
+void addScheduleOptions(CLI::App* sub, TrainArgs& a) {
+  orange::TrainOptions& o = a.o;
   sub->add_option("--epochs", o.schedule.epochs, "at most this many epochs")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -99,7 +96,7 @@ void addTrainCommand(CLI::App& app) {
   sub->add_option("--lr", o.schedule.initial_rate, "Adam's learning rate")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--schedule", args->schedule,
+  sub->add_option("--schedule", a.schedule,
                   "plateau (the reference code: x0.3 after 2 stale epochs, back to the best, "
                   "stop at the 4th cut) or exponential (the paper: decay per epoch, early stop)")
       ->check(CLI::IsMember({"plateau", "exponential"}))
@@ -109,7 +106,7 @@ void addTrainCommand(CLI::App& app) {
   sub->add_option("--patience", o.schedule.early_stop_patience,
                   "exponential: stop after this many epochs without a better validation loss")
       ->capture_default_str();
-  sub->add_option("--split", args->split,
+  sub->add_option("--split", a.split,
                   "TRAIN,VAL fractions of the objects (the rest is the test set)")
       ->delimiter(',')
       ->expected(2)
@@ -121,6 +118,21 @@ void addTrainCommand(CLI::App& app) {
   sub->add_option("--max-val-images", o.max_val_images, "the same for validation (0: all)");
   sub->add_option("--threads", o.threads, "torch threads (0: torch's default, all cores)");
   sub->add_option("--seed", o.seed, "initial weights and image order")->capture_default_str();
+}
+
+}  // namespace
+
+void addTrainCommand(CLI::App& app) {
+  auto args = std::make_shared<TrainArgs>();
+  orange::TrainOptions& o = args->o;
+  CLI::App* sub = app.add_subcommand("train", "Train an ORANGE or GG-CNN model on a dataset");
+  sub->add_option("--dataset", o.dataset, "dataset folder (Jacquard or Cornell layout)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--out", o.out, "model folder (card.json, model.pt, train_log.jsonl)")
+      ->required();
+  addNetworkOptions(sub, *args);
+  addScheduleOptions(sub, *args);
   sub->add_option("--precision", args->precision,
                   "fp32, or bf16 (about 1.5x faster where the CPU has AVX512-BF16; the weights "
                   "and Adam stay fp32)")

@@ -15,4 +15,11 @@ inline Pose poseAt(double x, double y, double z) {
   return p;
 }
 
+// `p` moved by `world_offset` (m, in the frame p maps into), its rotation unchanged.
+inline Pose shifted(const Pose& p, const Eigen::Vector3d& world_offset) {
+  Pose q = p;
+  q.translation() += world_offset;
+  return q;
+}
+
 }  // namespace orangesim

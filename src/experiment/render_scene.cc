@@ -9,9 +9,11 @@
 
 #include "core/config.h"
 #include "core/error.h"
-#include "experiment/hold.h"
-#include "experiment/robot_view.h"
-#include "experiment/scenario_io.h"
+#include "scenario/hold_file.h"
+#include "scenario/readers.h"
+#include "scene/free_effector.h"
+#include "scene/robot_model.h"
+#include "scene/robot_view.h"
 #include "sim/joint_controller.h"
 #include "sim/scene.h"
 
@@ -46,29 +48,30 @@ struct SettledScene {
   std::unique_ptr<sim::World> world;
   Eigen::Vector3d object_on_table;  // the object's position, at the table top's height
   bool has_robot = false;
-  SceneCamera camera;
+  scenario::SceneCamera camera;
 };
 
 SettledScene settle(const std::string& path, const std::string& root) {
   const Config c = Config::load(path);
-  if (isRobotViewScenario(c)) {
-    const RobotViewScenario sc = parseRobotViewScenario(c, root);
-    return {buildRobotView(sc, root),
+  if (scenario::isRobotViewScenario(c)) {
+    const scene::RobotViewScenario sc = scenario::parseRobotViewScenario(c, root);
+    return {scene::buildRobotView(sc, scene::RobotModel(root), root),
             {sc.object_position.x(), sc.object_position.y(), sc.table_height},
             true,
-            readSceneCamera(c.section("camera"))};
+            scenario::readSceneCamera(c.section("camera"))};
   }
-  if (isRobotHoldScenario(c))
+  if (scenario::isRobotHoldScenario(c))
     throw Error(path +
                 ": render takes robot_view scenarios (experiments/render/) and the free "
                 "end effectors' hold scenarios, not the robot hold");
-  const HoldScenario sc = parseHoldScenario(c, root);
-  const sim::SceneModel scene(holdScene(sc, root));
+  const trial::HoldScenario sc = scenario::parseHoldScenario(c, root);
+  const sim::SceneModel scene(trial::holdScene(sc, root));
   SettledScene out{scene.build(), sc.object_pose.translation(), false,
-                   readSceneCamera(c.section("camera"))};
+                   scenario::readSceneCamera(c.section("camera"))};
   out.object_on_table.z() = sc.table_height;
   // The mount's motors hold the end effector at its pre-grasp pose while the object settles.
-  sim::JointPositionController mount(*out.world, out.world->body("effector"), mountJointNames());
+  sim::JointPositionController mount(*out.world, out.world->body("effector"),
+                                     scene::mountJointNames());
   out.world->stepFor(0.5);
   return out;
 }
@@ -85,7 +88,8 @@ SceneView renderScenario(const std::string& path, const std::string& root, Camer
     case CameraChoice::kHead:
       if (!scene.has_robot)
         throw Error(path + ": no robot in this scenario, so no head camera (use --camera top)");
-      optical = scene.world->body("robot").linkPose("head_camera_optical_frame");
+      optical = scene.world->body(orangesim::scene::robot::kBody)
+                    .linkPose(orangesim::scene::robot::kCameraLink);
       break;
     case CameraChoice::kTop:
       // Straight down: rows run towards the robot (world -x), columns towards world -y.

@@ -81,19 +81,20 @@ ImageScores reconstructImage(const std::vector<GraspRect>& rects, cv::Size image
   return s;
 }
 
-ReconstructionResult reconstructDataset(const Dataset& dataset,
-                                        const ReconstructionOptions& options) {
-  ReconstructionOptions o = options;
-  o.crop = effectiveCrop(dataset, options.crop);
-  const std::size_t n = o.limit > 0 ? std::min(o.limit, dataset.size()) : dataset.size();
-  const auto start = std::chrono::steady_clock::now();
+namespace {
 
-  struct Outcome {
-    ImageScores scores;
-    bool has_grasps = false;
-    long lines = 0;
-    int skipped = 0;
-  };
+// One image's share of the reconstruction.
+struct Outcome {
+  ImageScores scores;
+  bool has_grasps = false;
+  long lines = 0;
+  int skipped = 0;
+};
+
+// The first n images' outcomes, on o.threads threads (each with its own map builder); the first
+// error any of them meets is rethrown once all have stopped.
+std::vector<Outcome> reconstructImages(const Dataset& dataset, std::size_t n,
+                                       const ReconstructionOptions& o) {
   std::vector<Outcome> outcomes(n);
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
@@ -101,7 +102,6 @@ ReconstructionResult reconstructDataset(const Dataset& dataset,
   std::mutex error_mutex;
   std::unique_ptr<ProgressBar> bar;
   if (o.progress) bar = std::make_unique<ProgressBar>(n, "maps", "img");
-
   auto worker = [&] {
     MapBuilder builder(o.maps);
     OrangeMaps om;
@@ -130,9 +130,19 @@ ReconstructionResult reconstructDataset(const Dataset& dataset,
   for (auto& t : pool) t.join();
   if (bar) bar->finish();
   if (error) std::rethrow_exception(error);
+  return outcomes;
+}
 
+}  // namespace
+
+ReconstructionResult reconstructDataset(const Dataset& dataset,
+                                        const ReconstructionOptions& options) {
+  ReconstructionOptions o = options;
+  o.crop = effectiveCrop(dataset, options.crop);
+  const std::size_t n = o.limit > 0 ? std::min(o.limit, dataset.size()) : dataset.size();
+  const auto start = std::chrono::steady_clock::now();
   ReconstructionResult r;
-  for (const Outcome& out : outcomes) {
+  for (const Outcome& out : reconstructImages(dataset, n, o)) {
     r.rectangles += out.lines;
     r.skipped_nan += out.skipped;
     if (!out.has_grasps) {

@@ -4,9 +4,9 @@
 
 #include <array>
 
-namespace orangesim::grasp {
+#include "core/units.h"
 
-constexpr double kPi = 3.14159265358979323846;
+namespace orangesim::grasp {
 
 // A point in image space: row and column in pixels, 0-based, row pointing down.
 struct ImagePoint {

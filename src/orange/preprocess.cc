@@ -10,6 +10,22 @@
 
 namespace orangesim::orange {
 
+bool cropSeesDepth(const cv::Mat& depth, int crop) {
+  if (depth.empty() || depth.type() != CV_32F) return true;
+  const int side = std::min(depth.rows, depth.cols);
+  if (crop == 0) crop = side;
+  if (crop < 1 || crop > side) return true;
+  const grasp::ImageView view = grasp::ImageView::fit(
+      depth.size(), 8, crop, grasp::ImagePoint{depth.rows / 2.0, depth.cols / 2.0});
+  const cv::Mat square = depth(cv::Rect(int(view.left), int(view.top), crop, crop));
+  for (int r = 0; r < square.rows; ++r) {
+    const float* p = square.ptr<float>(r);
+    for (int c = 0; c < square.cols; ++c)
+      if (std::isfinite(p[c]) && p[c] > 0) return true;
+  }
+  return false;
+}
+
 NetworkInput prepareDepth(const cv::Mat& depth, int size, int crop) {
   if (depth.empty() || depth.type() != CV_32F || depth.channels() != 1)
     throw Error(

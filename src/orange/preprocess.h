@@ -20,4 +20,9 @@ struct NetworkInput {
 // larger than the image or a size below 8, and when no pixel has a depth.
 NetworkInput prepareDepth(const cv::Mat& depth, int size = 320, int crop = 0);
 
+// Whether the square prepareDepth would crop (`crop` as there) holds any pixel with a depth:
+// false for a view of nothing, which has no grasp to find. True for an image prepareDepth would
+// refuse for another reason (its error says which).
+bool cropSeesDepth(const cv::Mat& depth, int crop = 0);
+
 }  // namespace orangesim::orange

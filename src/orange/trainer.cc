@@ -18,6 +18,7 @@
 #include "grasp/dataset.h"
 #include "grasp/maps.h"
 #include "grasp/metric.h"
+#include "orange/detail_batches.h"
 #include "orange/detail_decode.h"
 #include "orange/detail_loss.h"
 #include "orange/detail_model.h"
@@ -31,98 +32,10 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// An image as the network takes it, with its annotations in image pixels.
-struct PreparedImage {
-  cv::Mat depth;  // S x S, in [-1, 1]
-  grasp::ImageView view;
-  std::vector<grasp::GraspRect> grasps;
-};
-
-// Images are prepared once (TIFF decoding, inpainting and resizing cost more than a training
-// step's share) and kept while they fit in `budget_bytes`; the rest are prepared when used.
-class ImageCache {
- public:
-  ImageCache(const grasp::Dataset& dataset, int size, int crop, std::size_t budget_bytes)
-      : dataset_(dataset),
-        size_(size),
-        crop_(crop),
-        budget_(budget_bytes),
-        images_(dataset.size()) {}
-
-  const PreparedImage& get(int index) {
-    std::optional<PreparedImage>& slot = images_[std::size_t(index)];
-    if (slot) return *slot;
-    PreparedImage p = prepare(index);
-    const std::size_t bytes = p.depth.total() * p.depth.elemSize();
-    if (used_ + bytes <= budget_) {
-      used_ += bytes;
-      slot = std::move(p);
-      return *slot;
-    }
-    scratch_ = std::move(p);
-    return scratch_;
-  }
-
- private:
-  PreparedImage prepare(int index) const {
-    try {
-      NetworkInput in = prepareDepth(dataset_.depth(std::size_t(index)), size_, crop_);
-      return {in.depth, in.view, dataset_.grasps(std::size_t(index))};
-    } catch (const Error& e) {
-      throw Error(dataset_.samples()[std::size_t(index)].depth + ": " + e.what());
-    }
-  }
-
-  const grasp::Dataset& dataset_;
-  int size_, crop_;
-  std::size_t budget_, used_ = 0;
-  std::vector<std::optional<PreparedImage>> images_;
-  PreparedImage scratch_;
-};
-
-// `count` indices spread evenly over `all` (all of them for 0 or more than there are).
-std::vector<int> spread(const std::vector<int>& all, int count) {
-  if (count <= 0 || std::size_t(count) >= all.size()) return all;
-  std::vector<int> picked;
-  for (int k = 0; k < count; ++k)
-    picked.push_back(all[std::size_t(double(k) * double(all.size()) / count)]);
-  return picked;
-}
-
-struct Batch {
-  torch::Tensor depth;
-  internal::Targets targets;
-  // Each item's view and annotations (image pixels), for scoring its decoded grasp without
-  // asking the cache again (past its budget that would prepare the image twice).
-  std::vector<grasp::ImageView> views;
-  std::vector<std::vector<grasp::GraspRect>> grasps;
-};
-
-Batch makeBatch(ImageCache& cache, grasp::MapBuilder& builder, const ModelCard& card,
-                const std::vector<int>& indices, std::size_t begin, std::size_t end) {
-  std::vector<cv::Mat> depths;
-  std::vector<grasp::OrangeMaps> orange;
-  std::vector<grasp::GgcnnMaps> ggcnn;
-  Batch b;
-  for (std::size_t k = begin; k < end; ++k) {
-    const PreparedImage& image = cache.get(indices[k]);
-    depths.push_back(image.depth);
-    b.views.push_back(image.view);
-    b.grasps.push_back(image.grasps);
-    std::vector<grasp::GraspRect> in_map;
-    for (const grasp::GraspRect& g : image.grasps) in_map.push_back(image.view.toMap(g));
-    if (card.network.heads == Heads::kOrange) {
-      builder.buildOrange(in_map, orange.emplace_back());
-    } else {
-      builder.buildGgcnn(in_map, ggcnn.emplace_back());
-    }
-  }
-  b.depth = internal::depthBatch(depths);
-  b.targets = card.network.heads == Heads::kOrange ? internal::orangeTargets(orange)
-                                                   : internal::ggcnnTargets(ggcnn);
-  return b;
-}
+using internal::Batch;
+using internal::ImageCache;
+using internal::makeBatch;
+using internal::spread;
 
 internal::LossTerms lossOf(const ModelCard& card, const internal::HeadOutputs& out,
                            const internal::Targets& t) {
@@ -308,11 +221,9 @@ class Trainer {
       static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
   }
 
-  EpochRecord runEpoch(int epoch) {
+  // One pass over the training images in the epoch's order; fills r's training figures.
+  void trainPass(int epoch, EpochRecord& r) {
     const auto start = Clock::now();
-    EpochRecord r;
-    r.epoch = epoch;
-    r.rate = schedule_.rate();
     // The order of epoch e depends only on the seed and e, so a resumed run draws the same.
     std::vector<int> order = train_;
     std::mt19937_64 rng(o_.seed * 1000003u + std::uint64_t(epoch));
@@ -359,8 +270,11 @@ class Trainer {
     r.train_graspability = terms[2] / images;
     r.train_attention = terms[3] / images;
     r.images_per_second = images / train_seconds;
+  }
 
-    validate(r);
+  // The schedule's verdict on the epoch: the best weights saved, the rate cut (back to the best
+  // weights) or kept.
+  Schedule::Action applySchedule(int epoch, EpochRecord& r) {
     const Schedule::Action action = schedule_.onEpochEnd(epoch, r.val_loss);
     r.best = schedule_.lastWasBest();
     if (r.best) {
@@ -384,6 +298,17 @@ class Trainer {
     } else {
       setRate(schedule_.rate());
     }
+    return action;
+  }
+
+  EpochRecord runEpoch(int epoch) {
+    const auto start = Clock::now();
+    EpochRecord r;
+    r.epoch = epoch;
+    r.rate = schedule_.rate();
+    trainPass(epoch, r);
+    validate(r);
+    const Schedule::Action action = applySchedule(epoch, r);
     r.seconds = secondsSince(start);
     // A run stopped by its schedule is over; one that used up its epochs may be given more.
     writeCheckpoint(epoch, action == Schedule::Action::kStop && epoch + 1 < o_.schedule.epochs);

@@ -234,26 +234,20 @@ struct CollisionChecker::Impl {
     return false;
   }
 
+  void readTree(const sim::Body& body);
+  void addRobotColliders(const sim::Body& body, const std::string& robot);
+  void addObstacles(const sim::World& world, const sim::Body* robot);
+
   std::map<std::string, int> node_of_joint;
   std::vector<std::string> names;            // of the nodes
   std::vector<Collision> snapshot_contacts;  // self-contacts of the snapshot, left out
 };
 
-CollisionChecker::CollisionChecker(const sim::World& world, const std::string& robot,
-                                   const CollisionOptions& options)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  if (!(options.margin >= 0 && options.margin <= 0.02))
-    throw Error("collision check: the margin must be within 0 to 0.02 m, not " +
-                std::to_string(options.margin));
-  m.options = options;
-  const sim::Body* body = nullptr;
-  for (const auto& b : world.bodies())
-    if (b->name() == robot) body = b.get();
-  if (!body) throw Error("collision check: no body '" + robot + "' in the world");
-  const urdf::ModelInterface& model = *body->urdf().model;
-  // The tree, in Bullet's link order (root first, every parent before its children).
-  const std::vector<std::string>& names = body->linkNames();
+// The robot's tree, in Bullet's link order (root first, every parent before its children).
+void CollisionChecker::Impl::readTree(const sim::Body& body) {
+  Impl& m = *this;
+  const urdf::ModelInterface& model = *body.urdf().model;
+  const std::vector<std::string>& names = body.linkNames();
   for (std::size_t i = 0; i < names.size(); ++i) {
     LinkNode n;
     n.name = names[i];
@@ -272,18 +266,23 @@ CollisionChecker::CollisionChecker(const sim::World& world, const std::string& r
         n.kind = LinkNode::Kind::kPrismatic;
       }
       if (n.kind != LinkNode::Kind::kFixed) {
-        n.value = body->jointPosition(j.name);
+        n.value = body.jointPosition(j.name);
         m.node_of_joint[j.name] = int(i);
       }
     }
     m.nodes.push_back(n);
     m.names.push_back(n.name);
   }
-  m.root_pose = body->linkPose(-1);
+}
+
+// The robot's colliders, sharing the world's shapes.
+void CollisionChecker::Impl::addRobotColliders(const sim::Body& body, const std::string& robot) {
+  Impl& m = *this;
+  const urdf::ModelInterface& model = *body.urdf().model;
+  m.root_pose = body.linkPose(-1);
   const std::vector<Pose> now = m.poses(nullptr, nullptr);
-  // The robot's colliders, sharing the world's shapes.
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-    const btMultiBodyLinkCollider* c = body->collider(int(i) - 1);
+    const btMultiBodyLinkCollider* c = body.collider(int(i) - 1);
     const urdf::LinkConstSharedPtr link = model.getLink(m.nodes[i].name);
     // A link without <collision> (a camera frame) has a placeholder collider in the world.
     if (!c || !c->getCollisionShape() || !link || link->collision_array.empty()) continue;
@@ -294,7 +293,11 @@ CollisionChecker::CollisionChecker(const sim::World& world, const std::string& r
     r.parts = convexParts(c->getCollisionShape(), robot + "/" + r.name);
     m.robot.push_back(std::move(r));
   }
-  m.excludeNeighbours();
+}
+
+// Everything else in the world: the other bodies' links and the static boxes.
+void CollisionChecker::Impl::addObstacles(const sim::World& world, const sim::Body* robot) {
+  Impl& m = *this;
   auto addObstacle = [&](const std::string& body_name, const std::string& link,
                          const btCollisionShape* shape, const btTransform& pose) {
     Solid o;
@@ -305,7 +308,7 @@ CollisionChecker::CollisionChecker(const sim::World& world, const std::string& r
     m.obstacles.push_back(std::move(o));
   };
   for (const auto& b : world.bodies()) {
-    if (b.get() == body) continue;
+    if (b.get() == robot) continue;
     for (std::size_t i = 0; i < b->linkNames().size(); ++i) {
       const btMultiBodyLinkCollider* c = b->collider(int(i) - 1);
       if (!c || !c->getCollisionShape()) continue;
@@ -320,6 +323,24 @@ CollisionChecker::CollisionChecker(const sim::World& world, const std::string& r
     m.own_shapes.back()->setMargin(0.001);  // Bullet's 4 cm default is more than a thin box
     addObstacle(box.name, "", m.own_shapes.back().get(), toBt(box.pose));
   }
+}
+
+CollisionChecker::CollisionChecker(const sim::World& world, const std::string& robot,
+                                   const CollisionOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  if (!(options.margin >= 0 && options.margin <= 0.02))
+    throw Error("collision check: the margin must be within 0 to 0.02 m, not " +
+                std::to_string(options.margin));
+  m.options = options;
+  const sim::Body* body = nullptr;
+  for (const auto& b : world.bodies())
+    if (b->name() == robot) body = b.get();
+  if (!body) throw Error("collision check: no body '" + robot + "' in the world");
+  m.readTree(*body);
+  m.addRobotColliders(*body, robot);
+  m.excludeNeighbours();
+  m.addObstacles(world, body);
 }
 
 CollisionChecker::~CollisionChecker() = default;

@@ -1,5 +1,7 @@
 #include "render/camera.h"
 
+#include "core/units.h"
+
 #include <cmath>
 #include <string>
 
@@ -9,7 +11,7 @@ namespace orangesim::render {
 
 CameraIntrinsics CameraIntrinsics::fromFieldOfView(int width, int height, double horizontal_fov,
                                                    double near, double far) {
-  if (!(horizontal_fov > 0 && horizontal_fov < M_PI))
+  if (!(horizontal_fov > 0 && horizontal_fov < kPi))
     throw Error("camera: horizontal field of view must be in (0, pi) rad, not " +
                 std::to_string(horizontal_fov));
   CameraIntrinsics k;
@@ -38,7 +40,7 @@ void CameraIntrinsics::check() const {
 }
 
 CameraIntrinsics astraIntrinsics() {
-  return CameraIntrinsics::fromFieldOfView(640, 480, 63.0 * M_PI / 180.0, 0.3, 8.0);
+  return CameraIntrinsics::fromFieldOfView(640, 480, 63.0 * kPi / 180.0, 0.3, 8.0);
 }
 
 Pose lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {

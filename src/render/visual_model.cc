@@ -1,5 +1,7 @@
 #include "render/visual_model.h"
 
+#include "core/units.h"
+
 #include <cmath>
 
 #include "core/error.h"
@@ -77,7 +79,7 @@ sim::TriangleMesh cylinderMesh(double radius, double length, int segments) {
   sim::TriangleMesh m;
   const double h = length / 2;
   for (int i = 0; i < segments; ++i) {
-    const double a = 2 * M_PI * i / segments;
+    const double a = 2 * kPi * i / segments;
     m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), -h);
     m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), h);
   }
@@ -99,9 +101,9 @@ sim::TriangleMesh sphereMesh(double radius, int rings, int segments) {
   sim::TriangleMesh m;
   m.vertices.emplace_back(0, 0, -radius);  // south pole
   for (int r = 1; r < rings; ++r) {
-    const double polar = M_PI * r / rings;  // from the south pole
+    const double polar = kPi * r / rings;  // from the south pole
     for (int s = 0; s < segments; ++s) {
-      const double a = 2 * M_PI * s / segments;
+      const double a = 2 * kPi * s / segments;
       m.vertices.emplace_back(radius * std::sin(polar) * std::cos(a),
                               radius * std::sin(polar) * std::sin(a), -radius * std::cos(polar));
     }

@@ -143,6 +143,119 @@ void principalInertia(const urdf::Link& link, const std::string& origin, Pose& c
                      Eigen::Quaterniond(axes));
 }
 
+namespace {
+
+// The mass properties of a tree's links: each one's inertial frame in its link frame, principal
+// moments and mass (root first).
+struct LinkMasses {
+  std::vector<Pose> com;
+  std::vector<Eigen::Vector3d> moments;
+  std::vector<double> masses;
+};
+
+// Sets up link i's joint to its parent in `mb`; returns what Body keeps of it. Throws Error for
+// a moving joint without effort or velocity limits.
+Joint setupJoint(btMultiBody* mb, int i, const urdf::Link& link, int parent, const LinkMasses& lm,
+                 const std::string& path) {
+  const std::vector<Pose>& com = lm.com;
+  const urdf::Joint& j = *link.parent_joint;
+  const btTransform offset_a = toBt(com[static_cast<std::size_t>(parent + 1)]).inverse() *
+                               toBt(j.parent_to_joint_origin_transform);
+  const btTransform offset_b = toBt(com[static_cast<std::size_t>(i)]).inverse();
+  const btQuaternion parent_to_this = offset_b.getRotation() * offset_a.inverse().getRotation();
+  const btVector3 axis = quatRotate(offset_b.getRotation(), toBt(j.axis));
+  const btScalar m = btScalar(lm.masses[static_cast<std::size_t>(i)]);
+  const btVector3 inertia = toBt(lm.moments[static_cast<std::size_t>(i)]);
+  Joint info;
+  info.name = j.name;
+  info.child_link = link.name;
+  info.type = jointType(j, path);
+  info.link = i - 1;
+  switch (info.type) {
+    case JointType::kFixed:
+      mb->setupFixed(i - 1, m, inertia, parent, parent_to_this, offset_a.getOrigin(),
+                     -offset_b.getOrigin());
+      break;
+    case JointType::kRevolute:
+    case JointType::kContinuous:
+      mb->setupRevolute(i - 1, m, inertia, parent, parent_to_this, axis, offset_a.getOrigin(),
+                        -offset_b.getOrigin(), true);
+      break;
+    case JointType::kPrismatic:
+      mb->setupPrismatic(i - 1, m, inertia, parent, parent_to_this, axis, offset_a.getOrigin(),
+                         -offset_b.getOrigin(), true);
+      break;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  info.lower = info.type == JointType::kContinuous ? -inf : (j.limits ? j.limits->lower : 0.0);
+  info.upper = info.type == JointType::kContinuous ? inf : (j.limits ? j.limits->upper : 0.0);
+  info.effort = j.limits ? j.limits->effort : 0.0;
+  info.velocity = j.limits ? j.limits->velocity : 0.0;
+  info.damping = j.dynamics ? j.dynamics->damping : 0.0;
+  if (info.moves() && (info.effort <= 0 || info.velocity <= 0)) {
+    throw fileError(
+        path, 0,
+        "joint '" + j.name + "': a moving joint needs <limit effort> and <limit velocity> above 0");
+  }
+  return info;
+}
+
+// Link i's collider, in the world: its shapes, or (a link without geometry) a sphere that
+// collides with nothing, because Bullet ignores motors on links without a collider.
+btMultiBodyLinkCollider* addCollider(btMultiBody* mb, int i, const urdf::Link& link,
+                                     const Pose& com, const UrdfFile& urdf, const WorldSettings& s,
+                                     btMultiBodyDynamicsWorld& world, BulletStorage& storage) {
+  btCollisionShape* shape = linkShape(link, com, urdf, s, storage);
+  const bool real = shape != nullptr;
+  if (!real) {
+    shape = new btSphereShape(btScalar(0.001));
+    storage.shapes.emplace_back(shape);
+  }
+  auto* collider = new btMultiBodyLinkCollider(mb, i - 1);
+  storage.objects.emplace_back(collider);
+  collider->setCollisionShape(shape);
+  // Links without <contact> get lateral friction 1: Bullet multiplies the two coefficients of a
+  // contact, so against such a link (a finger pad, the table) the object's own coefficient is
+  // the one that acts.
+  collider->setFriction(1.0);
+  const auto contact = urdf.contacts.find(link.name);
+  if (contact != urdf.contacts.end()) {
+    const LinkContact& c = contact->second;
+    if (c.lateral >= 0) collider->setFriction(btScalar(c.lateral));
+    if (c.rolling >= 0) collider->setRollingFriction(btScalar(c.rolling));
+    if (c.spinning >= 0) collider->setSpinningFriction(btScalar(c.spinning));
+  }
+  if (s.friction_anchors)
+    collider->setCollisionFlags(collider->getCollisionFlags() |
+                                btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+  const int group = real ? int(btBroadphaseProxy::DefaultFilter) : 0;
+  const int mask = real ? int(btBroadphaseProxy::AllFilter) : 0;
+  world.addCollisionObject(collider, group, mask);
+  if (i == 0) {
+    mb->setBaseCollider(collider);
+  } else {
+    mb->getLink(i - 1).m_collider = collider;
+  }
+  return collider;
+}
+
+// The multibody of n links with its base at `base_pose`, kept in `storage`.
+btMultiBody* newMultiBody(int n, const LinkMasses& lm, bool fixed_base, const Pose& base_pose,
+                          BulletStorage& storage) {
+  auto* mb = new btMultiBody(n, btScalar(lm.masses[0]), toBt(lm.moments[0]), fixed_base, false);
+  storage.multibodies.emplace_back(mb);
+  mb->setBaseWorldTransform(toBt(base_pose * lm.com[0]));
+  mb->setLinearDamping(0);  // no artificial damping: losses come from contacts and joints
+  mb->setAngularDamping(0);
+  // Links of one body do not collide with each other (Bullet's default is on; PyBullet's off):
+  // the URDFs' neighbouring phalanges and arm links touch by design. The planner checks the
+  // robot against itself with its own checker.
+  mb->setHasSelfCollision(false);
+  return mb;
+}
+
+}  // namespace
+
 void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
                     const WorldSettings& s, btMultiBodyDynamicsWorld& world, BulletStorage& storage,
                     Body& body) {
@@ -150,11 +263,11 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
   depthFirst(urdf.model->getRoot(), order);
   const int n = static_cast<int>(order.size()) - 1;
 
-  std::vector<Pose> com(order.size());
-  std::vector<Eigen::Vector3d> moments(order.size());
-  std::vector<double> masses(order.size());
+  LinkMasses lm{std::vector<Pose>(order.size()), std::vector<Eigen::Vector3d>(order.size()),
+                std::vector<double>(order.size())};
+  std::vector<Pose>& com = lm.com;
   for (std::size_t i = 0; i < order.size(); ++i) {
-    principalInertia(*order[i], urdf.path, com[i], moments[i], masses[i]);
+    principalInertia(*order[i], urdf.path, com[i], lm.moments[i], lm.masses[i]);
     body.link_index_[order[i]->name] = static_cast<int>(i) - 1;
     body.link_names_.push_back(order[i]->name);
   }
@@ -163,100 +276,21 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
                     "link '" + order[0]->name + "' is the free base but has no positive mass");
   }
 
-  auto* mb = new btMultiBody(n, btScalar(masses[0]), toBt(moments[0]), fixed_base, false);
-  storage.multibodies.emplace_back(mb);
-  mb->setBaseWorldTransform(toBt(base_pose * com[0]));
-  mb->setLinearDamping(0);  // no artificial damping: losses come from contacts and joints
-  mb->setAngularDamping(0);
-  // Links of one body do not collide with each other (Bullet's default is on; PyBullet's off):
-  // the URDFs' neighbouring phalanges and arm links touch by design. The planner checks the
-  // robot against itself with its own checker.
-  mb->setHasSelfCollision(false);
+  btMultiBody* mb = newMultiBody(n, lm, fixed_base, base_pose, storage);
 
   for (int i = 1; i <= n; ++i) {
     const urdf::Link& link = *order[static_cast<std::size_t>(i)];
-    const urdf::Joint& j = *link.parent_joint;
-    const int parent = body.link_index_.at(j.parent_link_name);
-    const btTransform offset_a = toBt(com[static_cast<std::size_t>(parent + 1)]).inverse() *
-                                 toBt(j.parent_to_joint_origin_transform);
-    const btTransform offset_b = toBt(com[static_cast<std::size_t>(i)]).inverse();
-    const btQuaternion parent_to_this = offset_b.getRotation() * offset_a.inverse().getRotation();
-    const btVector3 axis = quatRotate(offset_b.getRotation(), toBt(j.axis));
-    const btScalar m = btScalar(masses[static_cast<std::size_t>(i)]);
-    const btVector3 inertia = toBt(moments[static_cast<std::size_t>(i)]);
-    Joint info;
-    info.name = j.name;
-    info.child_link = link.name;
-    info.type = jointType(j, urdf.path);
-    info.link = i - 1;
-    switch (info.type) {
-      case JointType::kFixed:
-        mb->setupFixed(i - 1, m, inertia, parent, parent_to_this, offset_a.getOrigin(),
-                       -offset_b.getOrigin());
-        break;
-      case JointType::kRevolute:
-      case JointType::kContinuous:
-        mb->setupRevolute(i - 1, m, inertia, parent, parent_to_this, axis, offset_a.getOrigin(),
-                          -offset_b.getOrigin(), true);
-        break;
-      case JointType::kPrismatic:
-        mb->setupPrismatic(i - 1, m, inertia, parent, parent_to_this, axis, offset_a.getOrigin(),
-                           -offset_b.getOrigin(), true);
-        break;
-    }
-    const double inf = std::numeric_limits<double>::infinity();
-    info.lower = info.type == JointType::kContinuous ? -inf : (j.limits ? j.limits->lower : 0.0);
-    info.upper = info.type == JointType::kContinuous ? inf : (j.limits ? j.limits->upper : 0.0);
-    info.effort = j.limits ? j.limits->effort : 0.0;
-    info.velocity = j.limits ? j.limits->velocity : 0.0;
-    info.damping = j.dynamics ? j.dynamics->damping : 0.0;
-    if (info.moves() && (info.effort <= 0 || info.velocity <= 0)) {
-      throw fileError(urdf.path, 0,
-                      "joint '" + j.name +
-                          "': a moving joint needs <limit effort> and <limit velocity> above 0");
-    }
+    const int parent = body.link_index_.at(link.parent_joint->parent_link_name);
+    const Joint info = setupJoint(mb, i, link, parent, lm, urdf.path);
     body.joint_index_[info.name] = body.joints_.size();
     body.joints_.push_back(info);
   }
   mb->finalizeMultiDof();
 
-  // Colliders for every link; links without geometry get a sphere that collides with nothing,
-  // because Bullet ignores motors on links without a collider.
-  for (int i = 0; i <= n; ++i) {
-    btCollisionShape* shape = linkShape(*order[static_cast<std::size_t>(i)],
-                                        com[static_cast<std::size_t>(i)], urdf, s, storage);
-    const bool real = shape != nullptr;
-    if (!real) {
-      shape = new btSphereShape(btScalar(0.001));
-      storage.shapes.emplace_back(shape);
-    }
-    auto* collider = new btMultiBodyLinkCollider(mb, i - 1);
-    storage.objects.emplace_back(collider);
-    collider->setCollisionShape(shape);
-    // Links without <contact> get lateral friction 1: Bullet multiplies the two coefficients of
-    // a contact, so against such a link (a finger pad, the table) the object's own coefficient is
-    // the one that acts.
-    collider->setFriction(1.0);
-    const auto contact = urdf.contacts.find(order[static_cast<std::size_t>(i)]->name);
-    if (contact != urdf.contacts.end()) {
-      const LinkContact& c = contact->second;
-      if (c.lateral >= 0) collider->setFriction(btScalar(c.lateral));
-      if (c.rolling >= 0) collider->setRollingFriction(btScalar(c.rolling));
-      if (c.spinning >= 0) collider->setSpinningFriction(btScalar(c.spinning));
-    }
-    if (s.friction_anchors)
-      collider->setCollisionFlags(collider->getCollisionFlags() |
-                                  btCollisionObject::CF_HAS_FRICTION_ANCHOR);
-    const int group = real ? int(btBroadphaseProxy::DefaultFilter) : 0;
-    const int mask = real ? int(btBroadphaseProxy::AllFilter) : 0;
-    world.addCollisionObject(collider, group, mask);
-    if (i == 0) {
-      mb->setBaseCollider(collider);
-    } else {
-      mb->getLink(i - 1).m_collider = collider;
-    }
-    body.colliders_.push_back(collider);
-  }
+  for (int i = 0; i <= n; ++i)
+    body.colliders_.push_back(addCollider(mb, i, *order[static_cast<std::size_t>(i)],
+                                          com[static_cast<std::size_t>(i)], urdf, s, world,
+                                          storage));
   world.addMultiBody(mb);
   body.multibody_ = mb;
   body.com_in_link_ = com;

@@ -74,6 +74,20 @@ class WarmContactSolver : public btMultiBodyConstraintSolver {
   void fillSide(btMultiBodySolverConstraint& row, bool side_b, const ContactSide& s,
                 const btVector3& point, RowKind kind, const btContactSolverInfo& info,
                 btScalar& denominator, btScalar& relative_velocity);
+  // The row's constraint force mixing and error reduction: the contact's own, then the world's.
+  static void mixing(RowKind kind, const btManifoldPoint& point, const btContactSolverInfo& info,
+                     btScalar& cfm, btScalar& erp);
+  // The row's right-hand side and impulse bounds: remove the relative velocity along it and a
+  // share (erp) of its error.
+  void setRightHandSide(btMultiBodySolverConstraint& row, RowKind kind,
+                        const btManifoldPoint& point, const btVector3& direction,
+                        btScalar coefficient, btScalar erp, btScalar relative_velocity,
+                        const btContactSolverInfo& info);
+  // The impulse a new row starts from. Friction and torsional rows follow their normal row,
+  // whose impulse bounds them.
+  btScalar warmStartImpulse(const btMultiBodySolverConstraint& row, RowKind kind, int slot,
+                            const btManifoldPoint& point, btScalar coefficient, int friction_index,
+                            const btContactSolverInfo& info) const;
   // Warm-start impulses: the normal row's by Bullet's rule or, failing that, the stored one; a
   // spinning (kind 0) or rolling (1, 2) row's from what this solver stored, within `bound`.
   btScalar normalWarmStart(const btMultiBodySolverConstraint& row, const btManifoldPoint& point,

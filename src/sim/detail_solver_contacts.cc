@@ -150,8 +150,24 @@ int WarmContactSolver::addContactRow(btMultiBodyConstraintArray& rows, RowKind k
   fillSide(r, false, a, cp.getPositionWorldOnA(), kind, info, denominator, relative_velocity);
   fillSide(r, true, b, cp.getPositionWorldOnB(), kind, info, denominator, relative_velocity);
 
-  // Constraint force mixing and error reduction: the contact's own, then the world's.
   btScalar cfm = info.m_globalCfm, erp = 0;
+  mixing(kind, cp, info, cfm, erp);
+  if (kind != RowKind::kTorsional) cfm /= info.m_timeStep;  // Bullet's torsional rows skip it
+
+  const btScalar d = denominator + cfm;
+  r.m_jacDiagABInv = d > SIMD_EPSILON ? info.m_sor / d : 0;  // 0: a singular row does nothing
+  setRightHandSide(r, kind, cp, direction, coefficient, erp, relative_velocity, info);
+  r.m_rhsPenetration = 0;
+  r.m_cfm = cfm * r.m_jacDiagABInv;
+  r.m_appliedImpulse = 0;
+  r.m_appliedPushImpulse = 0;
+  const btScalar impulse = warmStartImpulse(r, kind, slot, cp, coefficient, friction_index, info);
+  if (impulse != 0) applyImpulse(rows[index], impulse);
+  return index;
+}
+
+void WarmContactSolver::mixing(RowKind kind, const btManifoldPoint& cp,
+                               const btContactSolverInfo& info, btScalar& cfm, btScalar& erp) {
   if (kind == RowKind::kNormal) {
     erp = info.m_erp2;
     if (cp.m_contactPointFlags &
@@ -168,12 +184,14 @@ int WarmContactSolver::addContactRow(btMultiBodyConstraintArray& rows, RowKind k
     cfm = info.m_frictionCFM;
     erp = info.m_frictionERP;
   }
-  if (kind != RowKind::kTorsional) cfm /= info.m_timeStep;  // Bullet's torsional rows skip it
+}
 
-  const btScalar d = denominator + cfm;
-  r.m_jacDiagABInv = d > SIMD_EPSILON ? info.m_sor / d : 0;  // 0: a singular row does nothing
-
-  // Right-hand side: remove the relative velocity along the row and a share of the error.
+void WarmContactSolver::setRightHandSide(btMultiBodySolverConstraint& r, RowKind kind,
+                                         const btManifoldPoint& cp, const btVector3& direction,
+                                         btScalar coefficient, btScalar erp,
+                                         btScalar relative_velocity,
+                                         const btContactSolverInfo& info) {
+  const btScalar zero = 0;
   btScalar velocity_error = -relative_velocity, positional_error = 0;
   if (kind == RowKind::kNormal) {
     const btScalar restitution =
@@ -198,12 +216,13 @@ int WarmContactSolver::addContactRow(btMultiBodyConstraintArray& rows, RowKind k
     r.m_upperLimit = coefficient;
   }
   r.m_rhs = (positional_error + velocity_error) * r.m_jacDiagABInv;
-  r.m_rhsPenetration = 0;
-  r.m_cfm = cfm * r.m_jacDiagABInv;
-  r.m_appliedImpulse = 0;
-  r.m_appliedPushImpulse = 0;
+}
 
-  // Warm start. Friction and torsional rows follow their normal row, whose impulse bounds them.
+btScalar WarmContactSolver::warmStartImpulse(const btMultiBodySolverConstraint& r, RowKind kind,
+                                             int slot, const btManifoldPoint& cp,
+                                             btScalar coefficient, int friction_index,
+                                             const btContactSolverInfo& info) const {
+  const btScalar zero = 0;
   btScalar impulse = 0;
   if (kind == RowKind::kNormal) {
     impulse = normalWarmStart(r, cp, info);
@@ -217,8 +236,7 @@ int WarmContactSolver::addContactRow(btMultiBodyConstraintArray& rows, RowKind k
       impulse = btMax(-bound, btMin(bound, factor_ * stored));
     }
   }
-  if (impulse != 0) applyImpulse(rows[index], impulse);
-  return index;
+  return impulse;
 }
 
 void WarmContactSolver::fillSide(btMultiBodySolverConstraint& row, bool side_b,

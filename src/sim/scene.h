@@ -20,6 +20,7 @@ struct SceneBox {
   Eigen::Vector3d size{1, 1, 1};  // m, full extents
   Pose pose = Pose::Identity();   // centre, world
   double friction = 1.0;
+  Eigen::Vector4f rgba = World::woodColour();  // for pictures
 };
 
 struct SceneBody {
@@ -32,13 +33,26 @@ struct SceneBody {
   // Overrides of the URDF's <contact> coefficients by link name ("" = root), applied after
   // lateral_friction; a negative coefficient keeps the URDF's.
   std::map<std::string, LinkContact> contacts;
+  // The URDF parsed already (a robot model shared by many scenes); empty: parse `urdf`.
+  std::shared_ptr<const UrdfFile> parsed;
 };
+
+// A static box, and a body with nothing overridden (the fields the others keep their defaults).
+SceneBox sceneBox(const std::string& name, const Eigen::Vector3d& size, const Pose& pose,
+                  double friction = 1.0);
+SceneBody sceneBody(const std::string& name, const std::string& urdf, const Pose& pose,
+                    bool fixed_base = false, double lateral_friction = -1);
 
 struct SceneDescription {
   WorldSettings physics;
   std::vector<SceneBox> boxes;
   std::vector<SceneBody> bodies;
 };
+
+// Adds body `d`, built from `urdf` (its parsed file), to `world` with its friction overrides and
+// joint positions: what SceneModel::build does for each of its bodies, for a body that must come
+// into a world after it has been built (placed where a link of another body has moved to).
+Body& addSceneBody(World& world, const SceneBody& d, const UrdfFile& urdf);
 
 // Immutable once built; build() may be called from several threads.
 class SceneModel {

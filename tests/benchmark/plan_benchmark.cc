@@ -10,8 +10,8 @@
 #include <chrono>
 
 #include "core/rng.h"
-#include "experiment/robot_scene.h"
 #include "plan/planner.h"
+#include "scene/robot_scene.h"
 #include "sim/body.h"
 
 namespace orangesim {
@@ -27,10 +27,13 @@ double percentile(std::vector<double> v, double p) {
 }
 
 void BM_PlanToReachableGoals(benchmark::State& state) {
-  sim::World world;
-  sim::Body& robot = experiment::addRobotAtTable(world, kRoot, kTableHeight);
-  const plan::KinematicChain chain =
-      plan::KinematicChain::fromUrdf(robot.urdf(), "base_footprint", "gripper_grasping_frame");
+  // The start: the home posture (torso up, arms beside the body).
+  const scene::RobotModel model(kRoot);
+  const auto built =
+      sim::SceneModel(scene::robotAtTable(model, kTableHeight, model.homePosture())).build();
+  sim::World& world = *built;
+  const sim::Body& robot = world.body(scene::robot::kBody);
+  const plan::KinematicChain& chain = model.armChain(scene::Effector::kGripper);
   Rng rng = streamRng(3, 0);
   auto randomQ = [&] {
     plan::JointVector q(chain.dof());
@@ -39,8 +42,6 @@ void BM_PlanToReachableGoals(benchmark::State& state) {
           uniform(rng, chain.joints()[std::size_t(i)].lower, chain.joints()[std::size_t(i)].upper);
     return q;
   };
-  // The start: the home posture (torso up, arms beside the body).
-  experiment::setRobotHome(robot);
   const plan::CollisionChecker checker(world, "robot");
   plan::JointVector start(chain.dof());
   for (int i = 0; i < chain.dof(); ++i)

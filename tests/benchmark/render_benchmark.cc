@@ -3,15 +3,16 @@
 // machine without a GPU; it uses every core). Run: scripts/bench.sh render.
 #include <benchmark/benchmark.h>
 
-#include "experiment/robot_view.h"
 #include "render/depth_camera.h"
+#include "scene/robot_view.h"
 
 namespace orangesim {
 namespace {
 
 void BM_HeadCameraFrame(benchmark::State& state) {
-  const experiment::RobotViewScenario scenario;  // the chips can on the table
-  const auto world = experiment::buildRobotView(scenario, ORANGESIM_SOURCE_DIR);
+  const scene::RobotViewScenario scenario;  // the chips can on the table
+  const auto world = scene::buildRobotView(scenario, scene::RobotModel(ORANGESIM_SOURCE_DIR),
+                                           ORANGESIM_SOURCE_DIR);
   const Pose optical = world->body("robot").linkPose("head_camera_optical_frame");
   render::DepthCamera camera(render::astraIntrinsics());
   camera.capture(*world, optical);  // uploads the meshes once

@@ -4,12 +4,13 @@
 // Run: scripts/bench.sh (docs/RESULTS.md records the figures).
 #include <benchmark/benchmark.h>
 
-#include "experiment/hold.h"
-#include "experiment/robot_hold.h"
-#include "experiment/scenario_io.h"
+#include "scenario/hold_file.h"
+#include "scene/robot_model.h"
 #include "sim/gripper_controller.h"
 #include "sim/hand_controller.h"
 #include "sim/joint_controller.h"
+#include "trial/hold.h"
+#include "trial/robot_hold.h"
 
 namespace orangesim {
 namespace {
@@ -22,7 +23,7 @@ void timeHolds(benchmark::State& state, RunTrial run) {
   double simulated = 0;
   bool held = true;
   for (auto _ : state) {
-    const experiment::HoldRecord r = run();
+    const trial::HoldRecord r = run();
     simulated += r.sim_time;
     held &= r.held;
   }
@@ -31,9 +32,9 @@ void timeHolds(benchmark::State& state, RunTrial run) {
 }
 
 void holdBenchmark(benchmark::State& state, const std::string& name) {
-  const experiment::HoldScenario s =
-      experiment::loadHoldScenario(kRoot + "/experiments/hold/" + name + ".yaml", kRoot);
-  timeHolds(state, [&] { return experiment::runHold(s, kRoot); });
+  const trial::HoldScenario s =
+      scenario::loadHoldScenario(kRoot + "/experiments/hold/" + name + ".yaml", kRoot);
+  timeHolds(state, [&] { return trial::runHold(s, kRoot); });
 }
 
 void BM_GripperHoldChipsCan(benchmark::State& state) { holdBenchmark(state, "chips_can_gripper"); }
@@ -88,9 +89,10 @@ BENCHMARK(BM_RobotWithObject)
 // The whole robot, every joint servoed, closes its left gripper on the chips can, lifts it 0.2 m
 // with the torso and holds it 10 s (the judge's hold phase): the whole ~16 s trial.
 void BM_RobotGripperHold(benchmark::State& state) {
-  experiment::RobotHoldScenario s;
+  trial::RobotHoldScenario s;
   s.physics.time_step = 1.0 / double(state.range(0));
-  timeHolds(state, [&] { return experiment::runRobotGripperHold(s, kRoot); });
+  const scene::RobotModel robot(kRoot);
+  timeHolds(state, [&] { return trial::runRobotGripperHold(s, robot, kRoot); });
 }
 BENCHMARK(BM_RobotGripperHold)
     ->Arg(240)

@@ -1,5 +1,4 @@
-// The robot looking at an object on the table through its head camera, and the files a render
-// writes.
+// The files a render of a scenario writes, and the scenario's camera section.
 #include "experiment/render_scene.h"
 
 #include <gmock/gmock.h>
@@ -11,8 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "experiment/robot_view.h"
-#include "experiment/scenario_io.h"
+#include "scenario/readers.h"
 #include "testutil/error_of.h"
 #include "testutil/temp_dir.h"
 
@@ -21,33 +19,17 @@ namespace {
 
 const std::string kRoot = ORANGESIM_SOURCE_DIR;
 
-TEST(RobotView, HeadCameraSeesTheObjectOnTheTable) {
+// A robot_view scenario renders through the robot's own head camera: ROBOT.md's intrinsics, the
+// object among what it sees (scene/robot_view_test.cc checks where).
+TEST(RenderScene, TheHeadCameraOfARobotViewSeesItsObject) {
   const SceneView v =
       renderScenario(kRoot + "/experiments/render/chips_can_view.yaml", kRoot, CameraChoice::kHead);
-  ASSERT_EQ(v.frame.width, 640);
-  // The can's centre (on the table, half its 250 mm height up) projects onto the can's id.
-  const Eigen::Vector3d centre = v.camera.project({0.7, 0.0, 0.72 + 0.125});
-  ASSERT_GT(centre.z(), 0.3);
-  const int u = int(centre.x()), row = int(centre.y());
-  ASSERT_TRUE(u >= 0 && u < 640 && row >= 0 && row < 480);
-  EXPECT_EQ(v.frame.id_names.at(v.frame.idAt(u, row)), "object");
-  // Its depth there is the distance to the can's front, between the camera and the centre.
-  EXPECT_LT(v.frame.depthAt(u, row), centre.z());
-  EXPECT_GT(v.frame.depthAt(u, row), centre.z() - 0.08);
-  // The table fills the bottom rows; the robot's own arms are out of view.
-  EXPECT_EQ(v.frame.id_names.at(v.frame.idAt(320, 470)), "table");
-  for (std::uint32_t id : v.frame.ids) ASSERT_NE(v.frame.id_names.at(id), "robot");
-}
-
-TEST(RobotView, BadJointsAreErrorsNamingThem) {
-  RobotViewScenario s;
-  s.joints["no_such_joint"] = 0;
-  EXPECT_THAT(testing::errorOf([&] { buildRobotView(s, kRoot); }),
-              ::testing::HasSubstr("no_such_joint"));
-  s.joints.erase("no_such_joint");
-  s.joints["head_2_joint"] = 3.0;
-  EXPECT_THAT(testing::errorOf([&] { buildRobotView(s, kRoot); }),
-              ::testing::HasSubstr("head_2_joint = 3.000 is outside its limits"));
+  EXPECT_EQ(v.frame.width, render::astraIntrinsics().width);
+  EXPECT_DOUBLE_EQ(v.camera.intrinsics().fx, render::astraIntrinsics().fx);
+  EXPECT_GT(v.camera.worldFromOptical().translation().z(), 1.0);  // the head, above the table
+  bool object = false;
+  for (std::uint32_t id : v.frame.ids) object = object || v.frame.id_names.at(id) == "object";
+  EXPECT_TRUE(object);
 }
 
 TEST(RenderScene, WritesDepthInMetresAndTheCamera) {

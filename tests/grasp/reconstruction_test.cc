@@ -20,30 +20,6 @@ SynthOptions sampleOptions(int images) {
   return o;
 }
 
-TEST(SyntheticDataset, SameSeedSameScene) {
-  const SynthOptions o = sampleOptions(4);
-  const SynthScene a = synthesizeScene(o, 3), b = synthesizeScene(o, 3);
-  ASSERT_EQ(a.grasps.size(), b.grasps.size());
-  EXPECT_EQ(cv::norm(a.depth, b.depth, cv::NORM_INF), 0.0);
-  const SynthScene c = synthesizeScene(sampleOptions(4), 2);
-  EXPECT_GT(cv::norm(a.depth, c.depth, cv::NORM_INF), 0.0);
-}
-
-TEST(SyntheticDataset, AnnotationsAreDenseAndLieOnObjects) {
-  const SynthOptions o = sampleOptions(20);
-  for (int i = 0; i < 20; ++i) {
-    const SynthScene s = synthesizeScene(o, i);
-    ASSERT_GT(s.grasps.size(), 20u) << "scene " << i;
-    for (const GraspRect& g : s.grasps) {
-      const int r = int(std::lround(g.center.row)), c = int(std::lround(g.center.col));
-      ASSERT_GE(r, 0);
-      ASSERT_LT(r, o.image_size);
-      EXPECT_EQ(s.mask.at<uchar>(r, c), 255) << "grasp centre off the object in scene " << i;
-      EXPECT_LE(g.opening, o.max_opening * o.image_size / o.scene_width + 1e-9);
-    }
-  }
-}
-
 // The experiment the paper's Table I reports: ORANGE's maps reconstruct the annotations at least
 // as well as GG-CNN's, clearly so at the strict IoU of 0.50.
 TEST(Reconstruction, OrangeMapsAtLeastAsGoodAsGgcnnAtIou050) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
+#include "core/units.h"
 #include "plan/robot_fixture.h"
 #include "sim/world.h"
 #include "testutil/error_of.h"
@@ -14,7 +15,6 @@
 namespace orangesim::plan {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using fixture::randomWithinLimits;
 using fixture::robotUrdf;
 

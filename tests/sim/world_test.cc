@@ -7,13 +7,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/units.h"
 #include "sim/mesh.h"
 #include "testutil/temp_dir.h"
 
 namespace orangesim::sim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A free box of size (x, y, z) metres and `mass` kg with a uniform-density inertia.
 UrdfFile boxUrdf(double x, double y, double z, double mass) {

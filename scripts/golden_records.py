@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""Writes the records that tests/cli/golden_records_test.cc holds the program to: the robot
+experiment's trials on seed 1 (experiments/ycb_per_arm.yaml, the shipped model) and the scripted
+holds of experiments/hold/, each with its timing fields removed.
+
+Rerun it only when a change is meant to change what the simulator does, and say so in the
+commit: the records are what "behaviour unchanged" is checked against.
+
+Usage: scripts/golden_records.py [--binary build/orangesim] [--jobs 2] [--only holds|robot]
+                                 [--out DIR]
+"""
+import argparse
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+OUT = os.path.join(ROOT, "tests", "cli", "testdata")  # --out changes it
+
+# Wall-clock fields: they differ run to run; everything else must not.
+TIMING_KEYS = {"times_s", "plan_s", "wall_time_s"}
+
+
+def without_timing(value):
+    if isinstance(value, dict):
+        return {k: without_timing(v) for k, v in value.items() if k not in TIMING_KEYS}
+    if isinstance(value, list):
+        return [without_timing(v) for v in value]
+    return value
+
+
+def write_lines(path, records):
+    with open(path, "w", encoding="utf-8") as f:
+        for r in records:
+            f.write(json.dumps(without_timing(r), separators=(",", ":"), sort_keys=True) + "\n")
+    print(f"golden_records: wrote {len(records)} records to {os.path.relpath(path, ROOT)}")
+
+
+def holds(binary):
+    records = []
+    for scenario in sorted(glob.glob(os.path.join(ROOT, "experiments", "hold", "*.yaml"))):
+        out = subprocess.run([binary, "hold", scenario], check=True, capture_output=True,
+                             text=True).stdout
+        records += [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+    write_lines(os.path.join(OUT, "holds.jsonl"), records)
+
+
+def robot(binary, jobs):
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([binary, "run", os.path.join(ROOT, "experiments", "ycb_per_arm.yaml"),
+                        "--seed", "1", "--jobs", str(jobs), "--no-images", "--out", tmp],
+                       check=True)
+        with open(os.path.join(tmp, "trials.jsonl"), encoding="utf-8") as f:
+            records = [json.loads(line) for line in f if line.strip()]
+    # Workers finish in any order; the test sorts the same way.
+    records.sort(key=lambda r: (r["arm"], r["object"], r["trial"]))
+    write_lines(os.path.join(OUT, "ycb_per_arm_seed1.jsonl"), records)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--binary", default=os.path.join(ROOT, "build", "orangesim"))
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--only", choices=["holds", "robot"])
+    parser.add_argument("--out", help="write here instead of tests/cli/testdata (to compare)")
+    args = parser.parse_args()
+    global OUT
+    if args.out:
+        OUT = os.path.abspath(args.out)
+    os.makedirs(OUT, exist_ok=True)
+    if args.only in (None, "holds"):
+        holds(args.binary)
+    if args.only in (None, "robot"):
+        robot(args.binary, args.jobs)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

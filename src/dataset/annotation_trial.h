@@ -1,0 +1,79 @@
+// dataset: Jacquard's simulated grasp trial (PHYSICS.md "How others judge success") with the
+// free-floating parallel gripper: from a pre-grasp pose the gripper comes down its approach axis
+// to the grasp, closes, lifts the object (trial/execution.h: the execution sequence every grasp
+// goes through), carries it sideways and puts it down. The grasp
+// succeeds when the object ends up at the new place, carried there by friction alone. Dataset
+// annotation and the simulated grasp test both run it, from the same scene description, so a
+// grasp replays to the same outcome.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/pose.h"
+#include "sim/scene.h"
+#include "sim/world_settings.h"
+#include "trial/placement.h"
+
+namespace orangesim::dataset {
+
+struct GraspTrialSettings {
+  double pregrasp = 0.08;         // m back along the approach axis
+  double approach_speed = 0.3;    // m/s
+  double close_time = 0.8;        // s at most; the fingers close at 0.05 m/s
+  double lift = 0.10;             // m up (world z)
+  double carry = 0.10;            // m along world +x
+  double speed = 0.3;             // m/s while lifting, carrying and putting down
+  double release_time = 0.15;     // s after the fingers open
+  double place_tolerance = 0.03;  // m: how far from the new place the object may end
+  // Fraction of `lift` the object's centre of mass must rise (less than 1: an object held by its
+  // rim or handle swings and hangs lower than the fingers).
+  double min_lift = 0.3;
+  sim::WorldSettings physics;  // 240 Hz, as the scripted holds
+};
+
+// The world of one dataset image: a plane (top at z = 0) and one object at rest on it.
+struct TrialScene {
+  std::string object_urdf;
+  Pose object_pose = Pose::Identity();  // root link frame, world
+  double plane_friction = 1.0;
+};
+// The scene's plane (2 x 2 m, top at z = 0) and object, stepped with `physics`.
+sim::SceneDescription planeScene(const TrialScene& scene, const sim::WorldSettings& physics);
+
+struct TrialOutcome {
+  bool success = false;
+  // "success", "missed" (no finger touches after closing), "not lifted", "dropped" (lost while
+  // carrying or putting down), "not at the place", "sim error"
+  std::string reason;
+  std::string detail;
+  double lifted = 0;       // m the object rose at the top of the lift
+  double place_error = 0;  // m from the new place at the end
+  long steps = 0;
+  double solver_iterations = 0;  // mean per step
+};
+
+class GraspTrials {
+ public:
+  // Parses the object's and each jaw's gripper URDF once; throws Error for bad files or jaws.
+  GraspTrials(const TrialScene& scene, const std::string& project_root,
+              const GraspTrialSettings& settings, const std::vector<int>& jaws_cm);
+  ~GraspTrials();
+
+  // Builds a fresh world and runs one trial of `grasp` with pads `jaw_cm` wide (1, 2, 3, 4 or 6
+  // cm). Never throws for physics: a blow-up is an outcome with reason "sim error". Throws Error
+  // for a jaw not given to the constructor.
+  TrialOutcome run(const trial::PlacedGrasp& grasp, int jaw_cm) const;
+
+  const GraspTrialSettings& settings() const { return settings_; }
+
+ private:
+  struct Jaw;
+  GraspTrialSettings settings_;
+  TrialScene scene_;
+  std::map<int, std::unique_ptr<Jaw>> jaws_;
+};
+
+}  // namespace orangesim::dataset

@@ -1,0 +1,79 @@
+// dataset: Jacquard-style dataset generation in the simulator. Each image is one object
+// dropped from a random pose onto a plane (or stood upright on it) and left to settle, seen by a
+// camera from 0.5 to 1 m (optionally tilted), rendered as perfect and sensor depth, RGB and mask;
+// grasp candidates are drawn over it (candidates.h) and each is executed by the free-floating
+// parallel gripper (annotation_trial.h). The successful ones are written as Jacquard rectangles,
+// one line per jaw size that succeeded. Files per image, under DIR/<object>/ (Jacquard's layout):
+//   <view>_<object>_perfect_depth.tiff, _stereo_depth.tiff, _RGB.png, _mask.png
+//   <view>_<object>_scene.json   the scene (object, pose, camera) and the image's statistics
+//   <view>_<object>_grasps.txt   written last: an image is done once it exists (--resume)
+// plus the object's <object>.urdf and .obj, DIR/generation_log.jsonl (one line per image) and
+// DIR/generation.json (the options that decide the images: --resume insists on the same ones).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dataset/annotation_trial.h"
+#include "dataset/candidates.h"
+#include "dataset/object_family.h"
+
+namespace orangesim::dataset {
+
+struct DatasetOptions {
+  std::string out;
+  int images = 100;
+  // Procedural families, in turn; `ycb` (the five YCB objects of objects/, copied into the
+  // dataset) replaces them: the YCB objects are a test set of their own.
+  std::vector<ObjectFamily> families = allObjectFamilies();
+  bool ycb = false;
+  int views = 2;  // images per object, each a new drop and camera
+  // The share of images whose object is stood on the plane as made (upright, a random turn about
+  // the vertical) instead of dropped from a random orientation: the robot's table holds objects
+  // standing, as the YCB experiment places them.
+  double upright = 0;
+  std::uint64_t seed = 1;
+  int jobs = 1;         // processes
+  bool resume = false;  // skip the images that are done
+  int image_size = 1024;
+  double fov_deg = 40;                            // horizontal (and vertical: square images)
+  double min_distance = 0.5, max_distance = 1.0;  // m from the camera to the object
+  double min_tilt_deg = 0, max_tilt_deg = 0;      // from straight down, drawn between
+  CandidateOptions candidates;
+  // Jaw sizes (cm): every candidate is executed with the first; those that succeed, with the
+  // others too. Every written line was executed and succeeded.
+  std::vector<int> jaws{2, 1, 4};
+  GraspTrialSettings trial;
+  ObjectRanges ranges;
+  double settle_time = 4.0;  // s at most for the drop
+  bool progress = true;
+};
+
+struct ImageRecord {
+  int index = 0;
+  std::string name;  // "<view>_<object>"
+  std::string family;
+  int candidates = 0, trials = 0, successes = 0, lines = 0;
+  double seconds = 0;
+  double trial_seconds = 0;  // wall time spent executing grasps
+};
+
+struct DatasetSummary {
+  int images = 0;   // in the dataset now
+  int resumed = 0;  // of which done before this run
+  long candidates = 0, trials = 0, successes = 0, lines = 0;
+  double seconds = 0;        // this run
+  double trial_seconds = 0;  // this run, summed over processes
+  int objects = 0;
+};
+
+// Throws Error for bad options, a folder that already holds a dataset without `resume`, or a
+// machine without EGL. `project_root` locates robots/ (and objects/ for the YCB set).
+DatasetSummary generateDataset(const DatasetOptions& options, const std::string& project_root);
+
+// One image, in this process (what each worker runs): exposed for tests.
+ImageRecord generateImage(const DatasetOptions& options, const std::string& project_root,
+                          int index);
+
+}  // namespace orangesim::dataset

@@ -1,0 +1,87 @@
+#include "dataset/sgt.h"
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "dataset/annotation_trial.h"
+#include "dataset/scene_file.h"
+
+namespace orangesim::dataset {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One image's test: propose, place, execute.
+SgtRecord testImage(const grasp::Dataset& dataset, int index, const std::string& root, int jaw_cm,
+                    const trial::GraspProposer& proposer) {
+  const grasp::Sample& sample = dataset.samples().at(std::size_t(index));
+  const std::string scene_path = sceneFileOf(sample.grasps);
+  if (!fs::exists(scene_path))
+    throw Error(scene_path +
+                ": no scene file (the SGT needs a dataset made by `orangesim dataset generate`)");
+  const SceneFile scene = readSceneFile(scene_path);
+  const trial::DepthView view{dataset.depth(std::size_t(index)),
+                              render::Camera(scene.intrinsics, scene.camera_pose), sample.name};
+  SgtRecord r;
+  r.image = sample.name;
+  r.family = scene.family;
+  const std::optional<grasp::DecodedGrasp> best = trial::bestProposal(proposer, view);
+  trial::PlacedGrasp g;
+  if (!best) {
+    r.reason = "no grasp";
+  } else if (!trial::graspFromRect(best->rect, view.depth, view.camera, scene.candidates.placement,
+                                   g)) {
+    r.proposed = true;
+    r.reason = "no depth at the centre, or the pads cannot reach down";
+  } else {
+    r.proposed = true;
+    const GraspTrials trials(scene.scene, root, scene.trial, {jaw_cm});
+    const TrialOutcome t = trials.run(g, jaw_cm);
+    r.success = t.success;
+    r.reason = t.reason;
+  }
+  return r;
+}
+
+}  // namespace
+
+SgtSummary runSgt(const grasp::Dataset& dataset, const std::string& root, const SgtOptions& o,
+                  const trial::GraspProposer& proposer) {
+  const auto start = std::chrono::steady_clock::now();
+  SgtSummary summary;
+  std::optional<ProgressBar> bar;
+  if (o.progress) bar.emplace(o.indices.size(), "sgt", "img");
+  for (int index : o.indices) {
+    const SgtRecord r = testImage(dataset, index, root, o.jaw_cm, proposer);
+    summary.successes += r.success;
+    auto& family = summary.by_family[r.family];
+    family.first += r.success;
+    family.second += 1;
+    summary.records.push_back(r);
+    if (bar) {
+      bar->setStatus(fmt::format("{:.1f} % success", 100 * summary.rate()));
+      bar->advance();
+    }
+  }
+  if (bar) bar->finish();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+std::string sgtTable(const SgtSummary& s, const std::string& method) {
+  std::string out =
+      fmt::format("| {} | images | successes | rate |\n| --- | --- | --- | --- |\n", method);
+  out +=
+      fmt::format("| all | {} | {} | {:.1f} % |\n", s.records.size(), s.successes, 100 * s.rate());
+  for (const auto& [family, counts] : s.by_family)
+    out += fmt::format("| {} | {} | {} | {:.1f} % |\n", family, counts.second, counts.first,
+                       100.0 * counts.first / std::max(1, counts.second));
+  return out;
+}
+
+}  // namespace orangesim::dataset

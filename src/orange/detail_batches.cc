@@ -1,0 +1,63 @@
+#include "orange/detail_batches.h"
+
+#include "core/error.h"
+#include "orange/preprocess.h"
+
+namespace orangesim::orange::internal {
+
+const PreparedImage& ImageCache::get(int index) {
+  std::optional<PreparedImage>& slot = images_[std::size_t(index)];
+  if (slot) return *slot;
+  PreparedImage p = prepare(index);
+  const std::size_t bytes = p.depth.total() * p.depth.elemSize();
+  if (used_ + bytes <= budget_) {
+    used_ += bytes;
+    slot = std::move(p);
+    return *slot;
+  }
+  scratch_ = std::move(p);
+  return scratch_;
+}
+
+PreparedImage ImageCache::prepare(int index) const {
+  try {
+    NetworkInput in = prepareDepth(dataset_.depth(std::size_t(index)), size_, crop_);
+    return {in.depth, in.view, dataset_.grasps(std::size_t(index))};
+  } catch (const Error& e) {
+    throw Error(dataset_.samples()[std::size_t(index)].depth + ": " + e.what());
+  }
+}
+
+std::vector<int> spread(const std::vector<int>& all, int count) {
+  if (count <= 0 || std::size_t(count) >= all.size()) return all;
+  std::vector<int> picked;
+  for (int k = 0; k < count; ++k)
+    picked.push_back(all[std::size_t(double(k) * double(all.size()) / count)]);
+  return picked;
+}
+
+Batch makeBatch(ImageCache& cache, grasp::MapBuilder& builder, const ModelCard& card,
+                const std::vector<int>& indices, std::size_t begin, std::size_t end) {
+  std::vector<cv::Mat> depths;
+  std::vector<grasp::OrangeMaps> orange;
+  std::vector<grasp::GgcnnMaps> ggcnn;
+  Batch b;
+  for (std::size_t k = begin; k < end; ++k) {
+    const PreparedImage& image = cache.get(indices[k]);
+    depths.push_back(image.depth);
+    b.views.push_back(image.view);
+    b.grasps.push_back(image.grasps);
+    std::vector<grasp::GraspRect> in_map;
+    for (const grasp::GraspRect& g : image.grasps) in_map.push_back(image.view.toMap(g));
+    if (card.network.heads == Heads::kOrange) {
+      builder.buildOrange(in_map, orange.emplace_back());
+    } else {
+      builder.buildGgcnn(in_map, ggcnn.emplace_back());
+    }
+  }
+  b.depth = depthBatch(depths);
+  b.targets = card.network.heads == Heads::kOrange ? orangeTargets(orange) : ggcnnTargets(ggcnn);
+  return b;
+}
+
+}  // namespace orangesim::orange::internal

@@ -1,0 +1,27 @@
+#include "proposers/orange_proposer.h"
+
+#include "orange/preprocess.h"
+
+namespace orangesim::proposers {
+
+OrangeProposer::OrangeProposer(std::shared_ptr<const orange::Model> model, std::string folder,
+                               int threads, orange::Precision precision)
+    : model_(std::move(model)),
+      folder_(std::move(folder)),
+      predictor_(std::make_unique<orange::Predictor>(*model_, threads, precision)) {}
+
+std::unique_ptr<OrangeProposer> OrangeProposer::load(const std::string& folder, int threads) {
+  return std::make_unique<OrangeProposer>(
+      std::make_shared<const orange::Model>(orange::Model::load(folder)), folder, threads);
+}
+
+std::vector<grasp::DecodedGrasp> OrangeProposer::propose(const trial::DepthView& view) const {
+  // A view of nothing has no grasp (the network would be shown an all-zero image).
+  if (!orange::cropSeesDepth(view.depth, model_->card().input_crop)) return {};
+  orange::Prediction p = predictor_->predict(view.depth);
+  if (!p.per_bin.empty()) return std::move(p.per_bin);
+  if (p.best) return {*p.best};
+  return {};
+}
+
+}  // namespace orangesim::proposers

@@ -1,0 +1,38 @@
+// proposers: the ORANGE model behind the trial's perception seam (trial/perception.h). A model
+// with ORANGE heads proposes the best grasp of each orientation bin (final quality Q * Gamma * O
+// at its peak), one with GG-CNN heads its filtered peak; both with the model's own crop and
+// decoding, in the view's pixels. The model runs on the depth alone (orange/ knows nothing of
+// cameras); the view's camera is for methods that need it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "orange/model.h"
+#include "orange/precision.h"
+#include "orange/predictor.h"
+#include "trial/perception.h"
+
+namespace orangesim::proposers {
+
+class OrangeProposer : public trial::GraspProposer {
+ public:
+  // `threads` > 0 sets torch's intra-op threads (process-wide); 0 keeps torch's default.
+  OrangeProposer(std::shared_ptr<const orange::Model> model, std::string folder, int threads = 0,
+                 orange::Precision precision = orange::Precision::kFloat32);
+  // The model in `folder` (a model card and its weights); throws Error for a bad folder.
+  static std::unique_ptr<OrangeProposer> load(const std::string& folder, int threads = 0);
+
+  std::vector<grasp::DecodedGrasp> propose(const trial::DepthView& view) const override;
+  std::string describe() const override { return "model " + folder_; }
+
+  const orange::Model& model() const { return *model_; }
+
+ private:
+  std::shared_ptr<const orange::Model> model_;
+  std::string folder_;
+  std::unique_ptr<orange::Predictor> predictor_;
+};
+
+}  // namespace orangesim::proposers

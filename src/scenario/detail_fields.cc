@@ -1,0 +1,41 @@
+#include "scenario/detail_fields.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "scene/robot_scene.h"
+
+namespace orangesim::scenario::internal {
+
+namespace fs = std::filesystem;
+
+double nonNegative(const Config& c, const std::string& key, double fallback) {
+  const double v = c.number(key, fallback);
+  if (!(v >= 0)) throw Error(c.where(key) + ": must be >= 0");
+  return v;
+}
+
+double fraction(const Config& c, const std::string& key, double fallback) {
+  const double v = c.number(key, fallback);
+  if (!(v >= 0 && v <= 1)) throw Error(c.where(key) + ": must be in [0, 1]");
+  return v;
+}
+
+std::string scenarioName(const Config& c) {
+  return c.text("name", fs::path(c.origin()).stem().string());
+}
+
+double robotTableHeight(const Config& c, double fallback) {
+  const Config table = c.section("table");
+  table.allowOnly({"height"});
+  return table.number("height", fallback);
+}
+
+std::string objectId(const Config& c, const std::string& project_root) {
+  const std::string id = c.text("object");
+  const std::string urdf = scene::objectUrdfPath(project_root, id);
+  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
+  return id;
+}
+
+}  // namespace orangesim::scenario::internal

@@ -1,0 +1,20 @@
+// scenario (internal): field readers shared by the scenario files' readers: checked numbers,
+// the scenario's name, the robot scenes' table and object.
+#pragma once
+
+#include <string>
+
+#include "core/config.h"
+
+namespace orangesim::scenario::internal {
+
+double nonNegative(const Config& c, const std::string& key, double fallback);
+double fraction(const Config& c, const std::string& key, double fallback);  // in [0, 1]
+// The scenario's `name`, by default its file name without the extension.
+std::string scenarioName(const Config& c);
+// The scenario's `table`, where only its height may be set (the robot's scenes).
+double robotTableHeight(const Config& c, double fallback);
+// The scenario's `object`, an id under project_root/objects/ whose URDF must exist.
+std::string objectId(const Config& c, const std::string& project_root);
+
+}  // namespace orangesim::scenario::internal

@@ -1,0 +1,188 @@
+#include "scenario/experiment_file.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/error.h"
+#include "scenario/detail_fields.h"
+#include "scenario/readers.h"
+#include "scene/robot_scene.h"
+
+namespace orangesim::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace internal;
+using scene::Effector;
+using trial::ApproachAxis;
+using trial::ArmGraspSettings;
+using trial::RobotTrialScenario;
+
+ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
+  const std::string along = c.text(key);
+  if (along == "ray") return ApproachAxis::kRay;
+  if (along == "axis") return ApproachAxis::kOpticalAxis;
+  if (along == "normal") return ApproachAxis::kSurfaceNormal;
+  if (along == "side") return ApproachAxis::kSide;
+  throw Error(c.where(key) + ": '" + along +
+              "' is not an approach (use ray, axis, normal or side)");
+}
+
+ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
+  c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance", "approach",
+               "opening_margin", "side_clearance", "low_pitch", "low_clearance", "palm_shift"});
+  g.pregrasp = c.number("pregrasp", g.pregrasp);
+  g.min_pregrasp = c.number("min_pregrasp", g.min_pregrasp);
+  g.placement.descent = c.number("descent", g.placement.descent);
+  g.placement.pad_reach = c.number("pad_reach", g.placement.pad_reach);
+  g.placement.plane_clearance = c.number("clearance", g.placement.plane_clearance);
+  if (c.has("approach")) g.aim.approach = parseApproachAxis(c, "approach");
+  g.aim.opening_margin = c.number("opening_margin", g.aim.opening_margin);
+  g.aim.side_clearance = c.number("side_clearance", g.aim.side_clearance);
+  g.aim.low_pitch = c.number("low_pitch", g.aim.low_pitch);
+  g.aim.low_clearance = c.number("low_clearance", g.aim.low_clearance);
+  g.palm_shift = c.number("palm_shift", g.palm_shift);
+  if (!(g.pregrasp > 0) || !(g.min_pregrasp > 0))
+    throw Error(c.where("pregrasp") + ": pre-grasp distances must be positive");
+  if (!(g.aim.opening_margin >= 0))
+    throw Error(c.where("opening_margin") + ": must not be negative");
+  if (!(g.aim.low_pitch >= 0 && g.aim.low_pitch < 1.5))
+    throw Error(c.where("low_pitch") + ": must be in [0, 1.5) rad (0 keeps the wrap level)");
+  return g;
+}
+
+// name, objects, arms, trials, seed and model.
+void readPlan(const Config& c, const std::string& path, const std::string& project_root,
+              RobotExperiment& e) {
+  e.name = scenarioName(c);
+  e.objects = c.texts("objects");
+  if (e.objects.empty()) throw Error(c.where("objects") + ": needs at least one object");
+  for (const std::string& id : e.objects)
+    if (!fs::exists(scene::objectUrdfPath(project_root, id)))
+      throw Error(c.where("objects") + ": no URDF at " + scene::objectUrdfPath(project_root, id));
+  if (c.has("arms")) {
+    e.arms.clear();
+    for (const std::string& a : c.texts("arms")) {
+      try {
+        e.arms.push_back(scene::parseArm(a));
+      } catch (const Error& err) {
+        throw Error(c.where("arms") + ": " + err.what());
+      }
+    }
+  }
+  e.trials = c.integer("trials", e.trials);
+  if (e.trials < 1) throw Error(c.where("trials") + ": must be at least 1");
+  e.seed = std::uint64_t(c.integer("seed", 1));
+  if (c.has("model")) {
+    const fs::path m = c.text("model");
+    e.model = (m.is_absolute() ? m : fs::path(path).parent_path() / m).string();
+  }
+}
+
+// placement {position, toward_arm, noise, yaw}; returns toward_arm (m sideways towards the
+// executing arm: the left arm's trials put the object at +y, the right's at -y).
+double readPlacement(const Config& c, RobotTrialScenario& base) {
+  const Config placement = c.section("placement");
+  placement.allowOnly({"position", "toward_arm", "noise", "yaw"});
+  if (placement.has("position")) {
+    const auto xy = placement.numbers("position", 2);
+    base.object_position = {xy[0], xy[1]};
+  }
+  const double toward_arm = placement.number("toward_arm", 0.0);
+  if (!(std::abs(toward_arm) <= 0.4))
+    throw Error(placement.where("toward_arm") + ": must be within 0.4 m (the table's half width)");
+  base.position_noise = placement.number("noise", base.position_noise);
+  if (base.position_noise < 0) throw Error(placement.where("noise") + ": must not be negative");
+  if (placement.has("yaw") && placement.text("yaw") != "random") {
+    base.random_yaw = false;
+    base.object_yaw = placement.number("yaw");
+  }
+  return toward_arm;
+}
+
+// approach {along, speed} and grasp {left, right}: the arms' approach, unless an arm's grasp
+// section names its own.
+void readGrasps(const Config& c, RobotTrialScenario& base) {
+  const Config approach = c.section("approach");
+  approach.allowOnly({"along", "speed"});
+  if (approach.has("along")) {
+    const ApproachAxis along = parseApproachAxis(approach, "along");
+    for (auto& [arm, g] : base.grasp) g.aim.approach = along;
+  }
+  base.approach_speed = approach.number("speed", base.approach_speed);
+  const Config grasp = c.section("grasp");
+  grasp.allowOnly({"left", "right"});
+  for (Effector arm : {Effector::kGripper, Effector::kHand})
+    base.grasp[arm] = readArmGrasp(grasp.section(scene::armName(arm)), base.grasp[arm]);
+}
+
+// motion {close_time, lift, lift_speed, speed_fraction} and planning {planner, time_limit,
+// resolution, simplify, margin}.
+void readMotionAndPlanning(const Config& c, RobotTrialScenario& base) {
+  const Config motion = c.section("motion");
+  motion.allowOnly({"close_time", "lift", "lift_speed", "speed_fraction"});
+  base.close_time = motion.number("close_time", base.close_time);
+  base.lift = motion.number("lift", base.lift);
+  base.lift_speed = motion.number("lift_speed", base.lift_speed);
+  base.speed_fraction = motion.number("speed_fraction", base.speed_fraction);
+  if (!(base.approach_speed > 0) || !(base.lift_speed > 0))
+    throw Error(c.where("motion") + ": approach and lift speeds must be positive");
+  if (!(base.speed_fraction > 0 && base.speed_fraction <= 1))
+    throw Error(motion.where("speed_fraction") + ": must be in (0, 1]");
+  const Config planning = c.section("planning");
+  planning.allowOnly({"planner", "time_limit", "resolution", "simplify", "margin"});
+  base.planning.planner = planning.text("planner", base.planning.planner);
+  base.planning.time_limit = planning.number("time_limit", base.planning.time_limit);
+  base.planning.resolution = planning.number("resolution", base.planning.resolution);
+  base.planning.simplify = planning.flag("simplify", base.planning.simplify);
+  base.collision.margin = planning.number("margin", base.collision.margin);
+  if (!(base.planning.time_limit > 0) || !(base.planning.resolution > 0))
+    throw Error(c.where("planning") + ": time_limit and resolution must be positive");
+}
+
+// paper {trials, left, right}: the paper's successes per object.
+void readPaper(const Config& c, RobotExperiment& e) {
+  const Config paper = c.section("paper");
+  paper.allowOnly({"trials", "left", "right"});
+  e.paper_trials = paper.integer("trials", 0);
+  for (Effector arm : {Effector::kGripper, Effector::kHand}) {
+    if (!paper.has(scene::armName(arm))) continue;
+    for (double v : paper.numbers(scene::armName(arm), e.objects.size()))
+      e.paper[arm].push_back(int(v));
+  }
+}
+
+}  // namespace
+
+RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root) {
+  const Config c = Config::load(path);
+  c.allowOnly({"name", "objects", "arms", "trials", "seed", "model", "placement", "table",
+               "object_friction", "settle_time", "approach", "grasp", "motion", "planning",
+               "physics", "hand", "judge", "paper"});
+  RobotExperiment e;
+  readPlan(c, path, project_root, e);
+  RobotTrialScenario base;
+  const double toward_arm = readPlacement(c, base);
+  base.table_height = robotTableHeight(c, base.table_height);
+  base.object_friction = c.number("object_friction", -1.0);
+  base.settle_time = c.number("settle_time", base.settle_time);
+  readGrasps(c, base);
+  readMotionAndPlanning(c, base);
+  base.hand = readHand(c.section("hand"), base.hand);
+  base.judge = readJudge(c.section("judge"));
+  for (Effector arm : {Effector::kGripper, Effector::kHand}) {
+    RobotTrialScenario s = base;
+    s.name = e.name;
+    s.arm = arm;
+    s.object_position.y() += arm == Effector::kGripper ? toward_arm : -toward_arm;
+    // The hand's 10-20 g phalanges need a finer step than the gripper (PHYSICS.md).
+    sim::WorldSettings physics;
+    if (arm == Effector::kHand) physics.time_step = 1.0 / 1000;
+    s.physics = readPhysics(c.section("physics"), physics);
+    e.scenarios[arm] = s;
+  }
+  readPaper(c, e);
+  return e;
+}
+
+}  // namespace orangesim::scenario

@@ -1,0 +1,42 @@
+// scenario: the robot experiment's file (experiments/ycb_per_arm.yaml, experiments/ci/*.yaml):
+// which objects and arms, how many trials from which seed, with which model, and every trial
+// setting, read into one RobotTrialScenario per arm with every key and value checked.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scene/effector.h"
+#include "trial/robot_trial.h"
+
+namespace orangesim::scenario {
+
+struct RobotExperiment {
+  std::string name = "robot_experiment";
+  std::vector<std::string> objects;  // folders of objects/
+  std::vector<scene::Effector> arms{scene::Effector::kGripper, scene::Effector::kHand};
+  int trials = 5;  // per object and arm
+  std::uint64_t seed = 1;
+  // Each arm's trial settings (the right arm's physics steps at 1 kHz for the hand's light
+  // phalanges); object_id is set per trial.
+  std::map<scene::Effector, trial::RobotTrialScenario> scenarios;
+  std::string model;  // model folder; "" for the shipped default
+  // The paper's successes per arm and object (in `objects` order), of paper_trials each.
+  std::map<scene::Effector, std::vector<int>> paper;
+  int paper_trials = 0;
+};
+
+// name, objects (ids under objects/), arms (left/gripper, right/hand), trials, seed, model (a
+// folder, relative to the file), placement {position [x, y], toward_arm, noise, yaw (rad, or
+// "random")}, table {height}, object_friction, settle_time, approach {along: ray, axis, normal
+// or side; speed}, grasp {left|right: {pregrasp, min_pregrasp, descent, pad_reach, clearance,
+// approach, opening_margin, side_clearance, low_pitch, low_clearance, palm_shift}}, motion
+// {close_time, lift, lift_speed, speed_fraction}, planning {planner, time_limit, resolution,
+// simplify, margin}, physics (both arms; the right arm's step is 1 ms unless given), hand,
+// judge, and paper {trials, left: [...], right: [...]} (successes per object, in the objects'
+// order). Throws Error naming file, line and key.
+RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root);
+
+}  // namespace orangesim::scenario

@@ -1,0 +1,159 @@
+#include "scenario/hold_file.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "scenario/detail_fields.h"
+#include "scenario/readers.h"
+#include "scene/robot_scene.h"
+
+namespace orangesim::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace internal;
+using scene::Effector;
+
+// object: an id under project_root/objects/ or a path to a URDF, relative to the file.
+std::string holdObjectUrdf(const Config& c, const std::string& project_root) {
+  const std::string object = c.text("object");
+  const fs::path as_path = fs::path(c.origin()).parent_path() / object;
+  const std::string urdf = object.size() > 5 && object.substr(object.size() - 5) == ".urdf"
+                               ? as_path.lexically_normal().string()
+                               : scene::objectUrdfPath(project_root, object);
+  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
+  return urdf;
+}
+
+void readTable(const Config& c, trial::HoldScenario& s) {
+  const Config table = c.section("table");
+  table.allowOnly({"height", "center", "size", "friction"});
+  s.table_height = table.number("height", s.table_height);
+  if (table.has("center")) {
+    const auto v = table.numbers("center", 2);
+    s.table_center = {v[0], v[1]};
+  }
+  s.table_size = table.vector3("size", s.table_size);
+  s.table_friction = table.number("friction", s.table_friction);
+}
+
+// contacts: {"effector/LINK" or "object/LINK": {lateral, rolling, spinning}}; a bare body name
+// is its root link. Unknown links are reported when the scene is built.
+void readContacts(const Config& c, trial::HoldScenario& s) {
+  const Config contacts = c.section("contacts");
+  for (const std::string& key : contacts.keys()) {
+    const std::size_t slash = key.find('/');
+    const std::string body = key.substr(0, slash);
+    if (body != "object" && body != "effector")
+      throw Error(contacts.where(key) + ": expected object/LINK or effector/LINK");
+    const Config entry = contacts.section(key);
+    entry.allowOnly({"lateral", "rolling", "spinning"});
+    sim::LinkContact lc;
+    lc.lateral = entry.number("lateral", -1);
+    lc.rolling = entry.number("rolling", -1);
+    lc.spinning = entry.number("spinning", -1);
+    std::string link = slash == std::string::npos ? "" : key.substr(slash + 1);
+    s.contacts[body][link] = lc;
+  }
+}
+
+// grasp {position, approach, axis}. Gripper TCP: x = approach, y = closing. Hand TCP: y =
+// approach, x = along the fingers.
+Pose readGrasp(const Config& c, Effector effector) {
+  const Config grasp = c.section("grasp");
+  grasp.allowOnly({"position", "approach", "axis"});
+  Pose p = Pose::Identity();
+  p.translate(grasp.vector3("position"));
+  const bool gripper = effector == Effector::kGripper;
+  p.rotate(frameFromAxes(grasp.vector3("approach"), gripper ? 0 : 1, grasp.vector3("axis"),
+                         gripper ? 1 : 0, grasp.where("axis")));
+  return p;
+}
+
+void readMotion(const Config& c, trial::HoldScenario& s) {
+  const Config motion = c.section("motion");
+  motion.allowOnly({"pregrasp", "approach_speed", "opening", "close_time", "lift", "lift_speed"});
+  s.pregrasp = motion.number("pregrasp", s.effector == Effector::kGripper ? 0.15 : 0.10);
+  s.approach_speed = motion.number("approach_speed", s.approach_speed);
+  s.gripper_opening = motion.number("opening", s.gripper_opening);
+  s.close_time = motion.number("close_time", s.close_time);
+  s.lift = motion.number("lift", s.lift);
+  s.lift_speed = motion.number("lift_speed", s.lift_speed);
+  if (s.approach_speed <= 0 || s.lift_speed <= 0)
+    throw Error(motion.where("approach_speed") + ": speeds must be positive");
+}
+
+}  // namespace
+
+trial::HoldScenario parseHoldScenario(const Config& c, const std::string& project_root) {
+  c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction", "contacts",
+               "effector", "grasp", "table", "motion", "physics", "judge", "hand", "camera"});
+  trial::HoldScenario s;
+  s.name = scenarioName(c);
+  s.effector = scene::parseEffector(c.text("effector"));
+  s.object_urdf = holdObjectUrdf(c, project_root);
+  readTable(c, s);
+  const auto xy = c.numbers("object_position", 2);
+  s.object_pose = Pose::Identity();
+  s.object_pose.translate(Eigen::Vector3d(xy[0], xy[1], s.table_height + 0.001));
+  s.object_pose.rotate(Eigen::AngleAxisd(c.number("object_yaw", 0.0), Eigen::Vector3d::UnitZ()));
+  s.object_friction = c.number("object_friction", -1.0);
+  readContacts(c, s);
+  s.grasp = readGrasp(c, s.effector);
+  readMotion(c, s);
+  // The hand's 10-20 g phalanges need a finer step than the gripper (PHYSICS.md).
+  sim::WorldSettings physics;
+  if (s.effector == Effector::kHand) physics.time_step = 1.0 / 1000;
+  s.physics = readPhysics(c.section("physics"), physics);
+  s.judge = readJudge(c.section("judge"));
+  s.hand = readHand(c.section("hand"), s.hand);
+  return s;
+}
+
+trial::HoldScenario loadHoldScenario(const std::string& path, const std::string& project_root) {
+  return parseHoldScenario(Config::load(path), project_root);
+}
+
+bool isRobotHoldScenario(const Config& c) { return c.text("effector", "") == "robot_gripper"; }
+
+trial::RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::string& project_root) {
+  c.allowOnly({"name", "object", "object_friction", "effector", "grasp_height", "table", "motion",
+               "physics", "judge"});
+  trial::RobotHoldScenario s;
+  s.name = scenarioName(c);
+  s.object_id = objectId(c, project_root);
+  s.object_friction = c.number("object_friction", -1.0);
+  s.grasp_height = c.number("grasp_height", s.grasp_height);
+  s.table_height = robotTableHeight(c, s.table_height);
+  const Config motion = c.section("motion");
+  motion.allowOnly({"close_time", "lift", "lift_speed"});
+  s.close_time = motion.number("close_time", s.close_time);
+  s.lift = motion.number("lift", s.lift);
+  s.lift_speed = motion.number("lift_speed", s.lift_speed);
+  if (!(s.lift_speed > 0)) throw Error(motion.where("lift_speed") + ": must be positive");
+  s.physics = readPhysics(c.section("physics"));
+  s.judge = readJudge(c.section("judge"));
+  return s;
+}
+
+bool isRobotViewScenario(const Config& c) { return c.text("effector", "") == "robot_view"; }
+
+scene::RobotViewScenario parseRobotViewScenario(const Config& c, const std::string& project_root) {
+  c.allowOnly({"name", "object", "object_position", "object_yaw", "effector", "table", "joints",
+               "settle_time", "camera"});
+  scene::RobotViewScenario s;
+  s.name = scenarioName(c);
+  s.object_id = objectId(c, project_root);
+  if (c.has("object_position")) {
+    const auto xy = c.numbers("object_position", 2);
+    s.object_position = {xy[0], xy[1]};
+  }
+  s.object_yaw = c.number("object_yaw", s.object_yaw);
+  s.table_height = robotTableHeight(c, s.table_height);
+  const Config joints = c.section("joints");
+  for (const std::string& name : joints.keys()) s.joints[name] = joints.number(name);
+  s.settle_time = nonNegative(c, "settle_time", s.settle_time);
+  return s;
+}
+
+}  // namespace orangesim::scenario

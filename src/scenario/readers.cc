@@ -1,0 +1,136 @@
+#include "scenario/readers.h"
+
+#include "core/error.h"
+#include "core/units.h"
+#include "scenario/detail_fields.h"
+
+namespace orangesim::scenario {
+
+using internal::fraction;
+using internal::nonNegative;
+
+sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
+  c.allowOnly({"time_step",
+               "substeps",
+               "solver_iterations",
+               "solver_residual",
+               "contact_erp",
+               "friction_erp",
+               "global_cfm",
+               "linear_slop",
+               "warm_start",
+               "articulated_warm_start",
+               "friction_warm_start",
+               "torsional_warm_start",
+               "split_impulse",
+               "friction_anchors",
+               "multipoint_iterations",
+               "collision_margin",
+               "damping_rest_speed",
+               "response_reuse_tolerance",
+               "max_linear_speed",
+               "max_angular_speed",
+               "max_penetration",
+               "gravity"});
+  s.gravity = c.vector3("gravity", s.gravity);
+  s.time_step = c.number("time_step", s.time_step);
+  s.substeps = c.integer("substeps", s.substeps);
+  s.solver_iterations = c.integer("solver_iterations", s.solver_iterations);
+  s.solver_residual = nonNegative(c, "solver_residual", s.solver_residual);
+  s.contact_erp = c.number("contact_erp", s.contact_erp);
+  s.friction_erp = c.number("friction_erp", s.friction_erp);
+  s.global_cfm = c.number("global_cfm", s.global_cfm);
+  s.linear_slop = c.number("linear_slop", s.linear_slop);
+  s.warm_start = c.number("warm_start", s.warm_start);
+  s.articulated_warm_start = fraction(c, "articulated_warm_start", s.articulated_warm_start);
+  s.friction_warm_start = fraction(c, "friction_warm_start", s.friction_warm_start);
+  s.torsional_warm_start = fraction(c, "torsional_warm_start", s.torsional_warm_start);
+  s.split_impulse = c.flag("split_impulse", s.split_impulse);
+  s.friction_anchors = c.flag("friction_anchors", s.friction_anchors);
+  s.multipoint_iterations = c.integer("multipoint_iterations", s.multipoint_iterations);
+  s.collision_margin = c.number("collision_margin", s.collision_margin);
+  s.damping_rest_speed = nonNegative(c, "damping_rest_speed", s.damping_rest_speed);
+  s.response_reuse_tolerance =
+      nonNegative(c, "response_reuse_tolerance", s.response_reuse_tolerance);
+  s.max_linear_speed = c.number("max_linear_speed", s.max_linear_speed);
+  s.max_angular_speed = c.number("max_angular_speed", s.max_angular_speed);
+  s.max_penetration = c.number("max_penetration", s.max_penetration);
+  if (!(s.time_step > 0 && s.time_step <= 0.1))
+    throw Error(c.where("time_step") + ": must be in (0, 0.1] s");
+  if (s.substeps < 1) throw Error(c.where("substeps") + ": must be at least 1");
+  if (s.solver_iterations < 1) throw Error(c.where("solver_iterations") + ": must be at least 1");
+  return s;
+}
+
+trial::JudgeSettings readJudge(const Config& c) {
+  c.allowOnly({"hold_time", "margin", "slip_tolerance", "contact_grace"});
+  trial::JudgeSettings j;
+  j.hold_time = c.number("hold_time", j.hold_time);
+  j.margin = c.number("margin", j.margin);
+  j.slip_tolerance = c.number("slip_tolerance", j.slip_tolerance);
+  j.contact_grace = c.number("contact_grace", j.contact_grace);
+  if (!(j.hold_time > 0)) throw Error(c.where("hold_time") + ": must be positive");
+  return j;
+}
+
+Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& a, int primary, const Eigen::Vector3d& b,
+                              int secondary, const std::string& what) {
+  if (a.norm() < 1e-9) throw Error(what + ": the approach direction is zero");
+  const Eigen::Vector3d p = a.normalized();
+  const Eigen::Vector3d q0 = b - b.dot(p) * p;
+  if (q0.norm() < 1e-6) throw Error(what + ": the two directions are parallel");
+  const Eigen::Vector3d q = q0.normalized();
+  Eigen::Matrix3d r;
+  r.col(primary) = p;
+  r.col(secondary) = q;
+  const int third = 3 - primary - secondary;
+  // Right-handed: col(third) follows from the cyclic order of the other two.
+  r.col(third) = ((primary + 1) % 3 == secondary) ? p.cross(q) : q.cross(p);
+  return r;
+}
+
+sim::HandSettings readHand(const Config& c, sim::HandSettings h) {
+  c.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring"});
+  h.max_tension = c.number("max_tension", h.max_tension);
+  h.tendon_speed = c.number("tendon_speed", h.tendon_speed);
+  h.tendon_stiffness = c.number("tendon_stiffness", h.tendon_stiffness);
+  h.spring = c.number("spring", h.spring);
+  return h;
+}
+
+SceneCamera readSceneCamera(const Config& c) {
+  c.allowOnly(
+      {"width", "height", "fov_deg", "fx", "fy", "cx", "cy", "near", "far", "position", "look_at"});
+  SceneCamera cam;
+  render::CameraIntrinsics& k = cam.intrinsics;
+  const int width = c.integer("width", k.width), height = c.integer("height", k.height);
+  const double near = c.number("near", k.near), far = c.number("far", k.far);
+  try {
+    if (c.has("fx")) {
+      k.width = width;
+      k.height = height;
+      k.fx = c.number("fx");
+      k.fy = c.number("fy", k.fx);
+      k.cx = c.number("cx", 0.5 * width);
+      k.cy = c.number("cy", 0.5 * height);
+      k.near = near;
+      k.far = far;
+      k.check();
+    } else {
+      k = render::CameraIntrinsics::fromFieldOfView(
+          width, height, c.number("fov_deg", 63.0) * kPi / 180.0, near, far);
+    }
+  } catch (const Error& e) {
+    throw Error(c.where(c.has("fx") ? "fx" : "width") + ": " + e.what());
+  }
+  if (c.has("position") != c.has("look_at"))
+    throw Error(c.where(c.has("position") ? "position" : "look_at") +
+                ": a free camera needs both position and look_at");
+  if (c.has("position")) {
+    cam.position = c.vector3("position");
+    cam.look_at = c.vector3("look_at");
+  }
+  return cam;
+}
+
+}  // namespace orangesim::scenario

@@ -1,0 +1,43 @@
+// scenario: the readers of the sections scenario files share (physics, judge, hand, camera)
+// and the grasp frame from two directions. Each checks its keys and values and throws Error
+// naming file, line and key.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/config.h"
+#include "render/camera.h"
+#include "sim/hand_controller.h"
+#include "sim/world_settings.h"
+#include "trial/judge.h"
+
+namespace orangesim::scenario {
+
+// physics: {time_step, substeps, solver_iterations, contact_erp, friction_erp, global_cfm,
+// linear_slop, warm_start, split_impulse, friction_anchors, multipoint_iterations,
+// collision_margin, max_linear_speed, max_angular_speed, max_penetration, ...}
+sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings defaults = {});
+
+// judge: {hold_time, margin, slip_tolerance, contact_grace}
+trial::JudgeSettings readJudge(const Config& c);
+
+// hand: {max_tension, tendon_speed, tendon_stiffness, spring}, over `defaults`.
+sim::HandSettings readHand(const Config& c, sim::HandSettings defaults);
+
+// A scenario's `camera` section: {width, height, fov_deg (horizontal) or fx, fy, cx, cy, near,
+// far} (defaults: ROBOT.md's head camera) and, for a free camera, {position, look_at} (world, m).
+struct SceneCamera {
+  render::CameraIntrinsics intrinsics = render::astraIntrinsics();
+  std::optional<Eigen::Vector3d> position, look_at;
+};
+SceneCamera readSceneCamera(const Config& c);
+
+// The rotation whose `primary` column is `a` and whose `secondary` column is `b` made
+// orthogonal to it (right-handed); throws Error naming `what` when they are parallel or zero.
+Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& a, int primary, const Eigen::Vector3d& b,
+                              int secondary, const std::string& what);
+
+}  // namespace orangesim::scenario

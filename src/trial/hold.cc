@@ -1,0 +1,153 @@
+#include "trial/hold.h"
+
+#include <chrono>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "core/log.h"
+#include "scene/free_effector.h"
+#include "sim/gripper_controller.h"
+#include "sim/world.h"
+#include "trial/execution.h"
+
+namespace orangesim::trial {
+namespace {
+
+using scene::Effector;
+
+// One line per phase for --trace: where the object is and what touches it.
+void tracePhase(bool on, const std::string& phase, const sim::World& world, const sim::Body& object,
+                const Pose& start) {
+  if (!on) return;
+  std::string touching;
+  for (const auto& c : world.contacts("object")) {
+    const std::string other = c.body_b + "/" + c.link_b;
+    if (touching.find(other) == std::string::npos)
+      touching += (touching.empty() ? "" : ", ") + other;
+  }
+  const Eigen::Vector3d d = object.linkPose(-1).translation() - start.translation();
+  log().info("t = {:6.3f} s  after {:<8} object moved ({:+.3f}, {:+.3f}, {:+.3f}) m; touching: {}",
+             world.time(), phase, d.x(), d.y(), d.z(), touching.empty() ? "nothing" : touching);
+}
+
+Pose pregraspPose(const HoldScenario& sc, const scene::EffectorModel& em) {
+  return shifted(sc.grasp, -sc.pregrasp * (sc.grasp.rotation() * em.approach_axis));
+}
+
+// The free effector's fingers: the gripper's motors or the hand's tendons.
+struct Fingers {
+  std::unique_ptr<sim::ParallelGripperController> gripper;
+  std::unique_ptr<sim::UnderactuatedHandController> hand;
+};
+
+Fingers openFingers(const HoldScenario& sc, sim::World& world, sim::Body& effector) {
+  Fingers f;
+  if (sc.effector == Effector::kGripper) {
+    f.gripper = std::make_unique<sim::ParallelGripperController>(
+        world, effector, scene::kLeftFingerJoint, scene::kRightFingerJoint);
+    f.gripper->open(sc.gripper_opening);
+  } else {
+    f.hand = std::make_unique<sim::UnderactuatedHandController>(
+        world, effector, sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
+  }
+  return f;
+}
+
+// Settle, approach, then the execution sequence: close, lift, the judge's hold.
+HoldRecord holdOnce(const HoldScenario& sc, const scene::EffectorModel& em,
+                    const sim::SceneModel& scene, sim::World& world) {
+  sim::Body& object = world.body("object");
+  sim::Body& effector = world.body("effector");
+  scene::Mount mount(world, effector,
+                     sim::fixedTransform(scene.urdf("effector"), em.mount_link, em.tcp_link));
+  const Fingers fingers = openFingers(sc, world, effector);
+  world.stepFor(0.5);  // the object settles on the table
+  const Pose object_start = object.linkPose(-1);
+  tracePhase(sc.trace, "settle", world, object, object_start);
+  scene::straightLine(world, mount, pregraspPose(sc, em), sc.grasp, sc.approach_speed);
+  tracePhase(sc.trace, "approach", world, object, object_start);
+
+  GraspSequence g;
+  g.effector_body = "effector";
+  g.close = [&] {
+    if (fingers.gripper) fingers.gripper->close();
+    if (fingers.hand) fingers.hand->close();
+  };
+  g.close_time = sc.close_time;
+  g.after_close = [&](const Closing& c) -> std::optional<Verdict> {
+    tracePhase(sc.trace, "close", world, object, object_start);
+    if (c.touching) return std::nullopt;
+    return Verdict{false, c.pushed > 0.02 ? "squeezed out" : "missed",
+                   fmt::format("no contact after closing; the object moved {:.1f} mm while closing",
+                               1000 * c.pushed)};
+  };
+  g.lift = [&] {
+    scene::straightLine(world, mount, sc.grasp, shifted(sc.grasp, Eigen::Vector3d(0, 0, sc.lift)),
+                        sc.lift_speed);
+    tracePhase(sc.trace, "lift", world, object, object_start);
+  };
+  const HoldWatch watch{sc.judge, sc.table_height, "effector",
+                        [&] { return effector.linkPose(em.tcp_link); },
+                        [&] { return fingers.gripper ? fingers.gripper->gripForce() : 0.0; }};
+  return executeAndHold(world, object, g, watch);
+}
+
+}  // namespace
+
+std::vector<Pose> perturbedGrasps(const Pose& grasp, double d) {
+  std::vector<Pose> out{grasp};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {1.0, -1.0}) {
+      Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+      offset[axis] = sign * d;
+      out.push_back(shifted(grasp, offset));
+    }
+  }
+  return out;
+}
+
+sim::SceneDescription holdScene(const HoldScenario& sc, const std::string& project_root) {
+  const scene::EffectorModel em = scene::effectorModel(sc.effector, project_root);
+  sim::SceneDescription d;
+  d.physics = sc.physics;
+  sim::SceneBox table = sim::sceneBox("table", sc.table_size, Pose::Identity(), sc.table_friction);
+  table.pose.translate(Eigen::Vector3d(sc.table_center.x(), sc.table_center.y(),
+                                       sc.table_height - sc.table_size.z() / 2));
+  d.boxes.push_back(table);
+  d.bodies.push_back(
+      sim::sceneBody("object", sc.object_urdf, sc.object_pose, false, sc.object_friction));
+  sim::SceneBody effector = sim::sceneBody("effector", em.urdf, Pose::Identity(), true);
+  const auto q =
+      scene::mountJoints(pregraspPose(sc, em),
+                         sim::fixedTransform(sim::loadUrdf(em.urdf), em.mount_link, em.tcp_link));
+  for (int i = 0; i < 6; ++i)
+    effector.joints[scene::mountJointNames()[std::size_t(i)]] = q[static_cast<std::size_t>(i)];
+  if (sc.effector == Effector::kGripper) {
+    effector.joints[scene::kLeftFingerJoint] = sc.gripper_opening;
+    effector.joints[scene::kRightFingerJoint] = sc.gripper_opening;
+  }
+  d.bodies.push_back(effector);
+  for (sim::SceneBody& b : d.bodies) {
+    const auto it = sc.contacts.find(b.name);
+    if (it != sc.contacts.end()) b.contacts = it->second;
+  }
+  return d;
+}
+
+HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const scene::EffectorModel em = scene::effectorModel(sc.effector, project_root);
+  const sim::SceneModel scene(holdScene(sc, project_root));
+  const std::unique_ptr<sim::World> world = scene.build();
+  HoldRecord record;
+  try {
+    record = holdOnce(sc, em, scene, *world);
+  } catch (const sim::SimulationError& e) {
+    record = simulationErrorRecord(e);
+  }
+  stampRecord(record, *world, wall_start);
+  return record;
+}
+
+}  // namespace orangesim::trial

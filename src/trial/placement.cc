@@ -1,0 +1,201 @@
+#include "trial/placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+namespace orangesim::trial {
+
+Eigen::Vector2d openingDirection(double angle) {
+  return Eigen::Vector2d(std::cos(angle), -std::sin(angle));
+}
+
+float depthAt(const cv::Mat& depth, int row, int col) {
+  if (row < 0 || col < 0 || row >= depth.rows || col >= depth.cols) return 0;
+  return depth.at<float>(row, col);
+}
+
+namespace {
+
+// The median of the valid depths within 2 pixels of (row, col); 0 if none.
+double centreDepth(const cv::Mat& depth, double row, double col) {
+  std::vector<float> values;
+  const int r0 = int(std::lround(row)), c0 = int(std::lround(col));
+  for (int r = r0 - 2; r <= r0 + 2; ++r)
+    for (int c = c0 - 2; c <= c0 + 2; ++c) {
+      const float d = depthAt(depth, r, c);
+      if (d > 0 && std::isfinite(d)) values.push_back(d);
+    }
+  if (values.empty()) return 0;
+  std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+
+// The rectangle's opening in metres at `depth`, widened by the placement's margin on each side
+// and kept within the stroke.
+double metricOpening(const grasp::GraspRect& rect, double depth, const render::Camera& camera,
+                     const PlacementOptions& o, const GraspPlacement& placement) {
+  return std::clamp(rect.opening * depth / camera.intrinsics().fx + 2 * placement.opening_margin,
+                    0.0, o.max_opening);
+}
+
+// The gripper-convention TCP pose: x along the approach, y along the closing.
+Pose tcpPose(const Eigen::Vector3d& approach, const Eigen::Vector3d& closing,
+             const Eigen::Vector3d& position) {
+  Pose p = Pose::Identity();
+  p.linear().col(0) = approach;
+  p.linear().col(1) = closing;
+  p.linear().col(2) = approach.cross(closing);
+  p.translation() = position;
+  return p;
+}
+
+// The unit normal, towards the camera, of the surface seen within `radius` m of the centre
+// pixel (points within 2 cm of its depth, so that a silhouette's background is left out); the
+// zero vector when fewer than 12 points are seen.
+Eigen::Vector3d surfaceNormal(const cv::Mat& depth, const render::Camera& camera, double row,
+                              double col, double d, double radius) {
+  const double px = radius * camera.intrinsics().fx / d;
+  const int reach = std::max(2, int(std::ceil(px)));
+  const int r0 = int(std::lround(row)), c0 = int(std::lround(col));
+  std::vector<Eigen::Vector3d> points;
+  for (int r = r0 - reach; r <= r0 + reach; ++r)
+    for (int c = c0 - reach; c <= c0 + reach; ++c) {
+      if ((r - r0) * (r - r0) + (c - c0) * (c - c0) > px * px) continue;
+      const float z = depthAt(depth, r, c);
+      if (!(z > 0) || !std::isfinite(z) || std::abs(z - d) > 0.02) continue;
+      points.push_back(camera.deproject(c + 0.5, r + 0.5, z));
+    }
+  if (points.size() < 12) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p / double(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) scatter += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+  Eigen::Vector3d n = eig.eigenvectors().col(0);  // the smallest spread
+  if (n.dot(camera.worldFromOptical().translation() - mean) < 0) n = -n;
+  return n;
+}
+
+// The highest point the depth image shows within `radius` m (horizontally) of `surface`: the top
+// of the object there, wherever on it the grasp centre fell.
+double highestNear(const cv::Mat& depth, const render::Camera& camera, double row, double col,
+                   const Eigen::Vector3d& surface, double radius) {
+  const double d = (camera.worldFromOptical().inverse() * surface).z();
+  // Twice the span at the centre's depth: what stands nearer the camera looks larger.
+  const int reach = std::max(2, int(std::ceil(2 * radius * camera.intrinsics().fx / d)));
+  const int r0 = int(std::lround(row)), c0 = int(std::lround(col));
+  double top = surface.z();
+  for (int r = r0 - reach; r <= r0 + reach; ++r)
+    for (int c = c0 - reach; c <= c0 + reach; ++c) {
+      const float z = depthAt(depth, r, c);
+      if (!(z > 0) || !std::isfinite(z)) continue;
+      const Eigen::Vector3d p = camera.deproject(c + 0.5, r + 0.5, z);
+      if ((p - surface).head<2>().norm() <= radius) top = std::max(top, p.z());
+    }
+  return top;
+}
+
+// kSide: from the surface point seen at the centre, a level line at half the object's height
+// there (pitched down for low objects), marched towards the object in 2 mm steps until it passes
+// behind the surface the depth image shows: the object's front at that height.
+bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
+               const PlacementOptions& o, const GraspPlacement& placement,
+               const Eigen::Vector3d& surface, const Eigen::Vector3d& ray, PlacedGrasp& out) {
+  Eigen::Vector3d approach(ray.x(), ray.y(), 0);
+  if (approach.norm() < 1e-6) return false;  // looking straight down: no side to come from
+  approach.normalize();
+  const Eigen::Vector3d closing = Eigen::Vector3d::UnitZ().cross(approach);
+  // Too low to wrap level at half its height (the highest point seen within 5 cm under twice the
+  // clearance): the wrap pitches down, the palm's lower edge and the forearm swing up off the
+  // table, so the TCP may come lower.
+  const double half = 0.5 * (surface.z() - placement.floor_z);
+  double clearance = placement.side_clearance;
+  const bool low = placement.low_pitch > 0 &&
+                   highestNear(depth, camera, rect.center.row, rect.center.col, surface, 0.05) -
+                           placement.floor_z <
+                       2 * clearance;
+  if (low) {
+    approach = std::cos(placement.low_pitch) * approach -
+               std::sin(placement.low_pitch) * Eigen::Vector3d::UnitZ();
+    clearance = placement.low_clearance;
+  }
+  const double height = std::max(half, clearance);
+  const Eigen::Vector3d start =
+      Eigen::Vector3d(surface.x(), surface.y(), placement.floor_z + height) - 0.3 * approach;
+  const Pose optical_from_world = camera.worldFromOptical().inverse();
+  std::optional<Eigen::Vector3d> front;
+  for (double t = 0; t < 0.6 && !front; t += 0.002) {
+    const Eigen::Vector3d q = start + t * approach;
+    const Eigen::Vector3d uv = camera.project(q);
+    if (uv.z() <= 0) continue;
+    const float seen = depthAt(depth, int(std::floor(uv.y())), int(std::floor(uv.x())));
+    // Within 3 mm of what the camera sees, or behind it: the line has reached the object.
+    if (seen > 0 && (optical_from_world * q).z() >= seen - 0.003) front = q;
+  }
+  if (!front) return false;
+  out.opening = metricOpening(rect, (optical_from_world * *front).z(), camera, o, placement);
+  out.tcp = tcpPose(approach, closing, *front + o.descent * approach);
+  return true;
+}
+
+}  // namespace
+
+bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
+                   const PlacementOptions& o, PlacedGrasp& out, const GraspPlacement& placement) {
+  const double d = centreDepth(depth, rect.center.row, rect.center.col);
+  if (d <= 0) return false;
+  const render::CameraIntrinsics& k = camera.intrinsics();
+  const Eigen::Matrix3d r = camera.worldFromOptical().rotation();
+  // Pixel (c, r) has its centre at (c + 0.5, r + 0.5) in the camera's image coordinates.
+  const Eigen::Vector3d surface = camera.deproject(rect.center.col + 0.5, rect.center.row + 0.5, d);
+  // Along the ray, the depths below measured along the optical axis are short by the cosine of
+  // the ray's angle to it: under 1 % within 8 degrees of the image centre.
+  const Eigen::Vector3d ray = (surface - camera.worldFromOptical().translation()).normalized();
+  if (placement.approach == ApproachAxis::kSide)
+    return sideGrasp(rect, depth, camera, o, placement, surface, ray, out);
+  Eigen::Vector3d approach = r.col(2);
+  if (placement.approach == ApproachAxis::kRay) approach = ray;
+  if (placement.approach == ApproachAxis::kSurfaceNormal) {
+    const Eigen::Vector3d n =
+        surfaceNormal(depth, camera, rect.center.row, rect.center.col, d, 0.015);
+    approach = n.isZero() ? ray : Eigen::Vector3d(-n);
+  }
+  const Eigen::Vector2d dir = openingDirection(rect.angle);
+  Eigen::Vector3d closing = r * Eigen::Vector3d(dir.x(), dir.y(), 0);
+  closing = (closing - closing.dot(approach) * approach).normalized();
+  out.opening = metricOpening(rect, d, camera, o, placement);
+  // The pads come down beside the material: where they land, the depth image says how far they
+  // can go before they meet something (a mug's floor, the plane inside a torus). The TCP stops
+  // so that their tips stay `plane_clearance` short of it; a grasp whose pads would then not
+  // reach 1 cm down the material is hopeless.
+  double descent = o.descent;
+  const double px_per_m = k.fx / d;
+  const Eigen::Vector2d centre(rect.center.col, rect.center.row);
+  const Eigen::Vector2d across(-dir.y(), dir.x());
+  for (double side : {-1.0, 1.0}) {
+    const Eigen::Vector2d pad = centre + side * (out.opening / 2 + 0.005) * px_per_m * dir;
+    for (double along = -0.01; along <= 0.0101; along += 0.005) {
+      const Eigen::Vector2d q = pad + along * px_per_m * across;
+      const float below = depthAt(depth, int(std::lround(q.y())), int(std::lround(q.x())));
+      if (below > 0) descent = std::min(descent, below - o.plane_clearance - o.pad_reach - d);
+    }
+  }
+  if (descent < 0.01 - o.pad_reach) return false;
+  Eigen::Vector3d tcp = surface + descent * approach;
+  // The pads' lowest tip (10 mm pads outside the opening) stays above the plane.
+  double lowest = 1e300;
+  for (double side : {-1.0, 1.0})
+    lowest = std::min(
+        lowest, (tcp + o.pad_reach * approach + side * (out.opening / 2 + 0.01) * closing).z());
+  const double clearance = placement.floor_z + o.plane_clearance;
+  if (lowest < clearance && approach.z() < -1e-6)
+    tcp -= approach * ((clearance - lowest) / -approach.z());
+  out.tcp = tcpPose(approach, closing, tcp);
+  return true;
+}
+
+}  // namespace orangesim::trial

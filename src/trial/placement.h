@@ -1,0 +1,78 @@
+// trial: grasp placement, an image grasp (a rectangle in a depth image's pixels: a prediction or
+// an annotation) turned into the world pose and opening of the gripper that executes it. The
+// approach follows the optical axis (the dataset's protocol), the camera ray through the centre,
+// the surface normal there, or comes level from the side (the hand's power grasp); the pads are
+// kept clear of what the depth shows under them and of the floor. Pure geometry on the depth
+// image: nothing here touches the physics.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "core/pose.h"
+#include "grasp/rectangle.h"
+#include "render/camera.h"
+
+namespace orangesim::trial {
+
+// The gripper's geometry as placement needs it.
+struct PlacementOptions {
+  double max_opening = 0.09;       // m, the gripper's stroke
+  double descent = 0.02;           // m: the TCP goes this far beyond the surface at the centre
+  double pad_reach = 0.055;        // m: the pads reach this far beyond the TCP along the approach
+  double plane_clearance = 0.003;  // m: the pads' tips stay this far above the floor
+};
+
+enum class ApproachAxis {
+  kOpticalAxis,
+  kRay,
+  // Into the surface, against the normal of a plane fitted to the depth within 1.5 cm of the
+  // centre: a side grasp on a can's wall, a top grasp on its lid. The ray where too little of
+  // the surface is seen.
+  kSurfaceNormal,
+  // Level, along the ray's horizontal part, into the object's front at half its height below the
+  // centre's surface point (from the depth and floor_z; at least side_clearance above the
+  // floor), the closing level too: the side wrap of a power grasp, where the free hand holds
+  // the YCB objects. The rectangle gives the place and the opening; its angle is not used.
+  // Objects too low for that are wrapped pitched down (GraspPlacement::low_pitch).
+  kSide,
+};
+
+// Where the floor is and what the approach follows.
+struct GraspPlacement {
+  double floor_z = 0;  // m, world height of the surface the object stands on
+  ApproachAxis approach = ApproachAxis::kOpticalAxis;
+  // m added on each side of the rectangle's opening (within max_opening): a robot opens wider
+  // than a regressed width, which errs short, so that its pads come down clear of the material.
+  double opening_margin = 0;
+  double side_clearance = 0.05;  // m, kSide: the TCP's least height above the floor
+  // kSide on an object too low to be wrapped level at half its height (the highest point seen
+  // within 5 cm of the centre under twice side_clearance): the approach pitches down by
+  // low_pitch (rad; 0 keeps it level), the closing stays level, and the TCP may come down to
+  // low_clearance above the floor.
+  double low_pitch = 0;
+  double low_clearance = 0.04;
+};
+
+// A grasp in the world, in the gripper's convention.
+struct PlacedGrasp {
+  Pose tcp = Pose::Identity();  // x = approach direction, y = closing direction (world)
+  double opening = 0.09;        // m between the pads before closing (at most the stroke)
+};
+
+// The world grasp that executes `rect` seen by `camera` over `depth` (CV_32F metres, 0 where
+// nothing): the approach to `options.descent` beyond the depth at the centre (the median of the
+// valid depths around it), less where the depth under the pads shows something they would hit
+// first, and kept clear of the floor. Returns false when the centre has no valid depth, the pads
+// could not reach 1 cm down the material, or (kSide) the level line meets no front.
+bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
+                   const PlacementOptions& options, PlacedGrasp& out,
+                   const GraspPlacement& placement = {});
+
+// The image direction (column, row) of a rectangle's opening axis (grasp/rectangle.h: the angle
+// runs from the column axis towards negative rows).
+Eigen::Vector2d openingDirection(double angle);
+
+// depth(row, col), or 0 outside the image.
+float depthAt(const cv::Mat& depth, int row, int col);
+
+}  // namespace orangesim::trial

@@ -1,0 +1,106 @@
+// Behaviour held to its record: the scripted holds of experiments/hold/ and the robot experiment
+// on seed 1 (experiments/ycb_per_arm.yaml, the shipped model) give exactly the records in
+// testdata/ (scripts/golden_records.py wrote them), timing fields aside. A change that is meant
+// to change what the simulator does reruns that script and says so; any other change must leave
+// these tests passing. The records are this machine's: another CPU may round differently.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "testutil/temp_dir.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kRoot = ORANGESIM_SOURCE_DIR;
+
+std::string runProgram(const std::string& args, int* status) {
+  const std::string cmd = std::string(ORANGESIM_BINARY) + " " + args + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int s = pclose(pipe);
+  *status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  return out;
+}
+
+// Wall-clock fields differ run to run; everything else must not.
+json withoutTiming(json j) {
+  if (j.is_object()) {
+    for (const char* key : {"times_s", "plan_s", "wall_time_s"}) j.erase(key);
+    for (auto& [key, value] : j.items()) value = withoutTiming(value);
+  } else if (j.is_array()) {
+    for (auto& value : j) value = withoutTiming(value);
+  }
+  return j;
+}
+
+std::vector<json> jsonLines(std::istream& in) {
+  std::vector<json> out;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line.front() == '{') out.push_back(withoutTiming(json::parse(line)));
+  return out;
+}
+
+std::vector<json> golden(const std::string& name) {
+  std::ifstream in(kRoot + "/tests/cli/testdata/" + name);
+  EXPECT_TRUE(in) << name;
+  return jsonLines(in);
+}
+
+// Each record equal to its golden one; a difference is reported as the JSON patch between them.
+void expectSameRecords(const std::vector<json>& got, const std::vector<json>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_EQ(got[i], want[i]) << "record " << i << " differs: " << json::diff(want[i], got[i]);
+}
+
+TEST(GoldenRecords, TheScriptedHoldsGiveTheirRecords) {
+  std::vector<std::string> scenarios;
+  for (const auto& entry : fs::directory_iterator(kRoot + "/experiments/hold"))
+    if (entry.path().extension() == ".yaml") scenarios.push_back(entry.path().string());
+  std::sort(scenarios.begin(), scenarios.end());
+  std::vector<json> got;
+  for (const std::string& s : scenarios) {
+    int status = 0;
+    std::istringstream out(runProgram("hold " + s, &status));
+    ASSERT_EQ(status, 0) << s;
+    for (json& j : jsonLines(out)) got.push_back(j);
+  }
+  expectSameRecords(got, golden("holds.jsonl"));
+}
+
+TEST(GoldenRecords, TheRobotExperimentOnSeedOneGivesItsRecords) {
+  orangesim::testing::TempDir dir;
+  const std::string out = dir / "ycb";
+  int status = 0;
+  runProgram(
+      "run " + kRoot + "/experiments/ycb_per_arm.yaml --seed 1 --jobs 2 --no-images --out " + out,
+      &status);
+  ASSERT_EQ(status, 0);
+  std::ifstream in(out + "/trials.jsonl");
+  std::vector<json> got = jsonLines(in);
+  // Workers finish in any order.
+  auto key = [](const json& j) {
+    return std::make_tuple(j.at("arm").get<std::string>(), j.at("object").get<std::string>(),
+                           j.at("trial").get<int>());
+  };
+  std::sort(got.begin(), got.end(), [&](const json& a, const json& b) { return key(a) < key(b); });
+  expectSameRecords(got, golden("ycb_per_arm_seed1.jsonl"));
+}
+
+}  // namespace

@@ -1,0 +1,67 @@
+// Jacquard's simulated grasp trial with the free gripper: a grasp across the foam brick from above
+// carries it to the new place; one beside it misses; the same grasp twice gives the same outcome;
+// a jaw that was not prepared is an error.
+#include "dataset/annotation_trial.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "testutil/error_of.h"
+
+namespace orangesim::dataset {
+namespace {
+
+const std::string kRoot = ORANGESIM_SOURCE_DIR;
+
+// The 5 x 7.5 x 5 cm brick standing on the plane at the origin.
+TrialScene brick() {
+  return {kRoot + "/objects/061_foam_brick/061_foam_brick.urdf", poseAt(0, 0, 0.0005), 1.0};
+}
+
+// Down onto (x, y) with the pads' tips (5.5 cm below the tool frame) 4 mm above the plane, closing
+// along world x (the brick's 5 cm side).
+trial::PlacedGrasp downAt(double x, double y) {
+  trial::PlacedGrasp g;
+  g.tcp = poseAt(x, y, 0.059);
+  Eigen::Matrix3d r;
+  r.col(0) = -Eigen::Vector3d::UnitZ();
+  r.col(1) = Eigen::Vector3d::UnitX();
+  r.col(2) = r.col(0).cross(r.col(1));
+  g.tcp.linear() = r;
+  g.opening = 0.08;
+  return g;
+}
+
+TEST(AnnotationTrial, AGraspAcrossTheBrickCarriesIt) {
+  const GraspTrials trials(brick(), kRoot, GraspTrialSettings{}, {2});
+  const TrialOutcome t = trials.run(downAt(0, 0), 2);
+  EXPECT_TRUE(t.success) << t.reason << ": " << t.detail;
+  EXPECT_EQ(t.reason, "success");
+  EXPECT_GT(t.lifted, 0.03);
+  EXPECT_LT(t.place_error, 0.03);
+  EXPECT_GT(t.steps, 0);
+  const TrialOutcome again = trials.run(downAt(0, 0), 2);
+  EXPECT_EQ(again.lifted, t.lifted);  // a fresh world each time, the same numbers
+}
+
+TEST(AnnotationTrial, AGraspBesideTheBrickMisses) {
+  const GraspTrials trials(brick(), kRoot, GraspTrialSettings{}, {2});
+  const TrialOutcome t = trials.run(downAt(0.3, 0.3), 2);
+  EXPECT_FALSE(t.success);
+  EXPECT_EQ(t.reason, "missed");
+  EXPECT_THAT(t.detail, ::testing::HasSubstr("no finger touches"));
+}
+
+TEST(AnnotationTrial, AJawNotPreparedIsAnError) {
+  const GraspTrials trials(brick(), kRoot, GraspTrialSettings{}, {2});
+  EXPECT_THAT(testing::errorOf([&] { trials.run(downAt(0, 0), 4); }), ::testing::HasSubstr("4 cm"));
+  EXPECT_THAT(testing::errorOf([&] { GraspTrials(brick(), kRoot, GraspTrialSettings{}, {5}); }),
+              ::testing::HasSubstr("5 cm"));
+  const sim::SceneDescription d = planeScene(brick(), sim::WorldSettings{});
+  ASSERT_EQ(d.boxes.size(), 1u);
+  EXPECT_EQ(d.bodies.front().name, "object");
+}
+
+}  // namespace
+}  // namespace orangesim::dataset

@@ -1,0 +1,93 @@
+// The simulated grasp test: the oracle's grasps, replayed from the scene files, succeed; a method
+// that proposes nothing fails every image; an image without a scene file is an error; the table
+// gives the rate overall and per family.
+#include "dataset/sgt.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "dataset/dataset_generation.h"
+#include "grasp/synthetic_dataset.h"
+#include "proposers/recorded.h"
+#include "testutil/error_of.h"
+#include "testutil/temp_dir.h"
+
+namespace orangesim::dataset {
+namespace {
+
+const std::string kRoot = ORANGESIM_SOURCE_DIR;
+
+class Sgt : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir();
+    DatasetOptions o;
+    o.out = *dir_ / "d";
+    o.images = 2;
+    o.views = 1;
+    o.families = {ObjectFamily::kBox, ObjectFamily::kCylinder};
+    o.image_size = 128;
+    o.candidates.centers = 6;
+    o.candidates.angles = 2;
+    o.jaws = {2};
+    o.progress = false;
+    generateDataset(o, kRoot);
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static testing::TempDir* dir_;
+};
+testing::TempDir* Sgt::dir_ = nullptr;
+
+SgtOptions allOf(const grasp::Dataset& d) {
+  SgtOptions o;
+  for (std::size_t i = 0; i < d.size(); ++i) o.indices.push_back(int(i));
+  o.progress = false;
+  return o;
+}
+
+TEST_F(Sgt, TheOraclesGraspsSucceedAgain) {
+  const grasp::Dataset d = grasp::Dataset::open(*dir_ / "d");
+  const SgtSummary s = runSgt(d, kRoot, allOf(d), proposers::AnnotationProposer(d));
+  ASSERT_EQ(s.records.size(), d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const SgtRecord& r = s.records[i];
+    EXPECT_EQ(r.proposed, !d.grasps(i).empty());
+    if (r.proposed) {
+      EXPECT_TRUE(r.success) << r.image << ": " << r.reason;
+    }
+  }
+  EXPECT_EQ(int(s.by_family.size()), 2);
+}
+
+TEST_F(Sgt, NothingProposedFailsEveryImage) {
+  const grasp::Dataset d = grasp::Dataset::open(*dir_ / "d");
+  const proposers::ScriptedProposer none(
+      [](const trial::DepthView&) { return std::vector<grasp::DecodedGrasp>{}; }, "none");
+  const SgtSummary s = runSgt(d, kRoot, allOf(d), none);
+  EXPECT_EQ(s.successes, 0);
+  EXPECT_DOUBLE_EQ(s.rate(), 0);
+  for (const SgtRecord& r : s.records) EXPECT_EQ(r.reason, "no grasp");
+  const std::string table = sgtTable(s, "none");
+  EXPECT_THAT(table, ::testing::HasSubstr("| all | 2 | 0 | 0.0 % |"));
+}
+
+TEST(SgtFiles, AnImageWithoutASceneFileIsAnError) {
+  testing::TempDir dir;
+  grasp::writeSyntheticDataset(
+      dir / "s",
+      [] {
+        grasp::SynthOptions o;
+        o.images = 1;
+        o.image_size = 64;
+        return o;
+      }(),
+      false);
+  const grasp::Dataset d = grasp::Dataset::open(dir / "s");
+  EXPECT_THAT(
+      testing::errorOf([&] { runSgt(d, kRoot, allOf(d), proposers::AnnotationProposer(d)); }),
+      ::testing::HasSubstr("no scene file"));
+}
+
+}  // namespace
+}  // namespace orangesim::dataset

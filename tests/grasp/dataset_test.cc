@@ -1,0 +1,64 @@
+// Datasets: the Jacquard and Cornell layouts walked and told apart, with clear errors.
+#include "grasp/dataset.h"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "grasp/cornell.h"
+#include "grasp/image_io.h"
+#include "grasp/jacquard.h"
+#include "testutil/error_of.h"
+#include "testutil/temp_dir.h"
+
+namespace orangesim::grasp {
+namespace {
+
+using orangesim::testing::errorOf;
+using orangesim::testing::TempDir;
+using ::testing::HasSubstr;
+
+TEST(Dataset, WalksJacquardLayoutAndDetectsFormat) {
+  TempDir dir;
+  cv::Mat depth(64, 48, CV_32F, cv::Scalar(0.5f));
+  for (const std::string obj : {"b2", "a1"}) {
+    for (int i = 0; i < 2; ++i) {
+      const std::string stem = dir / (obj + "/" + std::to_string(i) + "_" + obj);
+      std::filesystem::create_directories(dir.path() / obj);
+      writeJacquardGrasps(stem + "_grasps.txt", {{{10, 10}, 0, 20, 5}});
+      writeDepthTiff(stem + "_perfect_depth.tiff", depth);
+    }
+  }
+  const Dataset d = Dataset::open(dir.path().string());
+  EXPECT_EQ(d.format(), DatasetFormat::kJacquard);
+  ASSERT_EQ(d.size(), 4u);
+  EXPECT_EQ(d.samples()[0].name, "0_a1");
+  EXPECT_EQ(d.samples()[0].object, "a1");
+  EXPECT_EQ(d.samples()[3].name, "1_b2");
+  EXPECT_EQ(d.find("1_a1"), 1);
+  EXPECT_EQ(d.find("nope"), -1);
+  EXPECT_EQ(d.imageSize(0), cv::Size(48, 64));
+  EXPECT_NEAR(d.depth(2).at<float>(5, 5), 0.5f, 1e-7);
+  EXPECT_TRUE(d.samples()[0].rgb.empty());
+}
+
+TEST(Dataset, CornellLayoutAndClearErrors) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "01");
+  writeCornellGrasps(dir / "01/pcd0100cpos.txt", {{{240, 320}, 0, 50, 20}});
+  const Dataset d = Dataset::open(dir.path().string());
+  EXPECT_EQ(d.format(), DatasetFormat::kCornell);
+  EXPECT_EQ(d.samples()[0].name, "pcd0100");
+  EXPECT_EQ(d.imageSize(0), cv::Size(640, 480));
+  EXPECT_THAT(errorOf([&] { d.depth(0); }), HasSubstr("has no depth image"));
+  EXPECT_THAT(errorOf([&] { Dataset::open(dir / "missing"); }), HasSubstr("does not exist"));
+  TempDir empty;
+  EXPECT_THAT(errorOf([&] { Dataset::open(empty.path().string()); }), HasSubstr("no Jacquard"));
+  EXPECT_THAT(errorOf([&] { Dataset::open(dir.path().string(), DatasetFormat::kJacquard); }),
+              HasSubstr("no jacquard annotation files"));
+}
+
+}  // namespace
+}  // namespace orangesim::grasp

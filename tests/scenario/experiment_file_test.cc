@@ -1,0 +1,98 @@
+// The robot experiment's file: the shipped one reads as the paper's experiment, mistakes are
+// errors naming the key, the object may stand towards the arm under test, and each arm may
+// approach its own way.
+#include "scenario/experiment_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "testutil/temp_dir.h"
+
+namespace orangesim::scenario {
+namespace {
+
+using scene::Effector;
+using ::testing::HasSubstr;
+using trial::ApproachAxis;
+
+const std::string kRoot = ORANGESIM_SOURCE_DIR;
+
+TEST(ExperimentFile, TheExperimentFileReadsAsThePapersExperiment) {
+  const RobotExperiment e = loadRobotExperiment(
+      std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ycb_per_arm.yaml", ORANGESIM_SOURCE_DIR);
+  EXPECT_EQ(e.objects.size(), 5u);
+  EXPECT_EQ(e.arms, (std::vector<Effector>{Effector::kGripper, Effector::kHand}));
+  EXPECT_EQ(e.trials, 5);
+  int left = 0, right = 0;
+  for (int v : e.paper.at(Effector::kGripper)) left += v;
+  for (int v : e.paper.at(Effector::kHand)) right += v;
+  EXPECT_EQ(left, 21);
+  EXPECT_EQ(right, 15);
+  // The hand's light phalanges step at 1 kHz; the gripper at 240 Hz.
+  EXPECT_NEAR(e.scenarios.at(Effector::kHand).physics.time_step, 1e-3, 1e-12);
+  EXPECT_NEAR(e.scenarios.at(Effector::kGripper).physics.time_step, 1.0 / 240, 1e-12);
+  EXPECT_TRUE(e.scenarios.at(Effector::kGripper).random_yaw);
+}
+
+TEST(ExperimentFile, BadExperimentFilesNameTheirMistake) {
+  testing::TempDir dir;
+  auto load = [&](const std::string& text) {
+    const std::string path = dir / "e.yaml";
+    std::ofstream(path) << text;
+    return loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
+  };
+  EXPECT_THAT([&] { load("objects: [016_pear]\ntrails: 3\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("trails")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\narms: [middle]\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("middle")));
+  EXPECT_THAT([&] { load("objects: [999_nothing]\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("999_nothing")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\npaper: {trials: 5, left: [1, 2]}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("paper.left")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\napproach: {along: sideways}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("approach.along")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\nplacement: {toward_arm: 0.5}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("placement.toward_arm")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\ngrasp: {right: {low_pitch: 2}}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("grasp.right.low_pitch")));
+}
+
+// toward_arm puts the object on the executing arm's side: +y for the left arm, -y for the right.
+TEST(ExperimentFile, TheObjectMayStandTowardsTheArmUnderTest) {
+  testing::TempDir dir;
+  const std::string path = dir / "e.yaml";
+  std::ofstream(path)
+      << "objects: [016_pear]\nplacement: {position: [0.7, 0.05], toward_arm: 0.2}\n";
+  const RobotExperiment e = loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
+  EXPECT_TRUE(
+      e.scenarios.at(Effector::kGripper).object_position.isApprox(Eigen::Vector2d(0.7, 0.25)));
+  EXPECT_TRUE(
+      e.scenarios.at(Effector::kHand).object_position.isApprox(Eigen::Vector2d(0.7, -0.15)));
+}
+
+// The approach for both arms, and an arm's own where its grasp section names one.
+TEST(ExperimentFile, EachArmMayApproachItsOwnWay) {
+  testing::TempDir dir;
+  const std::string path = dir / "e.yaml";
+  std::ofstream(path) << "objects: [016_pear]\napproach: {along: axis}\n"
+                         "grasp: {right: {approach: normal, palm_shift: 0.02}}\n";
+  const RobotExperiment e = loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
+  for (Effector arm : {Effector::kGripper, Effector::kHand}) {
+    const auto& grasp = e.scenarios.at(arm).grasp;
+    EXPECT_EQ(grasp.at(Effector::kGripper).aim.approach, ApproachAxis::kOpticalAxis);
+    EXPECT_EQ(grasp.at(Effector::kHand).aim.approach, ApproachAxis::kSurfaceNormal);
+    EXPECT_DOUBLE_EQ(grasp.at(Effector::kHand).palm_shift, 0.02);
+  }
+  // The YCB experiment's hand wraps from the side, the gripper along the ray.
+  const RobotExperiment ycb = loadRobotExperiment(
+      std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ycb_per_arm.yaml", ORANGESIM_SOURCE_DIR);
+  EXPECT_EQ(ycb.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.approach,
+            ApproachAxis::kSide);
+  EXPECT_GT(ycb.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.low_pitch, 0.0);
+  EXPECT_EQ(ycb.scenarios.at(Effector::kGripper).grasp.at(Effector::kGripper).aim.approach,
+            ApproachAxis::kRay);
+}
+
+}  // namespace
+}  // namespace orangesim::scenario

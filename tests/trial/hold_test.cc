@@ -1,0 +1,97 @@
+// Scripted holds with the real contact physics: what must hold holds, what Coulomb says must slip
+// slips, and the same scenario gives the same record.
+#include "trial/hold.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "scenario/hold_file.h"
+#include "testutil/temp_dir.h"
+
+namespace orangesim::trial {
+namespace {
+
+using scenario::loadHoldScenario;
+
+const std::string kRoot = ORANGESIM_SOURCE_DIR;
+
+HoldScenario scenario(const std::string& name) {
+  return loadHoldScenario(kRoot + "/experiments/hold/" + name + ".yaml", kRoot);
+}
+
+class GripperHold : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GripperHold, HoldsForTenSeconds) {
+  const HoldRecord r = runHold(scenario(GetParam()), kRoot);
+  EXPECT_TRUE(r.held) << r.reason << ": " << r.detail;
+  EXPECT_EQ(r.reason, "held");
+  EXPECT_NEAR(r.held_for, 10.0, 0.01);
+  EXPECT_LT(r.slip, 0.005);
+  EXPECT_GT(r.lift_height, 0.15);
+  EXPECT_GT(r.grip_force, 5.0);
+  EXPECT_LE(r.commanded_force, 16.0 + 1e-3);  // never more than the finger motors' limit
+}
+
+INSTANTIATE_TEST_SUITE_P(YcbObjects, GripperHold,
+                         ::testing::Values("chips_can_gripper", "cracker_box_gripper",
+                                           "pear_gripper", "mug_gripper", "foam_brick_gripper"));
+
+// The underactuated hand: no motor per joint, the tendons close the fingers around the object.
+class HandHold : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HandHold, HoldsForTenSeconds) {
+  const HoldRecord r = runHold(scenario(GetParam()), kRoot);
+  EXPECT_TRUE(r.held) << r.reason << ": " << r.detail;
+  EXPECT_NEAR(r.held_for, 10.0, 0.01);
+  EXPECT_LT(r.slip, 0.01);
+  EXPECT_GT(r.lift_height, 0.15);
+  EXPECT_GT(r.mean_contacts, 2.0);  // several phalanges touch
+}
+
+INSTANTIATE_TEST_SUITE_P(YcbObjects, HandHold,
+                         ::testing::Values("chips_can_hand", "cracker_box_hand", "pear_hand",
+                                           "mug_hand", "foam_brick_hand"));
+
+// 2 mu F >= m g: the 205 g can needs mu >= 0.063 with 16 N per finger; at mu = 0.02 it must slip.
+TEST(HoldPhysics, NearZeroFrictionLetsTheCanSlip) {
+  HoldScenario s = scenario("chips_can_gripper");
+  s.object_friction = 0.02;
+  const HoldRecord r = runHold(s, kRoot);
+  EXPECT_FALSE(r.held);
+  EXPECT_EQ(r.reason, "slipped") << r.detail;
+}
+
+// Just above the Coulomb limit the same grasp holds.
+TEST(HoldPhysics, FrictionAboveTheCoulombLimitHolds) {
+  HoldScenario s = scenario("chips_can_gripper");
+  s.object_friction = 0.08;  // 2 * 0.08 * 16 N = 2.56 N > 2.01 N
+  const HoldRecord r = runHold(s, kRoot);
+  EXPECT_TRUE(r.held) << r.reason << ": " << r.detail;
+}
+
+TEST(HoldPhysics, SameScenarioSameRecord) {
+  const HoldRecord a = runHold(scenario("pear_gripper"), kRoot);
+  const HoldRecord b = runHold(scenario("pear_gripper"), kRoot);
+  EXPECT_EQ(a.held, b.held);
+  EXPECT_DOUBLE_EQ(a.slip, b.slip);
+  EXPECT_DOUBLE_EQ(a.grip_force, b.grip_force);
+  EXPECT_DOUBLE_EQ(a.lift_height, b.lift_height);
+}
+
+// Warm-started spinning and rolling rows (the default) let the free gripper's hold of the can
+// converge in a few iterations a step instead of running into the 50-iteration cap.
+TEST(HoldPhysics, TorsionalWarmStartingConverges) {
+  HoldScenario s = scenario("chips_can_gripper");
+  s.physics.torsional_warm_start = 0.0;
+  const HoldRecord cold = runHold(s, kRoot);
+  s.physics.torsional_warm_start = 1.0;
+  const HoldRecord warm = runHold(s, kRoot);
+  EXPECT_TRUE(cold.held);
+  EXPECT_TRUE(warm.held) << warm.reason << ": " << warm.detail;
+  EXPECT_GT(cold.solver_iterations, 30);
+  EXPECT_LT(warm.solver_iterations, 12);
+}
+
+}  // namespace
+}  // namespace orangesim::trial

@@ -1,0 +1,177 @@
+// Placing an image grasp in 3-D: the approach along the optical axis, the centre pixel's ray, into
+// the surface against its normal, or level from the side, on an analytic depth image of a box
+// standing on a floor.
+#include "trial/placement.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace orangesim::trial {
+namespace {
+
+// A 10 cm deep, 6 cm wide, 20 cm tall box on the floor z = 0, its front face at x = 0.5.
+const Eigen::AlignedBox3d kBox(Eigen::Vector3d(0.5, -0.03, 0.0), Eigen::Vector3d(0.6, 0.03, 0.2));
+
+// Distance along a ray to the box (slab test) or the floor, whichever comes first.
+double hit(const Eigen::Vector3d& from, const Eigen::Vector3d& dir) {
+  double lo = 0, hi = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const double a = (kBox.min()[k] - from[k]) / dir[k], b = (kBox.max()[k] - from[k]) / dir[k];
+    lo = std::max(lo, std::min(a, b));
+    hi = std::min(hi, std::max(a, b));
+  }
+  const double floor = dir.z() < 0 ? -from.z() / dir.z() : std::numeric_limits<double>::infinity();
+  return lo <= hi ? std::min(lo, floor) : floor;
+}
+
+struct Scene {
+  render::Camera camera;
+  cv::Mat depth;
+};
+
+// Seen from 45 degrees above, in front of the box.
+Scene boxScene() {
+  const render::CameraIntrinsics k =
+      render::CameraIntrinsics::fromFieldOfView(320, 320, 60 * kPi / 180, 0.05, 5.0);
+  Scene s{render::Camera(k, render::lookAt({0.15, 0.0, 0.45}, {0.55, 0.0, 0.1})), {}};
+  s.depth = cv::Mat(k.height, k.width, CV_32F);
+  const Pose w = s.camera.worldFromOptical();
+  for (int r = 0; r < k.height; ++r)
+    for (int c = 0; c < k.width; ++c) {
+      const Eigen::Vector3d through = s.camera.deproject(c + 0.5, r + 0.5, 1.0);
+      const Eigen::Vector3d dir = (through - w.translation()).normalized();
+      const Eigen::Vector3d p = w.translation() + hit(w.translation(), dir) * dir;
+      s.depth.at<float>(r, c) = float((w.inverse() * p).z());  // along the optical axis
+    }
+  return s;
+}
+
+// A rectangle centred where `point` projects, opening across the box (world y: image columns).
+grasp::GraspRect rectAt(const Scene& s, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d px = s.camera.project(point);
+  grasp::GraspRect g;
+  g.center = {px.y() - 0.5, px.x() - 0.5};
+  g.angle = 0;
+  g.opening = 0.08 * s.camera.intrinsics().fx / px.z();
+  g.jaw = 5;
+  return g;
+}
+
+double degreesBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / kPi;
+}
+
+TEST(GraspFromRect, TheNormalApproachGoesIntoAWallSidewaysAndOntoATopFaceFromAbove) {
+  const Scene s = boxScene();
+  PlacementOptions o;
+  o.plane_clearance = 0.01;
+  const Eigen::Vector3d wall(0.5, 0.0, 0.1), top(0.55, 0.0, 0.2);
+  PlacedGrasp g;
+  ASSERT_TRUE(
+      graspFromRect(rectAt(s, wall), s.depth, s.camera, o, g, {0.0, ApproachAxis::kSurfaceNormal}));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), {1, 0, 0}), 3.0);
+  // Closing across the box (either way round: the fingers are alike).
+  EXPECT_GT(std::abs(g.tcp.rotation().col(1).y()), std::cos(3 * kPi / 180));
+  // The TCP goes `descent` past the wall, at the wall's height.
+  EXPECT_NEAR(g.tcp.translation().x(), 0.5 + o.descent, 0.004);
+  EXPECT_NEAR(g.tcp.translation().z(), 0.1, 0.004);
+
+  ASSERT_TRUE(
+      graspFromRect(rectAt(s, top), s.depth, s.camera, o, g, {0.0, ApproachAxis::kSurfaceNormal}));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), {0, 0, -1}), 3.0);
+  EXPECT_NEAR(g.opening, 0.08, 0.002);
+
+  // Along the ray, the same top grasp comes from the camera.
+  ASSERT_TRUE(graspFromRect(rectAt(s, top), s.depth, s.camera, o, g, {0.0, ApproachAxis::kRay}));
+  const Eigen::Vector3d ray = top - s.camera.worldFromOptical().translation();
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), ray), 1.0);
+}
+
+// The side wrap: level, into the box's front at half its height, closing level across it.
+TEST(GraspFromRect, TheSideApproachComesLevelIntoTheFrontAtHalfTheHeight) {
+  const Scene s = boxScene();
+  PlacementOptions o;
+  PlacedGrasp g;
+  GraspPlacement side{0.0, ApproachAxis::kSide};
+  side.side_clearance = 0.03;
+  // Whether the rectangle sits on the top face or high on the front, the wrap goes to the
+  // front at half the height seen there.
+  for (const Eigen::Vector3d& at :
+       {Eigen::Vector3d(0.55, 0.0, 0.2), Eigen::Vector3d(0.5, 0.0, 0.16)}) {
+    ASSERT_TRUE(graspFromRect(rectAt(s, at), s.depth, s.camera, o, g, side)) << at.transpose();
+    EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), {1, 0, 0}), 1.0);
+    EXPECT_NEAR(std::abs(g.tcp.rotation().col(1).y()), 1.0, 1e-9);
+    EXPECT_NEAR(g.tcp.translation().x(), 0.5 + o.descent, 0.003) << at.transpose();
+    EXPECT_NEAR(g.tcp.translation().z(), at.z() / 2, 0.002) << at.transpose();
+  }
+  // A low object: the TCP stays side_clearance above the floor.
+  side.side_clearance = 0.15;
+  ASSERT_TRUE(graspFromRect(rectAt(s, {0.55, 0.0, 0.2}), s.depth, s.camera, o, g, side));
+  EXPECT_NEAR(g.tcp.translation().z(), 0.15, 1e-9);
+}
+
+// An object too low to wrap level at half its height is wrapped pitched down: the approach
+// tilts by low_pitch, the closing stays level, and the line through half the height meets the
+// front higher up. A tall one stays level.
+TEST(GraspFromRect, TheSideApproachPitchesDownOnlyForLowObjects) {
+  const Scene s = boxScene();
+  PlacementOptions o;
+  PlacedGrasp g;
+  GraspPlacement side{0.0, ApproachAxis::kSide};
+  side.low_pitch = 0.6;
+  side.low_clearance = 0.05;
+  side.side_clearance = 0.03;  // the 0.2 m box is more than twice that: level
+  ASSERT_TRUE(graspFromRect(rectAt(s, {0.55, 0.0, 0.2}), s.depth, s.camera, o, g, side));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), {1, 0, 0}), 1.0);
+
+  side.side_clearance = 0.15;  // now it is low
+  ASSERT_TRUE(graspFromRect(rectAt(s, {0.55, 0.0, 0.2}), s.depth, s.camera, o, g, side));
+  const Eigen::Vector3d pitched(std::cos(0.6), 0, -std::sin(0.6));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), pitched), 1.0);
+  EXPECT_NEAR(std::abs(g.tcp.rotation().col(1).y()), 1.0, 1e-9);
+  // Through (0.55, 0, 0.1), half the height at the centre (over low_clearance), down to the
+  // front at x = 0.5; then `descent` on along the approach.
+  const Eigen::Vector3d front(0.5, 0, 0.1 + 0.05 * std::tan(0.6));
+  EXPECT_LT((g.tcp.translation() - (front + o.descent * pitched)).norm(), 0.004)
+      << g.tcp.translation().transpose();
+}
+
+// A robot opens wider than the rectangle, within its stroke.
+TEST(GraspFromRect, TheOpeningMarginWidensTheOpeningUpToTheStroke) {
+  const Scene s = boxScene();
+  PlacementOptions o;
+  o.plane_clearance = 0.01;
+  grasp::GraspRect rect = rectAt(s, {0.55, 0.0, 0.2});
+  PlacedGrasp g;
+  ASSERT_TRUE(graspFromRect(rect, s.depth, s.camera, o, g, {0.0, ApproachAxis::kRay, 0.003}));
+  EXPECT_NEAR(g.opening, 0.08 + 0.006, 0.002);
+  ASSERT_TRUE(graspFromRect(rect, s.depth, s.camera, o, g, {0.0, ApproachAxis::kRay, 0.02}));
+  EXPECT_DOUBLE_EQ(g.opening, o.max_opening);
+  // Too narrow for the box: the pads would land on it, unless the margin opens them past it.
+  rect.opening *= 0.5;
+  EXPECT_FALSE(graspFromRect(rect, s.depth, s.camera, o, g, {0.0, ApproachAxis::kRay, 0.0}));
+  EXPECT_TRUE(graspFromRect(rect, s.depth, s.camera, o, g, {0.0, ApproachAxis::kRay, 0.025}));
+}
+
+TEST(GraspFromRect, TheFloorKeepsThePadsAboveItAndNoDepthIsNoGrasp) {
+  const Scene s = boxScene();
+  PlacementOptions o;
+  o.plane_clearance = 0.01;
+  PlacedGrasp g;
+  // Low on the wall, from the camera: the pads' tips would go below the floor; the TCP stops
+  // short along the approach so that they stay `plane_clearance` above it, but close to it.
+  ASSERT_TRUE(graspFromRect(rectAt(s, {0.5, 0.0, 0.03}), s.depth, s.camera, o, g,
+                            {0.0, ApproachAxis::kRay}));
+  const Eigen::Vector3d tip = g.tcp.translation() + o.pad_reach * g.tcp.rotation().col(0);
+  EXPECT_GE(tip.z(), o.plane_clearance - 1e-6);
+  EXPECT_LT(tip.z(), o.plane_clearance + 0.01);
+  cv::Mat empty = cv::Mat::zeros(s.depth.size(), CV_32F);
+  EXPECT_FALSE(graspFromRect(rectAt(s, {0.5, 0.0, 0.1}), empty, s.camera, o, g,
+                             {0.0, ApproachAxis::kSurfaceNormal}));
+}
+
+}  // namespace
+}  // namespace orangesim::trial
