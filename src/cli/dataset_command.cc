@@ -141,6 +141,13 @@ void addGenerateCommand(CLI::App* dataset) {
   g->add_option("--angles", o.candidates.angles, "grasp angles per centre")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  g->add_option("--antipodal", o.candidates.antipodal_deg,
+                "pre-check: keep candidates whose contacts' edge normals lie within this many "
+                "degrees of the closing line (0: off)")
+      ->capture_default_str();
+  g->add_flag("--log-candidates", o.log_candidates,
+              "also write each image's candidates with their contact angles and outcomes "
+              "(<stem>_candidates.jsonl)");
   g->add_option("--jaws", o.jaws,
                 "jaw sizes in cm: every candidate is tried with the first, a success with the "
                 "others too")

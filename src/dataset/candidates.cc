@@ -10,6 +10,28 @@ namespace orangesim::dataset {
 using trial::depthAt;
 using trial::openingDirection;
 
+namespace {
+
+// Degrees between `outward` (unit, image) and the material's outward edge normal at `contact`:
+// the normal points away from the centroid of the material within `radius` px of the contact.
+template <typename Occupied>
+double edgeAngle(const Eigen::Vector2d& contact, const Eigen::Vector2d& outward, double radius,
+                 const Occupied& occupied) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  const int reach = int(std::ceil(radius));
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx) {
+      if (dx * dx + dy * dy > radius * radius) continue;
+      const Eigen::Vector2d offset(dx, dy);
+      if (occupied(contact + offset)) sum += offset;
+    }
+  if (sum.norm() < 1e-9) return 0;
+  const Eigen::Vector2d normal = -sum.normalized();
+  return radiansToDegrees(std::acos(std::clamp(normal.dot(outward), -1.0, 1.0)));
+}
+
+}  // namespace
+
 std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mask,
                                         const render::Camera& camera, const CandidateOptions& o,
                                         Rng& rng) {
@@ -50,9 +72,15 @@ std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mas
       const double width = (extent[0] + extent[1]) / px_per_m;
       const double opening = width + 2 * o.margin;
       if (width < o.min_width || opening > o.placement.max_opening) continue;
+      const double radius = std::max(2.0, 0.004 * px_per_m);
+      const double contact_angle =
+          std::max(edgeAngle(centre + extent[0] * dir, dir, radius, occupied),
+                   edgeAngle(centre - extent[1] * dir, -dir, radius, occupied));
+      if (o.antipodal_deg > 0 && contact_angle > o.antipodal_deg) continue;
       // Centred on the material along the closing line.
       const Eigen::Vector2d mid = centre + dir * (extent[0] - extent[1]) / 2;
       Candidate c;
+      c.contact_angle_deg = contact_angle;
       c.rect.center = {mid.y() - 0.5, mid.x() - 0.5};
       c.rect.angle = angle;
       c.rect.opening = opening * px_per_m;

@@ -61,6 +61,7 @@ json contentOptions(const DatasetOptions& o) {
   // Recorded only when used: datasets made before these options existed stay resumable.
   if (o.upright > 0) j["upright"] = o.upright;
   if (o.min_tilt_deg > 0) j["min_tilt_deg"] = o.min_tilt_deg;
+  if (o.candidates.antipodal_deg > 0) j["antipodal_deg"] = o.candidates.antipodal_deg;
   return j;
 }
 
@@ -108,6 +109,8 @@ void checkOptions(const DatasetOptions& o) {
     throw Error("dataset generate: --min-tilt must be within 0 and --max-tilt");
   if (!(o.upright >= 0 && o.upright <= 1))
     throw Error("dataset generate: --upright must be a share within 0 and 1");
+  if (!(o.candidates.antipodal_deg >= 0 && o.candidates.antipodal_deg <= 90))
+    throw Error("dataset generate: --antipodal must be within 0 (off) and 90 degrees");
 }
 
 // The images to make (those without a grasps file: it is written last), after checking that

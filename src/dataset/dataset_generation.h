@@ -47,6 +47,9 @@ struct DatasetOptions {
   GraspTrialSettings trial;
   ObjectRanges ranges;
   double settle_time = 4.0;  // s at most for the drop
+  // Also write <view>_<object>_candidates.jsonl: every candidate with its contact angle and the
+  // first jaw's outcome (for measuring what a pre-check would keep); not part of the dataset.
+  bool log_candidates = false;
   bool progress = true;
 };
 

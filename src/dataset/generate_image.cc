@@ -153,6 +153,7 @@ std::vector<grasp::GraspRect> annotate(const DatasetOptions& o, const std::strin
   const GraspTrials trials(sf.scene, root, sf.trial, o.jaws);
   const auto trial_start = std::chrono::steady_clock::now();
   std::vector<grasp::GraspRect> lines;
+  std::string log;  // <stem>_candidates.jsonl, with log_candidates
   const double fx = camera.intrinsics().fx;
   for (const Candidate& c : candidates) {
     // The gripper pose comes from the rectangle as its grasps line reads back; the jaw does not
@@ -165,6 +166,14 @@ std::vector<grasp::GraspRect> annotate(const DatasetOptions& o, const std::strin
     for (std::size_t j = 0; j < o.jaws.size(); ++j) {
       const TrialOutcome t = trials.run(g, o.jaws[j]);
       ++r.trials;
+      if (j == 0 && o.log_candidates)
+        log += json{{"angle_rad", rect.angle},
+                    {"opening_m", g.opening},
+                    {"contact_angle_deg", c.contact_angle_deg},
+                    {"success", t.success},
+                    {"reason", t.reason}}
+                   .dump() +
+               "\n";
       if (!t.success) {
         if (j == 0) break;
         continue;
@@ -175,6 +184,7 @@ std::vector<grasp::GraspRect> annotate(const DatasetOptions& o, const std::strin
     }
   }
   r.trial_seconds = secondsSince(trial_start);
+  if (o.log_candidates) writeFileAtomically(stem + "_candidates.jsonl", log);
   return lines;
 }
 

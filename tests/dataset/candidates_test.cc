@@ -3,7 +3,11 @@
 // none without an object.
 #include "dataset/candidates.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
+
+#include "core/units.h"
 
 namespace orangesim::dataset {
 namespace {
@@ -42,6 +46,30 @@ TEST(Candidates, OnTheObjectSpanningItAndWithinTheStroke) {
   const std::vector<Candidate> again = sampleCandidates(v.depth, v.mask, v.camera, o, same);
   ASSERT_EQ(again.size(), c.size());
   EXPECT_EQ(again.front().rect.angle, c.front().rect.angle);
+}
+
+// The pre-check keeps the candidates whose contacts are about antipodal: across the square block
+// that is the grasps square to its sides; it draws nothing, so it only removes candidates.
+TEST(Candidates, ThePreCheckKeepsAntipodalContactsOnly) {
+  const TopView v;
+  CandidateOptions all;
+  all.angles = 12;
+  CandidateOptions checked = all;
+  checked.antipodal_deg = 10;
+  Rng a = streamRng(6, 0), b = streamRng(6, 0);
+  const std::vector<Candidate> every = sampleCandidates(v.depth, v.mask, v.camera, all, a);
+  const std::vector<Candidate> kept = sampleCandidates(v.depth, v.mask, v.camera, checked, b);
+  ASSERT_FALSE(kept.empty());
+  EXPECT_LT(kept.size(), every.size());
+  std::size_t square = 0;
+  for (const Candidate& c : every) square += c.contact_angle_deg <= 10;
+  EXPECT_EQ(kept.size(), square);
+  for (const Candidate& c : kept) {
+    EXPECT_LE(c.contact_angle_deg, 10);
+    // Square to a side: the opening axis along the columns or the rows.
+    const double a = std::abs(std::remainder(c.rect.angle, kPi / 2));
+    EXPECT_LT(a, degreesToRadians(12)) << c.rect.angle;
+  }
 }
 
 TEST(Candidates, NoObjectNoCandidates) {

@@ -114,6 +114,10 @@ TEST(DatasetGeneration, AStoppedRunResumesAndIsNotOverwritten) {
   EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
               ::testing::HasSubstr("this dataset was made with seed = 1, not 2"));
   o.seed = 1;
+  o.candidates.antipodal_deg = 40;  // the pre-check changes what an image holds
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("antipodal_deg"));
+  o.candidates.antipodal_deg = 0;
   const DatasetSummary s = generateDataset(o, kRoot);
   EXPECT_EQ(s.resumed, 2);
   EXPECT_EQ(s.images, 3);
@@ -170,6 +174,28 @@ TEST(DatasetGeneration, UprightObjectsStandAndTheTiltStaysInItsRange) {
   o.resume = true;
   EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
               ::testing::HasSubstr("upright"));
+}
+
+// With --log-candidates each image also lists its candidates: the contact angle and the outcome
+// of every executed one, as many lines as candidates that reached a trial.
+TEST(DatasetGeneration, CandidatesAreLoggedWhenAsked) {
+  testing::TempDir dir;
+  DatasetOptions o = tiny(dir / "d");
+  o.images = 1;
+  o.log_candidates = true;
+  const DatasetSummary s = generateDataset(o, kRoot);
+  const grasp::Dataset d = grasp::Dataset::open(dir / "d");
+  const std::string stem = d.samples()[0].grasps.substr(0, d.samples()[0].grasps.size() - 11);
+  std::ifstream in(stem + "_candidates.jsonl");
+  int lines = 0, successes = 0;
+  for (std::string line; std::getline(in, line); ++lines) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    EXPECT_GE(j.at("contact_angle_deg").get<double>(), 0);
+    successes += j.at("success").get<bool>();
+  }
+  EXPECT_GT(lines, 0);
+  EXPECT_LE(lines, s.candidates);
+  EXPECT_EQ(successes, s.successes);
 }
 
 TEST(DatasetGeneration, BadOptionsAreNamed) {
