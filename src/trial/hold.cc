@@ -140,14 +140,7 @@ HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
   const scene::EffectorModel em = scene::effectorModel(sc.effector, project_root);
   const sim::SceneModel scene(holdScene(sc, project_root));
   const std::unique_ptr<sim::World> world = scene.build();
-  HoldRecord record;
-  try {
-    record = holdOnce(sc, em, scene, *world);
-  } catch (const sim::SimulationError& e) {
-    record = simulationErrorRecord(e);
-  }
-  stampRecord(record, *world, wall_start);
-  return record;
+  return recordHold(*world, wall_start, [&] { return holdOnce(sc, em, scene, *world); });
 }
 
 }  // namespace orangesim::trial

@@ -96,6 +96,18 @@ HoldRecord simulationErrorRecord(const sim::SimulationError& error) {
   return r;
 }
 
+HoldRecord recordHold(sim::World& world, std::chrono::steady_clock::time_point wall_start,
+                      const std::function<HoldRecord()>& hold) {
+  HoldRecord record;
+  try {
+    record = hold();
+  } catch (const sim::SimulationError& e) {
+    record = simulationErrorRecord(e);
+  }
+  stampRecord(record, world, wall_start);
+  return record;
+}
+
 void stampRecord(HoldRecord& record, const sim::World& world,
                  std::chrono::steady_clock::time_point wall_start) {
   record.sim_time = world.time();

@@ -79,6 +79,11 @@ HoldRecord watchHold(HoldJudge& judge, sim::World& world, const sim::Body& objec
 // The record of a trial that a physics blow-up ended.
 HoldRecord simulationErrorRecord(const sim::SimulationError& error);
 
+// Runs `hold` on `world`: a physics blow-up becomes its "sim error" record, and the record is
+// stamped (stampRecord) with the wall time since `wall_start`.
+HoldRecord recordHold(sim::World& world, std::chrono::steady_clock::time_point wall_start,
+                      const std::function<HoldRecord()>& hold);
+
 // Stamps a finished trial's record with its simulated time, solver iterations and wall time.
 void stampRecord(HoldRecord& record, const sim::World& world,
                  std::chrono::steady_clock::time_point wall_start);

@@ -91,14 +91,7 @@ HoldRecord runRobotGripperHold(const RobotHoldScenario& sc, const scene::RobotMo
   // The arms at zero: the robot's hold reaches straight ahead.
   const std::unique_ptr<sim::World> world =
       sim::SceneModel(scene::robotAtTable(robot, sc.table_height, {}, sc.physics)).build();
-  HoldRecord record;
-  try {
-    record = holdOnce(sc, robot, project_root, *world);
-  } catch (const sim::SimulationError& e) {
-    record = simulationErrorRecord(e);
-  }
-  stampRecord(record, *world, wall_start);
-  return record;
+  return recordHold(*world, wall_start, [&] { return holdOnce(sc, robot, project_root, *world); });
 }
 
 }  // namespace orangesim::trial
