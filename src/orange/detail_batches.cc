@@ -1,9 +1,16 @@
 #include "orange/detail_batches.h"
 
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
 #include "orange/preprocess.h"
 
 namespace orangesim::orange::internal {
+
+namespace fs = std::filesystem;
 
 const PreparedImage& ImageCache::get(int index) {
   std::optional<PreparedImage>& slot = images_[std::size_t(index)];
@@ -58,6 +65,19 @@ Batch makeBatch(ImageCache& cache, grasp::MapBuilder& builder, const ModelCard& 
   b.depth = depthBatch(depths);
   b.targets = card.network.heads == Heads::kOrange ? orangeTargets(orange) : ggcnnTargets(ggcnn);
   return b;
+}
+
+std::string datasetDescription(const std::string& folder) {
+  const fs::path dir = fs::path(folder).lexically_normal();
+  const std::string name =
+      (dir.has_filename() ? dir.filename() : dir.parent_path().filename()).string();
+  std::ifstream in(dir / "generation.json");
+  if (!in) return name;
+  try {
+    return name + ", made by `orangesim dataset generate` with " + nlohmann::json::parse(in).dump();
+  } catch (const nlohmann::json::exception&) {
+    return name;
+  }
 }
 
 }  // namespace orangesim::orange::internal

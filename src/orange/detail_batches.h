@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -64,5 +65,10 @@ struct Batch {
 // The batch of images indices[begin, end) with their targets for the card's heads.
 Batch makeBatch(ImageCache& cache, grasp::MapBuilder& builder, const ModelCard& card,
                 const std::vector<int>& indices, std::size_t begin, std::size_t end);
+
+// A dataset as a model card names it: the folder's name and, for a set made by `dataset
+// generate`, the options (seed included) its generation.json records, which make it again
+// anywhere; never a path of this machine.
+std::string datasetDescription(const std::string& folder);
 
 }  // namespace orangesim::orange::internal

@@ -176,8 +176,9 @@ class Trainer {
   void describeTraining() {
     ModelCard& c = model_.card();
     c.training_data = fmt::format("{} (object-wise split{}: {} train / {} val / {} test images)",
-                                  o_.dataset, o_.split.val_is_test ? ", validated on test" : "",
-                                  train_.size(), val_.size(), split_.test.size());
+                                  internal::datasetDescription(o_.dataset),
+                                  o_.split.val_is_test ? ", validated on test" : "", train_.size(),
+                                  val_.size(), split_.test.size());
     c.options["split"] = {
         {"train", o_.split.train}, {"val", o_.split.val}, {"val_is_test", o_.split.val_is_test}};
     c.options["schedule"] = toString(o_.schedule.kind);

@@ -60,5 +60,18 @@ TEST(PrepareDepth, BadImagesAreErrors) {
               ::testing::HasSubstr("no pixel in the crop has a depth"));
 }
 
+// Whether the crop prepareDepth takes sees anything: a depth outside the crop does not count,
+// one pixel inside does; an image prepareDepth refuses for another reason says yes (its error
+// is prepareDepth's to give).
+TEST(CropSeesDepth, OnlyDepthInsideTheCropCounts) {
+  cv::Mat depth(100, 200, CV_32F, cv::Scalar(0.0f));
+  depth.at<float>(5, 5) = 0.8f;  // outside the centred 60 px
+  EXPECT_FALSE(cropSeesDepth(depth, 60));
+  EXPECT_FALSE(cropSeesDepth(depth, 0));  // the centred 100 px square: columns 50 to 149
+  depth.at<float>(50, 100) = 0.8f;
+  EXPECT_TRUE(cropSeesDepth(depth, 60));
+  EXPECT_TRUE(cropSeesDepth(cv::Mat(10, 10, CV_8U, cv::Scalar(0)), 0));
+}
+
 }  // namespace
 }  // namespace orangesim::orange

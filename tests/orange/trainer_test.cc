@@ -3,6 +3,8 @@
 // occupied output folder refused, and the evaluation of the trained model on its test split.
 #include "orange/trainer.h"
 
+#include "orange/detail_batches.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -72,6 +74,9 @@ TEST_F(TrainerTest, LogsEveryEpochAndKeepsTheBestModel) {
   EXPECT_EQ(best.card().scores["epoch"].get<int>(), s.best_epoch);
   EXPECT_DOUBLE_EQ(best.card().scores["val_loss"].get<double>(), s.best_val_loss);
   EXPECT_THAT(best.card().training_data, ::testing::HasSubstr("30 train / 5 val / 5 test"));
+  // The card names the data so that it can be made again elsewhere, not by this machine's path.
+  EXPECT_THAT(best.card().training_data,
+              ::testing::Not(::testing::HasSubstr(data_->path().parent_path().string())));
   // The output folder now holds a model: a second run must not overwrite it.
   EXPECT_THAT(testing::errorOf([&] { train(options(out_ / "m", 2)); }),
               ::testing::HasSubstr("already holds a model; pass --resume"));
@@ -174,6 +179,22 @@ TEST_F(TrainerTest, WarmStartNeedsAFittingModel) {
   o.card.network.bins = 3;
   train(o);
   EXPECT_EQ(Model::load(out_ / "other").card().options["init_from"], out_ / "base");
+}
+
+}  // namespace
+}  // namespace orangesim::orange
+
+namespace orangesim::orange {
+namespace {
+
+TEST(DatasetDescription, NamesTheFolderAndTheOptionsThatMakeIt) {
+  testing::TempDir dir;
+  testing::writeFile(dir / "sim/generation.json", R"({"seed": 7, "views": 2})");
+  const std::string d = internal::datasetDescription(dir / "sim");
+  EXPECT_THAT(d, ::testing::HasSubstr("sim, made by `orangesim dataset generate` with"));
+  EXPECT_THAT(d, ::testing::HasSubstr("\"seed\":7"));
+  EXPECT_THAT(d, ::testing::Not(::testing::HasSubstr(dir.path().string())));
+  EXPECT_EQ(internal::datasetDescription(dir / "cornell/"), "cornell");
 }
 
 }  // namespace
