@@ -28,12 +28,11 @@ struct Attempt {
 // The checks a converged pre-grasp must pass; sets `rejection` to why it failed one.
 class PregraspCheck {
  public:
+  // `effector_links`: the checker's links of the arm's end effector.
   PregraspCheck(const plan::KinematicChain& chain, plan::CollisionChecker& checker,
-                scene::Effector arm, const Attempt& at, const ReachSettings& reach)
-      : chain_(chain), checker_(checker), at_(at), reach_(reach) {
-    for (const std::string& link : checker.linkNames())
-      if (scene::isEffectorLink(arm, link)) effector_links_.push_back(link);
-  }
+                const std::vector<std::string>& effector_links, const Attempt& at,
+                const ReachSettings& reach)
+      : chain_(chain), checker_(checker), at_(at), reach_(reach), effector_links_(effector_links) {}
 
   std::optional<Pregrasp> operator()(const plan::JointVector& q, std::string& rejection) {
     plan::Collision hit;
@@ -81,7 +80,7 @@ class PregraspCheck {
   plan::CollisionChecker& checker_;
   const Attempt& at_;
   const ReachSettings& reach_;
-  std::vector<std::string> effector_links_;
+  const std::vector<std::string>& effector_links_;
 };
 
 // The pre-grasps at one distance and side that pass every check (the IK's restarts go on until
@@ -123,6 +122,9 @@ ArmFeasibility checkFeasibility(const scene::RobotModel& robot, scene::Effector 
   const plan::KinematicChain& chain = robot.armChain(arm);
   ArmFeasibility f;
   f.why_not = "no_ik: the pre-grasp pose is out of reach or in collision";
+  std::vector<std::string> effector_links;
+  for (const std::string& link : checker.linkNames())
+    if (scene::isEffectorLink(arm, link)) effector_links.push_back(link);
   // The pre-grasp distance ROBOT.md gives, then its minimum: a steep approach from high up puts
   // the full distance out of the arm's reach.
   for (double distance : {gs.pregrasp, gs.min_pregrasp}) {
@@ -131,7 +133,7 @@ ArmFeasibility checkFeasibility(const scene::RobotModel& robot, scene::Effector 
       at.tcp = effectorPose(arm, side == 0 ? grasp_tcp : flipped(grasp_tcp), gs.palm_shift);
       at.pre = shifted(at.tcp, -distance * (at.tcp.rotation() * scene::approachAxis(arm)));
       at.lifted = shifted(at.tcp, Eigen::Vector3d(0, 0, reach.lift));
-      PregraspCheck check(chain, checker, arm, at, reach);
+      PregraspCheck check(chain, checker, effector_links, at, reach);
       const std::vector<Pregrasp> accepted =
           pregrasps(chain, check, at, home, seed + std::uint64_t(side), f);
       for (std::size_t k = 0; k < accepted.size() && k < 4 && !f.feasible; ++k) {
