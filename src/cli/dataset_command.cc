@@ -1,5 +1,7 @@
 // cli: `orangesim dataset ...` — making datasets: `generate` in the simulator (Jacquard's way:
 // every grasp executed), `synth` the analytic sample.
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +11,9 @@
 #include "cli/options.h"
 #include "core/error.h"
 #include "dataset/dataset_generation.h"
+#include "grasp/dataset.h"
+#include "grasp/image_io.h"
+#include "grasp/pictures.h"
 #include "grasp/synthetic_dataset.h"
 
 namespace orangesim::cli {
@@ -50,14 +55,19 @@ void runGenerate(GenerateArgs& a) {
                              a.o.out, s.images, s.objects);
     return;
   }
+  // Core-minutes: the wall time times the processes that worked (the machine's cores at most).
+  const double core_minutes = s.seconds / 60 * std::max(1, s.processes);
   std::cout << fmt::format(
       "{}: {} images of {} objects ({} made now, {} before) in {:.1f} s\n"
       "  {} candidates, {} executed grasps ({:.1f} per second of trial time, summed over "
-      "processes), {:.1f} % of candidates succeeded, {:.1f} grasp lines per image\n",
+      "processes), {:.1f} % of candidates succeeded, {:.1f} grasp lines per image\n"
+      "  {} successful grasps annotated: {:.1f} per image, {:.0f} per core-minute ({} "
+      "process{})\n",
       a.o.out, s.images, s.objects, made, s.resumed, s.seconds, s.candidates, s.trials,
       double(s.trials) / std::max(1e-9, s.trial_seconds),
-      100.0 * double(s.successes) / std::max(1L, s.candidates),
-      double(s.lines) / std::max(1, made));
+      100.0 * double(s.successes) / std::max(1L, s.candidates), double(s.lines) / std::max(1, made),
+      s.annotated, double(s.annotated) / std::max(1, made),
+      double(s.annotated) / std::max(1e-9, core_minutes), s.processes, s.processes > 1 ? "es" : "");
 }
 
 void addSynthCommand(CLI::App* dataset) {
@@ -124,6 +134,12 @@ void addGenerateCommand(CLI::App* dataset) {
   g->add_option("--views", o.views, "images per object")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  g->add_option("--scene-views", o.scene_views,
+                "images per drop: the first view's grasps are executed once and annotated in "
+                "every one of them (along its optical axis, at other distances, rolls and "
+                "offsets) where they read back to the grasp executed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   g->add_option("--seed", o.seed, "random seed (the same seed gives the same dataset)")
       ->capture_default_str();
   g->add_option("--jobs", o.jobs, "worker processes")
@@ -159,6 +175,41 @@ void addGenerateCommand(CLI::App* dataset) {
   g->callback([gen] { runGenerate(*gen); });
 }
 
+struct DrawArgs {
+  std::string dataset, out;
+  int first = 0, count = 8;
+};
+
+// Each image's depth with its annotated grasps drawn (one colour per jaw size's line, the jaws
+// thick), for looking at what a dataset holds.
+void runDraw(const DrawArgs& a) {
+  const grasp::Dataset d = grasp::Dataset::open(a.dataset);
+  std::filesystem::create_directories(a.out);
+  int drawn = 0;
+  for (int i = a.first; i < std::min(int(d.size()), a.first + a.count); ++i, ++drawn) {
+    cv::Mat picture = grasp::depthToBgr(d.depth(std::size_t(i)));
+    for (const grasp::GraspRect& g : d.grasps(std::size_t(i)))
+      grasp::drawGrasp(picture, g, cv::Scalar(40, 200, 40));
+    grasp::writeImage(a.out + "/" + d.samples()[std::size_t(i)].name + "_grasps.png", picture);
+  }
+  std::cout << fmt::format("drew {} images of {} to {}\n", drawn, a.dataset, a.out);
+}
+
+void addDrawCommand(CLI::App* dataset) {
+  auto args = std::make_shared<DrawArgs>();
+  CLI::App* draw = dataset->add_subcommand(
+      "draw", "Draw a dataset's annotated grasps over its depth images (PNG per image)");
+  draw->add_option("--dataset", args->dataset, "dataset folder")->required();
+  draw->add_option("--out", args->out, "folder for the pictures")->required();
+  draw->add_option("--first", args->first, "the first image (in the dataset's order)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  draw->add_option("--count", args->count, "how many images")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  draw->callback([args] { runDraw(*args); });
+}
+
 }  // namespace
 
 void addDatasetCommand(CLI::App& app) {
@@ -166,6 +217,7 @@ void addDatasetCommand(CLI::App& app) {
   dataset->require_subcommand(1, 1);
   addSynthCommand(dataset);
   addGenerateCommand(dataset);
+  addDrawCommand(dataset);
 }
 
 }  // namespace orangesim::cli

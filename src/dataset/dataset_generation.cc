@@ -62,6 +62,7 @@ json contentOptions(const DatasetOptions& o) {
   if (o.upright > 0) j["upright"] = o.upright;
   if (o.min_tilt_deg > 0) j["min_tilt_deg"] = o.min_tilt_deg;
   if (o.candidates.antipodal_deg > 0) j["antipodal_deg"] = o.candidates.antipodal_deg;
+  if (o.scene_views > 1) j["scene_views"] = o.scene_views;
   return j;
 }
 
@@ -98,6 +99,8 @@ void checkOptions(const DatasetOptions& o) {
   if (o.out.empty()) throw Error("dataset generate: no output folder");
   if (o.images < 1) throw Error("dataset generate: --images must be at least 1");
   if (o.views < 1) throw Error("dataset generate: --views must be at least 1");
+  if (o.scene_views < 1 || (!o.ycb && o.scene_views > o.views))
+    throw Error("dataset generate: --scene-views must be within 1 and --views");
   if (o.jobs < 1) throw Error("dataset generate: --jobs must be at least 1");
   if (o.families.empty() && !o.ycb) throw Error("dataset generate: no object families");
   if (o.jaws.empty()) throw Error("dataset generate: no jaw sizes");
@@ -113,29 +116,43 @@ void checkOptions(const DatasetOptions& o) {
     throw Error("dataset generate: --antipodal must be within 0 (off) and 90 degrees");
 }
 
-// The images to make (those without a grasps file: it is written last), after checking that
-// the folder may be gone on with.
-std::vector<int> imagesToMake(const DatasetOptions& o, DatasetSummary& summary) {
+// The drops to make, each by its first image: those with an image without a grasps file (it is
+// written last), after checking that the folder may be gone on with.
+std::vector<int> scenesToMake(const DatasetOptions& o, DatasetSummary& summary) {
   std::vector<int> todo;
+  int existing = 0;
   for (int i = 0; i < o.images; ++i) {
-    if (fs::exists(imageStem(o, i, objectNameOf(o, slotOf(o, i).object)) + "_grasps.txt"))
-      ++summary.resumed;
+    const std::vector<int> scene = sceneImagesOf(o, i);
+    if (scene[0] != i) continue;
+    int done = 0;
+    for (int j : scene)
+      done += fs::exists(imageStem(o, j, objectNameOf(o, slotOf(o, j).object)) + "_grasps.txt");
+    existing += done;
+    if (done == int(scene.size()))
+      summary.resumed += done;
     else
       todo.push_back(i);
   }
-  if (summary.resumed > 0 && !o.resume)
+  if (existing > 0 && !o.resume)
     throw Error(
         fmt::format("{}: holds {} images of this dataset already; pass --resume to go on "
                     "or choose another folder",
-                    o.out, summary.resumed));
+                    o.out, existing));
   checkSameOptions(o);
   return todo;
 }
 
-// Makes the images of `todo` in worker processes (whole objects each: object % jobs, so no two
+json recordsJson(const std::vector<ImageRecord>& records) {
+  json j = json::array();
+  for (const ImageRecord& r : records) j.push_back(imageRecordJson(r));
+  return j;
+}
+
+// Makes the drops of `todo` in worker processes (whole objects each: object % jobs, so no two
 // write one object's folder), handing each finished image's record to `account`.
-void makeImages(const DatasetOptions& o, const std::string& root, const std::vector<int>& todo,
-                const std::function<void(const ImageRecord&)>& account) {
+// Returns the number of processes.
+int makeScenes(const DatasetOptions& o, const std::string& root, const std::vector<int>& todo,
+               const std::function<void(const ImageRecord&)>& account) {
   int jobs = std::max(1, std::min(o.jobs, int(todo.size())));
   if (jobs > 1 && glProcess() == getpid()) {
     log().warn(
@@ -150,19 +167,22 @@ void makeImages(const DatasetOptions& o, const std::string& root, const std::vec
     runInWorkers(
         pool, todo,
         [&](int i) {
-          if (jobs == 1) return imageRecordJson(generateImage(o, root, i)).dump();
+          if (jobs == 1) return recordsJson(generateScene(o, root, i)).dump();
           try {
-            return imageRecordJson(generateImage(o, root, i)).dump();
+            return recordsJson(generateScene(o, root, i)).dump();
           } catch (const std::exception& e) {
             throw Error(fmt::format("image {}: {}", i, e.what()));
           }
         },
-        [&](int, const std::string& line) { account(imageRecordFromJson(json::parse(line))); });
+        [&](int, const std::string& line) {
+          for (const json& r : json::parse(line)) account(imageRecordFromJson(r));
+        });
   } catch (const Error& e) {
     if (jobs == 1) throw;
     throw Error(std::string("dataset generate: ") + e.what() +
                 " (the images done are kept; --resume goes on)");
   }
+  return jobs;
 }
 
 }  // namespace
@@ -174,18 +194,20 @@ DatasetSummary generateDataset(const DatasetOptions& o, const std::string& root)
   fs::create_directories(o.out, ec);
   if (ec) throw Error(o.out + ": cannot create the dataset folder: " + ec.message());
   DatasetSummary summary;
-  const std::vector<int> todo = imagesToMake(o, summary);
-  log().info("dataset: {} images to make in {} ({} done before), {} process{}", todo.size(), o.out,
-             summary.resumed, std::min<std::size_t>(std::size_t(o.jobs), todo.size()),
-             o.jobs > 1 ? "es" : "");
+  const std::vector<int> todo = scenesToMake(o, summary);
+  const int to_make = o.images - summary.resumed;
+  log().info("dataset: {} images ({} drops) to make in {} ({} done before), {} process{}", to_make,
+             todo.size(), o.out, summary.resumed,
+             std::min<std::size_t>(std::size_t(o.jobs), todo.size()), o.jobs > 1 ? "es" : "");
   std::ofstream log_file(o.out + "/generation_log.jsonl", std::ios::app);
   if (!log_file) throw Error(o.out + "/generation_log.jsonl: cannot write");
   std::optional<ProgressBar> bar;
-  if (o.progress) bar.emplace(todo.size(), "images", "img");
-  makeImages(o, root, todo, [&](const ImageRecord& r) {
+  if (o.progress) bar.emplace(std::size_t(to_make), "images", "img");
+  summary.processes = makeScenes(o, root, todo, [&](const ImageRecord& r) {
     summary.candidates += r.candidates;
     summary.trials += r.trials;
-    summary.successes += r.successes;
+    summary.successes += r.successes - r.reused;
+    summary.annotated += r.successes;
     summary.lines += r.lines;
     summary.trial_seconds += r.trial_seconds;
     log_file << imageRecordJson(r).dump() << "\n" << std::flush;
@@ -196,7 +218,7 @@ DatasetSummary generateDataset(const DatasetOptions& o, const std::string& root)
     }
   });
   if (bar) bar->finish();
-  summary.images = summary.resumed + int(todo.size());
+  summary.images = summary.resumed + to_make;
   summary.objects = o.ycb ? std::min(kYcbCount, o.images) : (o.images + o.views - 1) / o.views;
   summary.seconds = secondsSince(start);
   return summary;

@@ -28,7 +28,13 @@ struct DatasetOptions {
   // dataset) replaces them: the YCB objects are a test set of their own.
   std::vector<ObjectFamily> families = allObjectFamilies();
   bool ycb = false;
-  int views = 2;  // images per object, each a new drop and camera
+  int views = 2;  // images per object
+  // Images per drop: every `scene_views` consecutive views of an object show one drop, the first
+  // from a camera drawn as below, the others along its optical axis from another distance, roll
+  // and offset (the approach of the dataset's protocol is the same there). The grasps are
+  // executed once, from the first; each success is annotated in every view where its rectangle
+  // reads back to the grasp executed.
+  int scene_views = 1;
   // The share of images whose object is stood on the plane as made (upright, a random turn about
   // the vertical) instead of dropped from a random orientation: the robot's table holds objects
   // standing, as the YCB experiment places them.
@@ -57,7 +63,10 @@ struct ImageRecord {
   int index = 0;
   std::string name;  // "<view>_<object>"
   std::string family;
-  int candidates = 0, trials = 0, successes = 0, lines = 0;
+  // candidates and trials: those executed in this image's drop, counted on its first image only.
+  // successes: the distinct successful grasps annotated here (jaw sizes aside), of which
+  // `reused` were executed from another view of the drop.
+  int candidates = 0, trials = 0, successes = 0, reused = 0, lines = 0;
   double seconds = 0;
   double trial_seconds = 0;  // wall time spent executing grasps
 };
@@ -65,9 +74,12 @@ struct ImageRecord {
 struct DatasetSummary {
   int images = 0;   // in the dataset now
   int resumed = 0;  // of which done before this run
-  long candidates = 0, trials = 0, successes = 0, lines = 0;
+  long candidates = 0, trials = 0, lines = 0;
+  long successes = 0;        // executed grasps that succeeded (first jaw)
+  long annotated = 0;        // distinct successful grasps annotated, over every image
   double seconds = 0;        // this run
   double trial_seconds = 0;  // this run, summed over processes
+  int processes = 0;         // this run's worker processes
   int objects = 0;
 };
 
@@ -75,8 +87,9 @@ struct DatasetSummary {
 // machine without EGL. `project_root` locates robots/ (and objects/ for the YCB set).
 DatasetSummary generateDataset(const DatasetOptions& options, const std::string& project_root);
 
-// One image, in this process (what each worker runs): exposed for tests.
-ImageRecord generateImage(const DatasetOptions& options, const std::string& project_root,
-                          int index);
+// The images of one drop (DatasetOptions::scene_views), `index` the first of them, in this
+// process (what each worker runs): exposed for tests.
+std::vector<ImageRecord> generateScene(const DatasetOptions& options,
+                                       const std::string& project_root, int index);
 
 }  // namespace orangesim::dataset

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -26,6 +27,18 @@ ObjectFamily familyOf(const DatasetOptions& o, int object) {
 ImageSlot slotOf(const DatasetOptions& o, int index) {
   if (o.ycb) return {index % kYcbCount, index / kYcbCount};
   return {index / o.views, index % o.views};
+}
+
+std::vector<int> sceneImagesOf(const DatasetOptions& o, int index) {
+  const ImageSlot slot = slotOf(o, index);
+  const int views = o.ycb ? (o.images + kYcbCount - 1) / kYcbCount : o.views;
+  std::vector<int> out;
+  const int first = slot.view / o.scene_views * o.scene_views;
+  for (int view = first; view < std::min(views, first + o.scene_views); ++view) {
+    const int i = o.ycb ? view * kYcbCount + slot.object : slot.object * o.views + view;
+    if (i < o.images) out.push_back(i);
+  }
+  return out;
 }
 
 std::string objectNameOf(const DatasetOptions& o, int object) {

@@ -6,6 +6,7 @@
 #include <sys/types.h>
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,10 @@ struct ImageSlot {
   int view = 0;
 };
 ImageSlot slotOf(const DatasetOptions& o, int index);
+
+// The images of the drop `index` shows (DatasetOptions::scene_views consecutive views of its
+// object), in order: the first renders the candidates and executes them.
+std::vector<int> sceneImagesOf(const DatasetOptions& o, int index);
 
 struct ObjectFiles {
   std::string name, family, urdf;  // urdf: absolute

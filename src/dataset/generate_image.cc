@@ -1,5 +1,6 @@
-// dataset: one generated image (generateImage, dataset_generation.h): drop the object, render
-// it, draw candidates over the rendering and execute each, write the image's files.
+// dataset: the images of one drop (generateScene, dataset_generation.h): drop the object, render
+// its views, draw candidates over the first and execute each, annotate the successes in every
+// view, write the images' files.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "core/units.h"
 #include "dataset/dataset_generation.h"
 #include "dataset/detail_layout.h"
+#include "dataset/detail_scene_views.h"
 #include "dataset/scene_file.h"
 #include "grasp/image_io.h"
 #include "grasp/jacquard.h"
@@ -26,7 +28,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ImageRecord, index, name, family, candidates, trials, successes,
-                                   lines, seconds, trial_seconds)
+                                   reused, lines, seconds, trial_seconds)
 
 namespace {
 
@@ -93,9 +95,13 @@ struct View {
   render::Frame frame;
 };
 
-View renderView(const DatasetOptions& o, const TrialScene& scene, Rng& rng) {
+// The drop's `count` views: the first at a distance, tilt and azimuth drawn around the object's
+// centre, the others along its optical axis (detail_scene_views.h).
+std::vector<View> renderViews(const DatasetOptions& o, const TrialScene& scene, int count,
+                              Rng& rng) {
   const auto world = sim::SceneModel(planeScene(scene, o.trial.physics)).build();
-  const Eigen::Vector3d target = world->body("object").worldBounds().center();
+  const Eigen::AlignedBox3d box = world->body("object").worldBounds();
+  const Eigen::Vector3d target = box.center();
   const double distance = uniform(rng, o.min_distance, o.max_distance);
   const double tilt = degreesToRadians(uniform(rng, o.min_tilt_deg, o.max_tilt_deg));
   const double azimuth = uniform(rng, 0, 2 * kPi);
@@ -104,55 +110,99 @@ View renderView(const DatasetOptions& o, const TrialScene& scene, Rng& rng) {
                                           std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
   const render::CameraIntrinsics k = render::CameraIntrinsics::fromFieldOfView(
       o.image_size, o.image_size, degreesToRadians(o.fov_deg), 0.1, 4.0);
-  View v{render::Camera(k, render::lookAt(position, target)), {}};
-  v.frame = cameraFor(k).capture(*world, v.camera.worldFromOptical());
-  return v;
+  std::vector<View> views;
+  views.push_back({render::Camera(k, render::lookAt(position, target)), {}});
+  for (int i = 1; i < count; ++i)
+    views.push_back({furtherView(views[0].camera, target, 0.5 * box.diagonal().norm(),
+                                 o.min_distance, o.max_distance, rng),
+                     {}});
+  for (View& v : views) v.frame = cameraFor(k).capture(*world, v.camera.worldFromOptical());
+  return views;
 }
 
 cv::Mat depthMat(const std::vector<float>& d, int w, int h) {
   return cv::Mat(h, w, CV_32F, const_cast<float*>(d.data())).clone();
 }
 
-// Writes the view's depths (perfect and the sensor model's), RGB and mask; returns the perfect
-// depth and the mask.
-std::pair<cv::Mat, cv::Mat> writeViewFiles(const DatasetOptions& o, int index, const View& view,
-                                           const std::string& stem) {
+// One image of a drop, as it is made.
+struct SceneImage {
+  int index = 0;
+  std::string stem;
+  SceneFile file;  // the scene as its file gives it back
+  cv::Mat perfect, mask;
+  ImageRecord record;
+  std::vector<grasp::GraspRect> lines;
+};
+
+// Writes the view's depths (perfect and the sensor model's), RGB and mask, and keeps the perfect
+// depth and the mask in `image`.
+void writeViewFiles(const DatasetOptions& o, const View& view, SceneImage& image) {
   const render::Frame& f = view.frame;
-  const cv::Mat perfect = depthMat(f.depth, f.width, f.height);
-  cv::Mat mask(f.height, f.width, CV_8U, cv::Scalar(0));
+  image.perfect = depthMat(f.depth, f.width, f.height);
+  image.mask = cv::Mat(f.height, f.width, CV_8U, cv::Scalar(0));
   std::uint32_t object_id = 0;
   for (std::uint32_t id = 0; id < f.id_names.size(); ++id)
     if (f.id_names[id] == "object") object_id = id;
   for (int i = 0; i < f.width * f.height; ++i)
-    if (object_id && f.ids[std::size_t(i)] == object_id) mask.data[i] = 255;
-  grasp::writeDepthTiff(stem + "_perfect_depth.tiff", perfect);
+    if (object_id && f.ids[std::size_t(i)] == object_id) image.mask.data[i] = 255;
+  grasp::writeDepthTiff(image.stem + "_perfect_depth.tiff", image.perfect);
   const render::DepthPair pair =
       render::jacquardDepthPair(f.depth, view.camera.intrinsics(), render::DepthNoise{},
-                                o.seed * 1000003u + std::uint64_t(index));
-  grasp::writeDepthTiff(stem + "_stereo_depth.tiff", depthMat(pair.stereo, f.width, f.height));
+                                o.seed * 1000003u + std::uint64_t(image.index));
+  grasp::writeDepthTiff(image.stem + "_stereo_depth.tiff",
+                        depthMat(pair.stereo, f.width, f.height));
   cv::Mat rgb(f.height, f.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data())), bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  grasp::writeImage(stem + "_RGB.png", bgr);
-  grasp::writeImage(stem + "_mask.png", mask);
-  return {perfect, mask};
+  grasp::writeImage(image.stem + "_RGB.png", bgr);
+  grasp::writeImage(image.stem + "_mask.png", image.mask);
 }
 
-// Candidates over the view, each executed; a success is tried with the other jaws too. Returns
-// the lines of the grasps file (every one executed and successful).
-std::vector<grasp::GraspRect> annotate(const DatasetOptions& o, const std::string& root,
-                                       const SceneFile& sf, const cv::Mat& perfect,
-                                       const cv::Mat& mask, const std::string& stem, Rng& rng,
-                                       ImageRecord& r) {
+// A rectangle as its grasps line reads back.
+grasp::GraspRect asWritten(const grasp::GraspRect& rect, const std::string& stem) {
+  return grasp::parseJacquardLine(grasp::toJacquardLine(rect), stem, 0);
+}
+
+// A grasp executed from the first image (its rectangle `rect`, `jaws` the jaw sizes that
+// succeeded) annotated in every further image where it reads back to `executed`.
+void annotateFurther(const grasp::GraspRect& rect, const trial::PlacedGrasp& executed,
+                     const std::vector<int>& jaws, std::vector<SceneImage>& images) {
+  const SceneImage& first = images[0];
+  const render::Camera from(first.file.intrinsics, first.file.camera_pose);
+  const double depth = trial::centreDepth(first.perfect, rect.center.row, rect.center.col);
+  for (std::size_t v = 1; v < images.size(); ++v) {
+    SceneImage& image = images[v];
+    const render::Camera to(image.file.intrinsics, image.file.camera_pose);
+    const ViewRect seen = rectInView(rect, depth, from, to);
+    if (!(seen.depth > 0)) continue;
+    grasp::GraspRect there = seen.rect;
+    there.jaw = 0.01 * jaws[0] * to.intrinsics().fx / seen.depth;
+    there = asWritten(there, image.stem);
+    if (!readsBackTo(there, image.perfect, to, first.file.candidates.placement, executed)) continue;
+    ++image.record.successes;
+    ++image.record.reused;
+    for (int jaw : jaws) {
+      there.jaw = 0.01 * jaw * to.intrinsics().fx / seen.depth;
+      image.lines.push_back(asWritten(there, image.stem));
+    }
+  }
+}
+
+// Candidates over the first view, each executed; a success is tried with the other jaws too, and
+// annotated in the drop's other views. The lines are every one executed and successful.
+void annotate(const DatasetOptions& o, const std::string& root, std::vector<SceneImage>& images,
+              Rng& rng) {
+  SceneImage& first = images[0];
+  const SceneFile& sf = first.file;
   const render::Camera camera(sf.intrinsics, sf.camera_pose);
   CandidateOptions candidate_options = o.candidates;
   candidate_options.placement = sf.candidates.placement;
   candidate_options.margin = sf.candidates.margin;
   const std::vector<Candidate> candidates =
-      sampleCandidates(perfect, mask, camera, candidate_options, rng);
+      sampleCandidates(first.perfect, first.mask, camera, candidate_options, rng);
+  ImageRecord& r = first.record;
   r.candidates = int(candidates.size());
   const GraspTrials trials(sf.scene, root, sf.trial, o.jaws);
   const auto trial_start = std::chrono::steady_clock::now();
-  std::vector<grasp::GraspRect> lines;
   std::string log;  // <stem>_candidates.jsonl, with log_candidates
   const double fx = camera.intrinsics().fx;
   for (const Candidate& c : candidates) {
@@ -160,9 +210,11 @@ std::vector<grasp::GraspRect> annotate(const DatasetOptions& o, const std::strin
     // move the gripper, so one pose serves every jaw size.
     grasp::GraspRect rect = c.rect;
     rect.jaw = 0.01 * o.jaws[0] * fx / c.depth;
-    rect = grasp::parseJacquardLine(grasp::toJacquardLine(rect), stem, 0);
+    rect = asWritten(rect, first.stem);
     trial::PlacedGrasp g;
-    if (!trial::graspFromRect(rect, perfect, camera, candidate_options.placement, g)) continue;
+    if (!trial::graspFromRect(rect, first.perfect, camera, candidate_options.placement, g))
+      continue;
+    std::vector<int> succeeded;
     for (std::size_t j = 0; j < o.jaws.size(); ++j) {
       const TrialOutcome t = trials.run(g, o.jaws[j]);
       ++r.trials;
@@ -171,7 +223,9 @@ std::vector<grasp::GraspRect> annotate(const DatasetOptions& o, const std::strin
                     {"opening_m", g.opening},
                     {"contact_angle_deg", c.contact_angle_deg},
                     {"success", t.success},
-                    {"reason", t.reason}}
+                    {"reason", t.reason},
+                    {"detail", t.detail},
+                    {"steps", t.steps}}
                    .dump() +
                "\n";
       if (!t.success) {
@@ -179,13 +233,30 @@ std::vector<grasp::GraspRect> annotate(const DatasetOptions& o, const std::strin
         continue;
       }
       if (j == 0) ++r.successes;
+      succeeded.push_back(o.jaws[j]);
       rect.jaw = 0.01 * o.jaws[j] * fx / c.depth;
-      lines.push_back(rect);
+      first.lines.push_back(rect);
     }
+    if (!succeeded.empty()) annotateFurther(rect, g, succeeded, images);
   }
   r.trial_seconds = secondsSince(trial_start);
-  if (o.log_candidates) writeFileAtomically(stem + "_candidates.jsonl", log);
-  return lines;
+  if (o.log_candidates) writeFileAtomically(first.stem + "_candidates.jsonl", log);
+}
+
+// The scene file's JSON of an image: the object, where it settled, and the camera.
+json sceneJson(const ObjectFiles& object, const Pose& object_pose, const View& view,
+               const DatasetOptions& o) {
+  return {{"object",
+           {{"name", object.name},
+            {"family", object.family},
+            {"urdf", fs::path(object.urdf).filename().string()}}},
+          {"plane_friction", 1.0},
+          {"object_pose", poseJson(object_pose)},
+          {"camera",
+           {{"pose", poseJson(view.camera.worldFromOptical())},
+            {"intrinsics", intrinsicsJson(view.camera.intrinsics())}}},
+          {"trial", trialJson(o.trial)},
+          {"candidate", candidateJson(o.candidates)}};
 }
 
 }  // namespace
@@ -195,48 +266,51 @@ json imageRecordJson(const ImageRecord& r) { return r; }
 ImageRecord imageRecordFromJson(const json& j) { return j.get<ImageRecord>(); }
 }  // namespace internal
 
-ImageRecord generateImage(const DatasetOptions& o, const std::string& root, int index) {
+std::vector<ImageRecord> generateScene(const DatasetOptions& o, const std::string& root,
+                                       int index) {
   const auto start = std::chrono::steady_clock::now();
-  const ImageSlot slot = slotOf(o, index);
-  const ObjectFiles object = prepareObject(o, root, slot.object);
+  const std::vector<int> indices = sceneImagesOf(o, index);
+  const ObjectFiles object = prepareObject(o, root, slotOf(o, index).object);
   Rng rng = streamRng(o.seed, 2 * std::uint64_t(index) + 1);
-  ImageRecord r;
-  r.index = index;
-  r.name = fmt::format("{}_{}", slot.view, object.name);
-  r.family = object.family;
-
-  // The scene as the scene file will give it back (bit for bit), so that a replay from the file
+  // The pose as the scene file will give it back (bit for bit), so that a replay from the file
   // builds the very world the annotation's trials ran in.
-  json scene_json = {{"object",
-                      {{"name", object.name},
-                       {"family", object.family},
-                       {"urdf", fs::path(object.urdf).filename().string()}}},
-                     {"plane_friction", 1.0},
-                     {"object_pose", poseJson(dropObject(object.urdf, o, rng))}};
-  TrialScene scene{object.urdf, poseFromJson(json::parse(scene_json["object_pose"].dump())), 1.0};
-  const View view = renderView(o, scene, rng);
-  const std::string stem = imageStem(o, index, object.name);
-  const auto [perfect, mask] = writeViewFiles(o, index, view, stem);
-  scene_json["camera"] = {{"pose", poseJson(view.camera.worldFromOptical())},
-                          {"intrinsics", intrinsicsJson(view.camera.intrinsics())}};
-  scene_json["trial"] = trialJson(o.trial);
-  scene_json["candidate"] = candidateJson(o.candidates);
-  // Everything below runs on the scene as read back from its file, and each grasp is executed
-  // from its rectangle as read back from the grasps file: a replay computes the same numbers.
-  const SceneFile sf = sceneFromJson(json::parse(scene_json.dump()), fs::path(stem).parent_path());
-  const std::vector<grasp::GraspRect> lines = annotate(o, root, sf, perfect, mask, stem, rng, r);
-  r.lines = int(lines.size());
-  r.seconds = secondsSince(start);
-
-  scene_json["jaws_cm"] = o.jaws;
-  scene_json["seed"] = o.seed;
-  scene_json["index"] = index;
-  scene_json["statistics"] = imageRecordJson(r);
-  writeFileAtomically(stem + "_scene.json", scene_json.dump(1) + "\n");
-  std::string text;
-  for (const auto& g : lines) text += grasp::toJacquardLine(g) + "\n";
-  writeFileAtomically(stem + "_grasps.txt", text);
-  return r;
+  const Pose pose = poseFromJson(json::parse(poseJson(dropObject(object.urdf, o, rng)).dump()));
+  const std::vector<View> views =
+      renderViews(o, TrialScene{object.urdf, pose, 1.0}, int(indices.size()), rng);
+  std::vector<SceneImage> images(indices.size());
+  std::vector<json> scene_json(indices.size());
+  for (std::size_t v = 0; v < indices.size(); ++v) {
+    SceneImage& image = images[v];
+    image.index = indices[v];
+    image.stem = imageStem(o, image.index, object.name);
+    image.record.index = image.index;
+    image.record.name = fmt::format("{}_{}", slotOf(o, image.index).view, object.name);
+    image.record.family = object.family;
+    writeViewFiles(o, views[v], image);
+    scene_json[v] = sceneJson(object, pose, views[v], o);
+    // Everything below runs on the scene as read back from its file, and each grasp is executed
+    // from its rectangle as read back from the grasps file: a replay computes the same numbers.
+    image.file =
+        sceneFromJson(json::parse(scene_json[v].dump()), fs::path(image.stem).parent_path());
+  }
+  annotate(o, root, images, rng);
+  images[0].record.seconds = secondsSince(start);
+  std::vector<ImageRecord> records;
+  for (std::size_t v = 0; v < images.size(); ++v) {
+    SceneImage& image = images[v];
+    image.record.lines = int(image.lines.size());
+    json& j = scene_json[v];
+    j["jaws_cm"] = o.jaws;
+    j["seed"] = o.seed;
+    j["index"] = image.index;
+    j["statistics"] = imageRecordJson(image.record);
+    writeFileAtomically(image.stem + "_scene.json", j.dump(1) + "\n");
+    std::string text;
+    for (const auto& g : image.lines) text += grasp::toJacquardLine(g) + "\n";
+    writeFileAtomically(image.stem + "_grasps.txt", text);
+    records.push_back(image.record);
+  }
+  return records;
 }
 
 }  // namespace orangesim::dataset

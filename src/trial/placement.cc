@@ -18,9 +18,6 @@ float depthAt(const cv::Mat& depth, int row, int col) {
   return depth.at<float>(row, col);
 }
 
-namespace {
-
-// The median of the valid depths within 2 pixels of (row, col); 0 if none.
 double centreDepth(const cv::Mat& depth, double row, double col) {
   std::vector<float> values;
   const int r0 = int(std::lround(row)), c0 = int(std::lround(col));
@@ -33,6 +30,8 @@ double centreDepth(const cv::Mat& depth, double row, double col) {
   std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
   return values[values.size() / 2];
 }
+
+namespace {
 
 // The rectangle's opening in metres at `depth`, widened by the placement's margin on each side
 // and kept within the stroke.

@@ -75,4 +75,8 @@ Eigen::Vector2d openingDirection(double angle);
 // depth(row, col), or 0 outside the image.
 float depthAt(const cv::Mat& depth, int row, int col);
 
+// The depth graspFromRect reads at a rectangle's centre (row, col): the median of the valid
+// depths within 2 pixels; 0 if none.
+double centreDepth(const cv::Mat& depth, double row, double col);
+
 }  // namespace orangesim::trial

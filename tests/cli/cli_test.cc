@@ -269,6 +269,7 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("4 images of 4 objects (4 made now, 0 before)"));
   EXPECT_THAT(r.out, HasSubstr("executed grasps"));
+  EXPECT_THAT(r.out, HasSubstr("per core-minute (2 processes)"));
   r = run("dataset generate --out " + data + " --images 4 --no-progress");
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("pass --resume"));
@@ -281,6 +282,12 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("unknown object family 'cube'"));
+  r = run("dataset draw --dataset " + data + " --out " + (dir / "pictures") + " --count 9");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("drew 4 images"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "pictures"),
+                          std::filesystem::directory_iterator()),
+            4);
 
   r = run("sgt --dataset " + data + " --oracle --split all --no-progress --out " + (dir / "o"));
   ASSERT_EQ(r.status, 0) << r.out;

@@ -218,7 +218,7 @@ TEST(DatasetGeneration, BadOptionsAreNamed) {
   o.upright = 0;
   o.max_tilt_deg = 0;
   o.jaws = {5};
-  EXPECT_THAT(testing::errorOf([&] { generateImage(o, kRoot, 0); }),
+  EXPECT_THAT(testing::errorOf([&] { generateScene(o, kRoot, 0); }),
               ::testing::HasSubstr("Jacquard's: 1, 2, 3, 4, 6"));
 }
 

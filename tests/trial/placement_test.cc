@@ -175,3 +175,23 @@ TEST(GraspFromRect, TheFloorKeepsThePadsAboveItAndNoDepthIsNoGrasp) {
 
 }  // namespace
 }  // namespace orangesim::trial
+
+namespace orangesim::trial {
+namespace {
+
+// The centre's depth is the median of the valid depths within 2 pixels: one stray pixel or a
+// hole does not move it, and no valid depth at all gives 0.
+TEST(CentreDepth, IsTheMedianOfTheValidDepthsAround) {
+  cv::Mat depth(9, 9, CV_32F, cv::Scalar(0.5));
+  depth.at<float>(4, 4) = 0.1f;  // a stray pixel
+  depth.at<float>(4, 5) = 0;     // a hole
+  depth.at<float>(3, 3) = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FLOAT_EQ(float(centreDepth(depth, 4, 4)), 0.5f);
+  EXPECT_FLOAT_EQ(float(centreDepth(depth, 4.4, 3.6)), 0.5f);  // rounded to the nearest pixel
+  EXPECT_EQ(centreDepth(cv::Mat(9, 9, CV_32F, cv::Scalar(0)), 4, 4), 0);
+  EXPECT_FLOAT_EQ(float(centreDepth(depth, -2, -2)), 0.5f);  // the corner's pixels inside
+  EXPECT_EQ(centreDepth(depth, -5, -5), 0);                  // nothing inside
+}
+
+}  // namespace
+}  // namespace orangesim::trial
