@@ -24,8 +24,9 @@ ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
   if (along == "axis") return ApproachAxis::kOpticalAxis;
   if (along == "normal") return ApproachAxis::kSurfaceNormal;
   if (along == "side") return ApproachAxis::kSide;
+  if (along == "vertical") return ApproachAxis::kVertical;
   throw Error(c.where(key) + ": '" + along +
-              "' is not an approach (use ray, axis, normal or side)");
+              "' is not an approach (use ray, axis, normal, side or vertical)");
 }
 
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {

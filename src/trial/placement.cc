@@ -79,23 +79,69 @@ Eigen::Vector3d surfaceNormal(const cv::Mat& depth, const render::Camera& camera
   return n;
 }
 
-// The highest point the depth image shows within `radius` m (horizontally) of `surface`: the top
-// of the object there, wherever on it the grasp centre fell.
-double highestNear(const cv::Mat& depth, const render::Camera& camera, double row, double col,
-                   const Eigen::Vector3d& surface, double radius) {
-  const double d = (camera.worldFromOptical().inverse() * surface).z();
-  // Twice the span at the centre's depth: what stands nearer the camera looks larger.
-  const int reach = std::max(2, int(std::ceil(2 * radius * camera.intrinsics().fx / d)));
-  const int r0 = int(std::lround(row)), c0 = int(std::lround(col));
-  double top = surface.z();
+// The highest point the depth image shows within `radius` m (horizontally) of `point`, or
+// `lowest` when it shows none higher. The pixels searched lie around where `point` projects.
+double highestSeen(const cv::Mat& depth, const render::Camera& camera, const Eigen::Vector3d& point,
+                   double radius, double lowest) {
+  const Eigen::Vector3d uv = camera.project(point);
+  if (uv.z() <= 0) return lowest;
+  // Twice the span at the point's depth: what stands nearer the camera looks larger.
+  const int reach = std::max(2, int(std::ceil(2 * radius * camera.intrinsics().fx / uv.z())));
+  const int r0 = int(std::floor(uv.y())), c0 = int(std::floor(uv.x()));
+  double top = lowest;
   for (int r = r0 - reach; r <= r0 + reach; ++r)
     for (int c = c0 - reach; c <= c0 + reach; ++c) {
       const float z = depthAt(depth, r, c);
       if (!(z > 0) || !std::isfinite(z)) continue;
       const Eigen::Vector3d p = camera.deproject(c + 0.5, r + 0.5, z);
-      if ((p - surface).head<2>().norm() <= radius) top = std::max(top, p.z());
+      if ((p - point).head<2>().norm() <= radius) top = std::max(top, p.z());
     }
   return top;
+}
+
+// The highest point the depth image shows within `radius` m (horizontally) of `surface`: the top
+// of the object there, wherever on it the grasp centre fell.
+double highestNear(const cv::Mat& depth, const render::Camera& camera,
+                   const Eigen::Vector3d& surface, double radius) {
+  return highestSeen(depth, camera, surface, radius, surface.z());
+}
+
+// kVertical: the rectangle's ends where their rays meet the level plane through the surface
+// point give the closing direction and the opening; the TCP goes `descent` below the surface
+// point, less where the material seen under the pads or the floor would stop them first.
+bool verticalGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
+                   const PlacementOptions& o, const GraspPlacement& placement,
+                   const Eigen::Vector3d& surface, PlacedGrasp& out) {
+  const Eigen::Vector2d dir = openingDirection(rect.angle);
+  const Eigen::Vector3d eye = camera.worldFromOptical().translation();
+  Eigen::Vector3d ends[2];
+  for (int s = 0; s < 2; ++s) {
+    const Eigen::Vector2d px = Eigen::Vector2d(rect.center.col + 0.5, rect.center.row + 0.5) +
+                               (s == 0 ? 0.5 : -0.5) * rect.opening * dir;
+    const Eigen::Vector3d ray = camera.deproject(px.x(), px.y(), 1.0) - eye;
+    if (std::abs(ray.z()) < 1e-9) return false;
+    const double t = (surface.z() - eye.z()) / ray.z();
+    if (!(t > 0)) return false;
+    ends[s] = eye + t * ray;
+  }
+  const Eigen::Vector3d span = ends[0] - ends[1];
+  if (span.norm() < 1e-6) return false;
+  const Eigen::Vector3d approach = -Eigen::Vector3d::UnitZ(), closing = span.normalized();
+  out.opening = std::clamp(span.norm() + 2 * placement.opening_margin, 0.0, o.max_opening);
+  double tcp_z = surface.z() - o.descent;
+  const Eigen::Vector3d across = approach.cross(closing);
+  for (double side : {-1.0, 1.0})
+    for (double along = -0.01; along <= 0.0101; along += 0.005) {
+      const Eigen::Vector3d pad =
+          surface + side * (out.opening / 2 + 0.005) * closing + along * across;
+      const double under = highestSeen(depth, camera, pad, 0.004, -1e300);
+      tcp_z = std::max(tcp_z, under + o.plane_clearance + o.pad_reach);
+    }
+  // The pads' tips (10 mm pads outside the opening) stay above the floor.
+  tcp_z = std::max(tcp_z, placement.floor_z + o.plane_clearance + o.pad_reach);
+  if (tcp_z - o.pad_reach > surface.z() - 0.01) return false;  // not 1 cm down the material
+  out.tcp = tcpPose(approach, closing, Eigen::Vector3d(surface.x(), surface.y(), tcp_z));
+  return true;
 }
 
 // kSide: from the surface point seen at the centre, a level line at half the object's height
@@ -114,9 +160,7 @@ bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render:
   const double half = 0.5 * (surface.z() - placement.floor_z);
   double clearance = placement.side_clearance;
   const bool low = placement.low_pitch > 0 &&
-                   highestNear(depth, camera, rect.center.row, rect.center.col, surface, 0.05) -
-                           placement.floor_z <
-                       2 * clearance;
+                   highestNear(depth, camera, surface, 0.05) - placement.floor_z < 2 * clearance;
   if (low) {
     approach = std::cos(placement.low_pitch) * approach -
                std::sin(placement.low_pitch) * Eigen::Vector3d::UnitZ();
@@ -156,6 +200,8 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   const Eigen::Vector3d ray = (surface - camera.worldFromOptical().translation()).normalized();
   if (placement.approach == ApproachAxis::kSide)
     return sideGrasp(rect, depth, camera, o, placement, surface, ray, out);
+  if (placement.approach == ApproachAxis::kVertical)
+    return verticalGrasp(rect, depth, camera, o, placement, surface, out);
   Eigen::Vector3d approach = r.col(2);
   if (placement.approach == ApproachAxis::kRay) approach = ray;
   if (placement.approach == ApproachAxis::kSurfaceNormal) {

@@ -1,9 +1,9 @@
 // trial: grasp placement, an image grasp (a rectangle in a depth image's pixels: a prediction or
 // an annotation) turned into the world pose and opening of the gripper that executes it. The
 // approach follows the optical axis (the dataset's protocol), the camera ray through the centre,
-// the surface normal there, or comes level from the side (the hand's power grasp); the pads are
-// kept clear of what the depth shows under them and of the floor. Pure geometry on the depth
-// image: nothing here touches the physics.
+// the surface normal there, comes straight down whatever the camera, or comes level from the side
+// (the hand's power grasp); the pads are kept clear of what the depth shows under them and of the
+// floor. Pure geometry on the depth image: nothing here touches the physics.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -35,6 +35,11 @@ enum class ApproachAxis {
   // the YCB objects. The rectangle gives the place and the opening; its angle is not used.
   // Objects too low for that are wrapped pitched down (GraspPlacement::low_pitch).
   kSide,
+  // Straight down (world -z) whatever the camera, the closing level: the rectangle's ends, where
+  // their rays meet the level plane through the centre's surface point, give the closing
+  // direction and the opening, so that every view of a grasp that sees its centre places it
+  // alike. A table-top grasp from above, as the dataset's straight-down views annotate it.
+  kVertical,
 };
 
 // Where the floor is and what the approach follows.

@@ -32,11 +32,11 @@ struct Scene {
   cv::Mat depth;
 };
 
-// Seen from 45 degrees above, in front of the box.
-Scene boxScene() {
+// The box seen from `position`, looking at `target`.
+Scene boxSceneFrom(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
   const render::CameraIntrinsics k =
       render::CameraIntrinsics::fromFieldOfView(320, 320, 60 * kPi / 180, 0.05, 5.0);
-  Scene s{render::Camera(k, render::lookAt({0.15, 0.0, 0.45}, {0.55, 0.0, 0.1})), {}};
+  Scene s{render::Camera(k, render::lookAt(position, target)), {}};
   s.depth = cv::Mat(k.height, k.width, CV_32F);
   const Pose w = s.camera.worldFromOptical();
   for (int r = 0; r < k.height; ++r)
@@ -48,6 +48,9 @@ Scene boxScene() {
     }
   return s;
 }
+
+// Seen from 45 degrees above, in front of the box.
+Scene boxScene() { return boxSceneFrom({0.15, 0.0, 0.45}, {0.55, 0.0, 0.1}); }
 
 // A rectangle centred where `point` projects, opening across the box (world y: image columns).
 grasp::GraspRect rectAt(const Scene& s, const Eigen::Vector3d& point) {
@@ -137,6 +140,41 @@ TEST(GraspFromRect, TheSideApproachPitchesDownOnlyForLowObjects) {
   const Eigen::Vector3d front(0.5, 0, 0.1 + 0.05 * std::tan(0.6));
   EXPECT_LT((g.tcp.translation() - (front + o.descent * pitched)).norm(), 0.004)
       << g.tcp.translation().transpose();
+}
+
+// Straight down whatever the camera, the closing level: across the top from 45 degrees above, the
+// opening and the TCP are those of the same grasp seen from straight above, where it is the
+// optical-axis grasp.
+TEST(GraspFromRect, TheVerticalApproachComesStraightDownWithTheClosingLevel) {
+  PlacementOptions o;
+  o.plane_clearance = 0.01;
+  const Eigen::Vector3d top(0.55, 0.0, 0.2);
+  const Scene tilted = boxScene(), above = boxSceneFrom({0.55, 0.0, 0.8}, top);
+  PlacedGrasp g, h, axis;
+  ASSERT_TRUE(graspFromRect(rectAt(tilted, top), tilted.depth, tilted.camera, o, g,
+                            {0.0, ApproachAxis::kVertical}));
+  ASSERT_TRUE(graspFromRect(rectAt(above, top), above.depth, above.camera, o, h,
+                            {0.0, ApproachAxis::kVertical}));
+  ASSERT_TRUE(graspFromRect(rectAt(above, top), above.depth, above.camera, o, axis,
+                            {0.0, ApproachAxis::kOpticalAxis}));
+  for (const PlacedGrasp* p : {&g, &h}) {
+    EXPECT_LT(degreesBetween(p->tcp.rotation().col(0), {0, 0, -1}), 1e-6);
+    EXPECT_GT(std::abs(p->tcp.rotation().col(1).y()), std::cos(1 * kPi / 180));
+    EXPECT_NEAR(p->opening, 0.08, 0.002);
+    EXPECT_NEAR(p->tcp.translation().z(), 0.2 - o.descent, 0.003);
+    EXPECT_NEAR((p->tcp.translation() - axis.tcp.translation()).norm(), 0, 0.003);
+  }
+  EXPECT_NEAR(axis.opening, h.opening, 1e-3);
+  // Turned 20 degrees in the tilted image, the closing still lies level.
+  grasp::GraspRect turned = rectAt(tilted, top);
+  turned.angle = 20 * kPi / 180;
+  ASSERT_TRUE(
+      graspFromRect(turned, tilted.depth, tilted.camera, o, g, {0.0, ApproachAxis::kVertical}));
+  EXPECT_NEAR(g.tcp.rotation().col(1).z(), 0, 1e-9);
+  EXPECT_GT(std::abs(g.tcp.rotation().col(1).x()), 0.1);
+  // Over the floor beside the box: the pads cannot reach 1 cm down anything.
+  EXPECT_FALSE(graspFromRect(rectAt(tilted, {0.55, 0.2, 0.0}), tilted.depth, tilted.camera, o, g,
+                             {0.0, ApproachAxis::kVertical}));
 }
 
 // A robot opens wider than the rectangle, within its stroke.
