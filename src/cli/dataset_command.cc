@@ -34,6 +34,7 @@ void runSynth(const SynthArgs& a) {
 struct GenerateArgs {
   dataset::DatasetOptions o;
   std::string objects = "all";
+  std::string approach = "axis";
   std::vector<double> distance{o.min_distance, o.max_distance};
   std::string root = defaultProjectRoot();
   bool no_progress = false;
@@ -45,6 +46,7 @@ void runGenerate(GenerateArgs& a) {
   } else {
     a.o.families = dataset::parseObjectFamilies(a.objects);
   }
+  a.o.candidates.approach = *trial::approachAxisNamed(a.approach);  // checked by the option
   a.o.min_distance = a.distance.at(0);
   a.o.max_distance = a.distance.at(1);
   a.o.progress = !a.no_progress;
@@ -115,6 +117,37 @@ void addCameraOptions(CLI::App* g, GenerateArgs& gen) {
       ->capture_default_str();
 }
 
+// generate's options on the candidates and their trials: how many, the pre-check, the approach,
+// the jaws.
+void addCandidateOptions(CLI::App* g, GenerateArgs& gen) {
+  dataset::DatasetOptions& o = gen.o;
+  g->add_option("--centers", o.candidates.centers, "grasp centres drawn per image")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  g->add_option("--angles", o.candidates.angles, "grasp angles per centre")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  g->add_option("--antipodal", o.candidates.antipodal_deg,
+                "pre-check: keep candidates whose contacts' edge normals lie within this many "
+                "degrees of the closing line (0: off)")
+      ->capture_default_str();
+  g->add_option("--approach", gen.approach,
+                "the protocol's approach: axis (Jacquard's: along the camera's optical axis), "
+                "level (the closing level, the approach the axis turned as little as that "
+                "needs) or vertical (straight down)")
+      ->check(CLI::IsMember({"axis", "level", "vertical"}))
+      ->capture_default_str();
+  g->add_flag("--log-candidates", o.log_candidates,
+              "also write each image's candidates with their contact angles and outcomes "
+              "(<stem>_candidates.jsonl)");
+  g->add_option("--jaws", o.jaws,
+                "jaw sizes in cm: every candidate is tried with the first, a success with the "
+                "others too")
+      ->delimiter(',')
+      ->check(CLI::IsMember({1, 2, 3, 4, 6}))
+      ->capture_default_str();
+}
+
 void addGenerateCommand(CLI::App* dataset) {
   auto gen = std::make_shared<GenerateArgs>();
   dataset::DatasetOptions& o = gen->o;
@@ -151,25 +184,7 @@ void addGenerateCommand(CLI::App* dataset) {
                 "share of the objects stood upright as made (a random turn about the vertical) "
                 "instead of dropped from a random orientation")
       ->capture_default_str();
-  g->add_option("--centers", o.candidates.centers, "grasp centres drawn per image")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  g->add_option("--angles", o.candidates.angles, "grasp angles per centre")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  g->add_option("--antipodal", o.candidates.antipodal_deg,
-                "pre-check: keep candidates whose contacts' edge normals lie within this many "
-                "degrees of the closing line (0: off)")
-      ->capture_default_str();
-  g->add_flag("--log-candidates", o.log_candidates,
-              "also write each image's candidates with their contact angles and outcomes "
-              "(<stem>_candidates.jsonl)");
-  g->add_option("--jaws", o.jaws,
-                "jaw sizes in cm: every candidate is tried with the first, a success with the "
-                "others too")
-      ->delimiter(',')
-      ->check(CLI::IsMember({1, 2, 3, 4, 6}))
-      ->capture_default_str();
+  addCandidateOptions(g, *gen);
   g->add_option("--root", gen->root, "project folder holding robots/ and objects/");
   g->add_flag("--no-progress", gen->no_progress, "no progress bar");
   g->callback([gen] { runGenerate(*gen); });

@@ -85,7 +85,7 @@ std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mas
       c.rect.angle = angle;
       c.rect.opening = opening * px_per_m;
       c.depth = d;
-      if (!trial::graspFromRect(c.rect, depth, camera, o.placement, c.grasp)) continue;
+      if (!trial::graspFromRect(c.rect, depth, camera, o.placement, c.grasp, o.aim())) continue;
       out.push_back(c);
     }
   }

@@ -27,6 +27,10 @@ struct CandidateOptions {
   // degrees of the closing direction: a parallel grasp needs its contacts about antipodal.
   double antipodal_deg = 0;
   trial::PlacementOptions placement;  // the gripper's stroke, descent, pad reach, clearance
+  // The protocol's approach: Jacquard's optical axis, or a level closing (trial/placement.h).
+  trial::ApproachAxis approach = trial::ApproachAxis::kOpticalAxis;
+  // The placement of a rectangle by this protocol (the floor at z = 0).
+  trial::GraspPlacement aim() const { return {0.0, approach}; }
 };
 
 struct Candidate {

@@ -63,6 +63,7 @@ json contentOptions(const DatasetOptions& o) {
   if (o.min_tilt_deg > 0) j["min_tilt_deg"] = o.min_tilt_deg;
   if (o.candidates.antipodal_deg > 0) j["antipodal_deg"] = o.candidates.antipodal_deg;
   if (o.scene_views > 1) j["scene_views"] = o.scene_views;
+  if (c.approach != trial::ApproachAxis::kOpticalAxis) j["approach"] = toString(c.approach);
   return j;
 }
 

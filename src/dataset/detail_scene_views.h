@@ -18,7 +18,8 @@ namespace orangesim::dataset::internal {
 
 // A camera along `first`'s optical axis at a distance drawn from [min_distance, max_distance]
 // from `target` (m), turned about the axis by a uniform roll, aimed past `target` by a lateral
-// offset that keeps a sphere of `radius` around it inside the image.
+// offset that keeps `target` in the middle half of the image and a sphere of `radius` around it
+// inside the image.
 render::Camera furtherView(const render::Camera& first, const Eigen::Vector3d& target,
                            double radius, double min_distance, double max_distance, Rng& rng);
 
@@ -34,6 +35,7 @@ ViewRect rectInView(const grasp::GraspRect& rect, double depth, const render::Ca
 // Whether `rect`, placed over `depth` seen by `camera`, gives the grasp `executed`: the TCP
 // within 2 mm, the closing direction within 1 degree and the opening within 2 mm of it.
 bool readsBackTo(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
-                 const trial::PlacementOptions& placement, const trial::PlacedGrasp& executed);
+                 const trial::PlacementOptions& placement, const trial::GraspPlacement& aim,
+                 const trial::PlacedGrasp& executed);
 
 }  // namespace orangesim::dataset::internal

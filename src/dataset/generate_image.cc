@@ -177,7 +177,9 @@ void annotateFurther(const grasp::GraspRect& rect, const trial::PlacedGrasp& exe
     grasp::GraspRect there = seen.rect;
     there.jaw = 0.01 * jaws[0] * to.intrinsics().fx / seen.depth;
     there = asWritten(there, image.stem);
-    if (!readsBackTo(there, image.perfect, to, first.file.candidates.placement, executed)) continue;
+    if (!readsBackTo(there, image.perfect, to, first.file.candidates.placement,
+                     first.file.candidates.aim(), executed))
+      continue;
     ++image.record.successes;
     ++image.record.reused;
     for (int jaw : jaws) {
@@ -197,6 +199,7 @@ void annotate(const DatasetOptions& o, const std::string& root, std::vector<Scen
   CandidateOptions candidate_options = o.candidates;
   candidate_options.placement = sf.candidates.placement;
   candidate_options.margin = sf.candidates.margin;
+  candidate_options.approach = sf.candidates.approach;
   const std::vector<Candidate> candidates =
       sampleCandidates(first.perfect, first.mask, camera, candidate_options, rng);
   ImageRecord& r = first.record;
@@ -212,7 +215,8 @@ void annotate(const DatasetOptions& o, const std::string& root, std::vector<Scen
     rect.jaw = 0.01 * o.jaws[0] * fx / c.depth;
     rect = asWritten(rect, first.stem);
     trial::PlacedGrasp g;
-    if (!trial::graspFromRect(rect, first.perfect, camera, candidate_options.placement, g))
+    if (!trial::graspFromRect(rect, first.perfect, camera, candidate_options.placement, g,
+                              candidate_options.aim()))
       continue;
     std::vector<int> succeeded;
     for (std::size_t j = 0; j < o.jaws.size(); ++j) {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <vector>
 
 #include "core/error.h"
@@ -72,11 +73,14 @@ json intrinsicsJson(const render::CameraIntrinsics& k) {
 }
 
 json candidateJson(const CandidateOptions& c) {
-  return {{"descent", c.placement.descent},
-          {"pad_reach", c.placement.pad_reach},
-          {"plane_clearance", c.placement.plane_clearance},
-          {"margin", c.margin},
-          {"max_opening", c.placement.max_opening}};
+  json j = {{"descent", c.placement.descent},
+            {"pad_reach", c.placement.pad_reach},
+            {"plane_clearance", c.placement.plane_clearance},
+            {"margin", c.margin},
+            {"max_opening", c.placement.max_opening}};
+  // Written when not Jacquard's optical axis: older scene files, without it, mean that.
+  if (c.approach != trial::ApproachAxis::kOpticalAxis) j["approach"] = toString(c.approach);
+  return j;
 }
 
 SceneFile sceneFromJson(const json& j, const std::string& dir) {
@@ -103,6 +107,12 @@ SceneFile sceneFromJson(const json& j, const std::string& dir) {
   s.candidates.placement.plane_clearance = c.at("plane_clearance");
   s.candidates.margin = c.at("margin");
   s.candidates.placement.max_opening = c.at("max_opening");
+  if (c.contains("approach")) {
+    const std::string name = c.at("approach");
+    const std::optional<trial::ApproachAxis> a = trial::approachAxisNamed(name);
+    if (!a) throw Error("candidate.approach: '" + name + "' is not an approach");
+    s.candidates.approach = *a;
+  }
   return s;
 }
 

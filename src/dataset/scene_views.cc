@@ -12,9 +12,11 @@ render::Camera furtherView(const render::Camera& first, const Eigen::Vector3d& t
   const Eigen::Matrix3d r = first.worldFromOptical().rotation();
   const double distance = uniform(rng, min_distance, max_distance);
   const double roll = uniform(rng, -kPi, kPi);
-  // The half-width the image spans at that distance, less the object and a tenth for the rim.
+  // The object's centre stays in the middle half of the image (where a model's centred crop
+  // looks) and the object inside the image, a tenth of its half-width to spare.
   const double half_tan = 0.5 * std::min(k.width / k.fx, k.height / k.fy);
-  const double reach = std::max(0.0, 0.9 * distance * half_tan - radius);
+  const double reach =
+      std::min(0.25 * distance * half_tan, std::max(0.0, 0.9 * distance * half_tan - radius));
   const double shift = reach * std::sqrt(uniform(rng, 0, 1));
   const double bearing = uniform(rng, -kPi, kPi);
   const Eigen::Vector3d aim =
@@ -45,9 +47,10 @@ ViewRect rectInView(const grasp::GraspRect& rect, double depth, const render::Ca
 }
 
 bool readsBackTo(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
-                 const trial::PlacementOptions& placement, const trial::PlacedGrasp& executed) {
+                 const trial::PlacementOptions& placement, const trial::GraspPlacement& aim,
+                 const trial::PlacedGrasp& executed) {
   trial::PlacedGrasp g;
-  if (!trial::graspFromRect(rect, depth, camera, placement, g)) return false;
+  if (!trial::graspFromRect(rect, depth, camera, placement, g, aim)) return false;
   const double cos_tolerance = std::cos(degreesToRadians(1.0));
   const Eigen::Matrix3d a = g.tcp.rotation(), b = executed.tcp.rotation();
   // The gripper is symmetric about its approach: a closing direction and its reverse are one.

@@ -35,7 +35,7 @@ SgtRecord testImage(const grasp::Dataset& dataset, int index, const std::string&
   if (!best) {
     r.reason = "no grasp";
   } else if (!trial::graspFromRect(best->rect, view.depth, view.camera, scene.candidates.placement,
-                                   g)) {
+                                   g, scene.candidates.aim())) {
     r.proposed = true;
     r.reason = "no depth at the centre, or the pads cannot reach down";
   } else {

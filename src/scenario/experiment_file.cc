@@ -20,13 +20,9 @@ using trial::RobotTrialScenario;
 
 ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
   const std::string along = c.text(key);
-  if (along == "ray") return ApproachAxis::kRay;
-  if (along == "axis") return ApproachAxis::kOpticalAxis;
-  if (along == "normal") return ApproachAxis::kSurfaceNormal;
-  if (along == "side") return ApproachAxis::kSide;
-  if (along == "vertical") return ApproachAxis::kVertical;
+  if (const std::optional<ApproachAxis> a = trial::approachAxisNamed(along)) return *a;
   throw Error(c.where(key) + ": '" + along +
-              "' is not an approach (use ray, axis, normal, side or vertical)");
+              "' is not an approach (use ray, axis, normal, side, vertical or level)");
 }
 
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {

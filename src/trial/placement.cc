@@ -13,6 +13,25 @@ Eigen::Vector2d openingDirection(double angle) {
   return Eigen::Vector2d(std::cos(angle), -std::sin(angle));
 }
 
+namespace {
+const std::pair<ApproachAxis, const char*> kApproachNames[] = {
+    {ApproachAxis::kOpticalAxis, "axis"}, {ApproachAxis::kRay, "ray"},
+    {ApproachAxis::kSurfaceNormal, "normal"}, {ApproachAxis::kSide, "side"},
+    {ApproachAxis::kVertical, "vertical"}, {ApproachAxis::kLevel, "level"}};
+}  // namespace
+
+std::string toString(ApproachAxis approach) {
+  for (const auto& [a, name] : kApproachNames)
+    if (a == approach) return name;
+  return "?";
+}
+
+std::optional<ApproachAxis> approachAxisNamed(const std::string& name) {
+  for (const auto& [a, n] : kApproachNames)
+    if (name == n) return a;
+  return std::nullopt;
+}
+
 float depthAt(const cv::Mat& depth, int row, int col) {
   if (row < 0 || col < 0 || row >= depth.rows || col >= depth.cols) return 0;
   return depth.at<float>(row, col);
@@ -106,12 +125,10 @@ double highestNear(const cv::Mat& depth, const render::Camera& camera,
   return highestSeen(depth, camera, surface, radius, surface.z());
 }
 
-// kVertical: the rectangle's ends where their rays meet the level plane through the surface
-// point give the closing direction and the opening; the TCP goes `descent` below the surface
-// point, less where the material seen under the pads or the floor would stop them first.
-bool verticalGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
-                   const PlacementOptions& o, const GraspPlacement& placement,
-                   const Eigen::Vector3d& surface, PlacedGrasp& out) {
+// The level segment the rectangle spans through `surface`: its ends where their rays meet the
+// level plane through the surface point. false when a ray runs level or away from that plane.
+bool levelSpan(const grasp::GraspRect& rect, const render::Camera& camera,
+               const Eigen::Vector3d& surface, Eigen::Vector3d& closing, double& width) {
   const Eigen::Vector2d dir = openingDirection(rect.angle);
   const Eigen::Vector3d eye = camera.worldFromOptical().translation();
   Eigen::Vector3d ends[2];
@@ -125,9 +142,22 @@ bool verticalGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
     ends[s] = eye + t * ray;
   }
   const Eigen::Vector3d span = ends[0] - ends[1];
-  if (span.norm() < 1e-6) return false;
-  const Eigen::Vector3d approach = -Eigen::Vector3d::UnitZ(), closing = span.normalized();
-  out.opening = std::clamp(span.norm() + 2 * placement.opening_margin, 0.0, o.max_opening);
+  width = span.norm();
+  if (width < 1e-6) return false;
+  closing = span / width;
+  return true;
+}
+
+// kVertical: the TCP goes `descent` below the surface point, less where the material seen under
+// the pads or the floor would stop them first.
+bool verticalGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
+                   const PlacementOptions& o, const GraspPlacement& placement,
+                   const Eigen::Vector3d& surface, PlacedGrasp& out) {
+  Eigen::Vector3d closing;
+  double width = 0;
+  if (!levelSpan(rect, camera, surface, closing, width)) return false;
+  const Eigen::Vector3d approach = -Eigen::Vector3d::UnitZ();
+  out.opening = std::clamp(width + 2 * placement.opening_margin, 0.0, o.max_opening);
   double tcp_z = surface.z() - o.descent;
   const Eigen::Vector3d across = approach.cross(closing);
   for (double side : {-1.0, 1.0})
@@ -141,6 +171,59 @@ bool verticalGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
   tcp_z = std::max(tcp_z, placement.floor_z + o.plane_clearance + o.pad_reach);
   if (tcp_z - o.pad_reach > surface.z() - 0.01) return false;  // not 1 cm down the material
   out.tcp = tcpPose(approach, closing, Eigen::Vector3d(surface.x(), surface.y(), tcp_z));
+  return true;
+}
+
+// How far along `approach` past the surface point (m, at most `descent`) the TCP may go before
+// a pad's tip comes within `plane_clearance` of what the depth image shows in its path: each
+// pad's tip (three points across its 2 cm) is marched in 2 mm steps from the surface's level
+// until it enters the skin of a seen surface (up to 1 cm behind it). What lies deeper is hidden
+// from the camera and taken as free: the trial finds out.
+double padTravel(const cv::Mat& depth, const render::Camera& camera, const PlacementOptions& o,
+                 const Eigen::Vector3d& surface, const Eigen::Vector3d& approach,
+                 const Eigen::Vector3d& closing, double opening) {
+  const Eigen::Vector3d across = approach.cross(closing);
+  double travel = o.descent;
+  for (double side : {-1.0, 1.0})
+    for (double along = -0.01; along <= 0.0101; along += 0.01) {
+      const Eigen::Vector3d tip = surface + side * (opening / 2 + 0.005) * closing +
+                                  along * across + (o.pad_reach + o.plane_clearance) * approach;
+      for (double t = -o.pad_reach; t <= travel; t += 0.002) {
+        const Eigen::Vector3d uv = camera.project(tip + t * approach);
+        if (uv.z() <= 0) continue;
+        const float seen = depthAt(depth, int(std::floor(uv.y())), int(std::floor(uv.x())));
+        if (seen > 0 && uv.z() >= seen && uv.z() <= seen + 0.01) {
+          travel = t - 0.002;
+          break;
+        }
+      }
+    }
+  return travel;
+}
+
+// kLevel: the closing level (levelSpan), the approach the optical axis turned about the closing
+// line's normal as little as that needs.
+bool levelGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
+                const PlacementOptions& o, const GraspPlacement& placement,
+                const Eigen::Vector3d& surface, PlacedGrasp& out) {
+  Eigen::Vector3d closing;
+  double width = 0;
+  if (!levelSpan(rect, camera, surface, closing, width)) return false;
+  const Eigen::Vector3d axis = camera.worldFromOptical().rotation().col(2);
+  const Eigen::Vector3d approach = (axis - axis.dot(closing) * closing).normalized();
+  out.opening = std::clamp(width + 2 * placement.opening_margin, 0.0, o.max_opening);
+  const double travel = padTravel(depth, camera, o, surface, approach, closing, out.opening);
+  if (travel < 0.01 - o.pad_reach) return false;  // the pads would not reach 1 cm down
+  Eigen::Vector3d tcp = surface + travel * approach;
+  // The pads' lowest tip (10 mm pads outside the opening) stays above the floor.
+  double lowest = 1e300;
+  for (double side : {-1.0, 1.0})
+    lowest = std::min(
+        lowest, (tcp + o.pad_reach * approach + side * (out.opening / 2 + 0.01) * closing).z());
+  const double clearance = placement.floor_z + o.plane_clearance;
+  if (lowest < clearance && approach.z() < -1e-6)
+    tcp -= approach * ((clearance - lowest) / -approach.z());
+  out.tcp = tcpPose(approach, closing, tcp);
   return true;
 }
 
@@ -202,6 +285,8 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
     return sideGrasp(rect, depth, camera, o, placement, surface, ray, out);
   if (placement.approach == ApproachAxis::kVertical)
     return verticalGrasp(rect, depth, camera, o, placement, surface, out);
+  if (placement.approach == ApproachAxis::kLevel)
+    return levelGrasp(rect, depth, camera, o, placement, surface, out);
   Eigen::Vector3d approach = r.col(2);
   if (placement.approach == ApproachAxis::kRay) approach = ray;
   if (placement.approach == ApproachAxis::kSurfaceNormal) {

@@ -6,6 +6,9 @@
 // floor. Pure geometry on the depth image: nothing here touches the physics.
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include <opencv2/core.hpp>
 
 #include "core/pose.h"
@@ -40,7 +43,18 @@ enum class ApproachAxis {
   // direction and the opening, so that every view of a grasp that sees its centre places it
   // alike. A table-top grasp from above, as the dataset's straight-down views annotate it.
   kVertical,
+  // The closing level as for kVertical, the approach the optical axis turned (about the closing
+  // line's normal) as little as a level closing needs: a parallel grip squeezes a table-top
+  // object level. From straight above it is the optical axis; from a tilted camera, a grasp
+  // across the image's rows keeps the camera's slant and one along its columns comes down
+  // vertically. The pads' paths are marched through what the depth shows.
+  kLevel,
 };
+
+// "axis", "ray", "normal", "side", "vertical", "level": the names files and flags use.
+std::string toString(ApproachAxis approach);
+// The approach a name stands for; nullopt for a name that is none (the caller's error says where).
+std::optional<ApproachAxis> approachAxisNamed(const std::string& name);
 
 // Where the floor is and what the approach follows.
 struct GraspPlacement {

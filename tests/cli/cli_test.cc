@@ -282,6 +282,10 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("unknown object family 'cube'"));
+  r = run("dataset generate --out " + (dir / "other") + " --images 1 --approach sideways");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--approach"));
   r = run("dataset draw --dataset " + data + " --out " + (dir / "pictures") + " --count 9");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("drew 4 images"));

@@ -58,6 +58,31 @@ TEST(SceneFile, AWrittenSceneReadsBack) {
   EXPECT_DOUBLE_EQ(f.camera_pose.translation().z(), 1.0);
 }
 
+// The protocol's approach is written when it is not Jacquard's optical axis, and a scene file
+// without it (every one made before it existed) means the axis.
+TEST(SceneFile, TheApproachIsKeptAndAnOlderFileMeansTheAxis) {
+  CandidateOptions c;
+  EXPECT_FALSE(candidateJson(c).contains("approach"));
+  c.approach = trial::ApproachAxis::kLevel;
+  json j = candidateJson(c);
+  EXPECT_EQ(j.at("approach"), "level");
+  const render::CameraIntrinsics k = render::CameraIntrinsics::fromFieldOfView(64, 64, 0.7, 0.1, 4);
+  json scene = {
+      {"object", {{"name", "00001_box"}, {"family", "box"}, {"urdf", "b.urdf"}}},
+      {"plane_friction", 1.0},
+      {"object_pose", poseJson(poseAt(0, 0, 0.02))},
+      {"camera", {{"pose", poseJson(poseAt(0, 0, 1))}, {"intrinsics", intrinsicsJson(k)}}},
+      {"trial", trialJson(GraspTrialSettings{})},
+      {"candidate", j}};
+  EXPECT_EQ(sceneFromJson(scene, "/d").candidates.approach, trial::ApproachAxis::kLevel);
+  EXPECT_EQ(sceneFromJson(scene, "/d").candidates.aim().approach, trial::ApproachAxis::kLevel);
+  scene["candidate"].erase("approach");
+  EXPECT_EQ(sceneFromJson(scene, "/d").candidates.approach, trial::ApproachAxis::kOpticalAxis);
+  scene["candidate"]["approach"] = "sideways";
+  EXPECT_THAT(testing::errorOf([&] { sceneFromJson(scene, "/d"); }),
+              HasSubstr("'sideways' is not an approach"));
+}
+
 TEST(SceneFile, BadFilesAreErrorsNamingThem) {
   testing::TempDir dir;
   EXPECT_THAT(testing::errorOf([&] { readSceneFile(dir / "none_scene.json"); }),

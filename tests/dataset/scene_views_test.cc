@@ -65,6 +65,8 @@ TEST(SceneViews, AFurtherViewLooksAlongTheFirstAxisAndKeepsTheObjectInSight) {
         v.worldFromOptical().rotation().col(2).dot(first.worldFromOptical().rotation().col(2)),
         1 - 1e-12);
     const Eigen::Vector3d seen = v.project(Eigen::Vector3d::Zero());
+    EXPECT_NEAR(seen.x(), 100, 50);  // in the middle half of the 200 x 200 image
+    EXPECT_NEAR(seen.y(), 100, 50);
     EXPECT_GE(seen.z(), 0.5 - 1e-9);
     EXPECT_LE(seen.z(), 1.0 + 1e-9);
     for (double side : {-0.05, 0.05}) {  // the object's extent stays inside the image
@@ -97,7 +99,7 @@ TEST(SceneViews, ARectangleCarriedIntoAnotherViewReadsBackToTheSameGrasp) {
   const double d = trial::centreDepth(depth_a, rect.center.row, rect.center.col);
   const internal::ViewRect seen = rectInView(rect, d, a, b);
   EXPECT_NEAR(seen.depth, (b.worldFromOptical().inverse() * Eigen::Vector3d(0, 0, 0.03)).z(), 1e-3);
-  EXPECT_TRUE(readsBackTo(seen.rect, depth_b, b, placement, executed));
+  EXPECT_TRUE(readsBackTo(seen.rect, depth_b, b, placement, {}, executed));
   // Into the same view it is the same rectangle.
   const internal::ViewRect same = rectInView(rect, d, a, a);
   EXPECT_NEAR(same.rect.center.row, rect.center.row, 1e-6);
@@ -106,10 +108,10 @@ TEST(SceneViews, ARectangleCarriedIntoAnotherViewReadsBackToTheSameGrasp) {
   // Turned by 10 degrees or shifted by 1 cm it is another grasp.
   grasp::GraspRect turned = seen.rect;
   turned.angle = grasp::wrapAngle(turned.angle + degreesToRadians(10));
-  EXPECT_FALSE(readsBackTo(turned, depth_b, b, placement, executed));
+  EXPECT_FALSE(readsBackTo(turned, depth_b, b, placement, {}, executed));
   grasp::GraspRect shifted = seen.rect;
   shifted.center.col += 0.01 * b.intrinsics().fx / seen.depth;
-  EXPECT_FALSE(readsBackTo(shifted, depth_b, b, placement, executed));
+  EXPECT_FALSE(readsBackTo(shifted, depth_b, b, placement, {}, executed));
 }
 
 TEST(SceneViews, EveryViewOfADropHoldsGraspsThatReplayFromIt) {

@@ -177,6 +177,48 @@ TEST(GraspFromRect, TheVerticalApproachComesStraightDownWithTheClosingLevel) {
                              {0.0, ApproachAxis::kVertical}));
 }
 
+// The level closing: across the image's rows from 45 degrees above, the closing is level and the
+// approach is the optical axis; turned in the image, the closing stays level and the approach
+// is the axis turned about the closing line's normal, no more; from straight above it is the
+// optical-axis grasp.
+TEST(GraspFromRect, TheLevelApproachKeepsTheClosingLevelAndTheAxisAsNearAsThatAllows) {
+  PlacementOptions o;
+  o.plane_clearance = 0.01;
+  const Eigen::Vector3d top(0.55, 0.0, 0.2);
+  const Scene tilted = boxScene(), above = boxSceneFrom({0.55, 0.0, 0.8}, top);
+  const Eigen::Vector3d axis = tilted.camera.worldFromOptical().rotation().col(2);
+  PlacedGrasp g;
+  ASSERT_TRUE(graspFromRect(rectAt(tilted, top), tilted.depth, tilted.camera, o, g,
+                            {0.0, ApproachAxis::kLevel}));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), axis), 1e-6);
+  EXPECT_GT(std::abs(g.tcp.rotation().col(1).y()), std::cos(1 * kPi / 180));
+  EXPECT_NEAR(g.opening, 0.08, 0.002);
+  grasp::GraspRect turned = rectAt(tilted, top);
+  turned.angle = 20 * kPi / 180;
+  ASSERT_TRUE(
+      graspFromRect(turned, tilted.depth, tilted.camera, o, g, {0.0, ApproachAxis::kLevel}));
+  const Eigen::Vector3d approach = g.tcp.rotation().col(0), closing = g.tcp.rotation().col(1);
+  EXPECT_NEAR(closing.z(), 0, 1e-9);
+  EXPECT_NEAR(approach.dot(closing), 0, 1e-9);
+  EXPECT_NEAR(approach.dot(axis), std::sqrt(1 - std::pow(axis.dot(closing), 2)), 1e-9);
+  EXPECT_GT(degreesBetween(approach, axis), 1.0);  // turned, towards the vertical
+  EXPECT_LT(approach.z(), axis.z());
+  // From straight above: the optical-axis grasp.
+  PlacedGrasp level, straight;
+  ASSERT_TRUE(graspFromRect(rectAt(above, top), above.depth, above.camera, o, level,
+                            {0.0, ApproachAxis::kLevel}));
+  ASSERT_TRUE(graspFromRect(rectAt(above, top), above.depth, above.camera, o, straight,
+                            {0.0, ApproachAxis::kOpticalAxis}));
+  EXPECT_NEAR((level.tcp.translation() - straight.tcp.translation()).norm(), 0, 0.003);
+  EXPECT_LT(degreesBetween(level.tcp.rotation().col(0), straight.tcp.rotation().col(0)), 1e-6);
+  EXPECT_NEAR(level.opening, straight.opening, 1e-3);
+  // A rectangle too narrow for the box: the pads' paths meet its top.
+  grasp::GraspRect narrow = rectAt(tilted, top);
+  narrow.opening *= 0.5;
+  EXPECT_FALSE(
+      graspFromRect(narrow, tilted.depth, tilted.camera, o, g, {0.0, ApproachAxis::kLevel}));
+}
+
 // A robot opens wider than the rectangle, within its stroke.
 TEST(GraspFromRect, TheOpeningMarginWidensTheOpeningUpToTheStroke) {
   const Scene s = boxScene();
@@ -229,6 +271,21 @@ TEST(CentreDepth, IsTheMedianOfTheValidDepthsAround) {
   EXPECT_EQ(centreDepth(cv::Mat(9, 9, CV_32F, cv::Scalar(0)), 4, 4), 0);
   EXPECT_FLOAT_EQ(float(centreDepth(depth, -2, -2)), 0.5f);  // the corner's pixels inside
   EXPECT_EQ(centreDepth(depth, -5, -5), 0);                  // nothing inside
+}
+
+}  // namespace
+}  // namespace orangesim::trial
+
+namespace orangesim::trial {
+namespace {
+
+TEST(ApproachAxisNames, EveryApproachReadsBackFromItsName) {
+  for (ApproachAxis a :
+       {ApproachAxis::kOpticalAxis, ApproachAxis::kRay, ApproachAxis::kSurfaceNormal,
+        ApproachAxis::kSide, ApproachAxis::kVertical, ApproachAxis::kLevel})
+    EXPECT_EQ(approachAxisNamed(toString(a)), a) << toString(a);
+  EXPECT_EQ(toString(ApproachAxis::kLevel), "level");
+  EXPECT_FALSE(approachAxisNamed("sideways"));
 }
 
 }  // namespace
