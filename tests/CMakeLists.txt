@@ -54,7 +54,8 @@ orangesim_test(orange_test
           orange/model_test.cc orange/predictor_test.cc orange/schedule_test.cc
           orange/ablation_test.cc orange/onednn_test.cc orange/evaluate_test.cc
           orange/precision_test.cc orange/loss_switches_test.cc
-  LIBS orangesim::orange ${TCMALLOC_LIBRARY})
+  # render: the metric crop's test builds its depth through a camera model.
+  LIBS orangesim::orange orangesim::render ${TCMALLOC_LIBRARY})
 
 orangesim_test(orange_training_test
   SOURCES orange/overfit_test.cc orange/trainer_test.cc

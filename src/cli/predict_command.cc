@@ -24,6 +24,7 @@ namespace {
 struct PredictArgs {
   std::string depth, model, out;
   int crop = -1;
+  double fx = 0;
   int threads = 0;
   std::string precision = "fp32";
   DecodeFlags decode;
@@ -45,7 +46,7 @@ void runPredict(const PredictArgs& a) {
   orange::Model model = orange::Model::load(model_folder);
   a.decode.apply(model.card());
   const orange::Predictor predictor(model, a.threads, orange::parsePrecision(a.precision));
-  const orange::Prediction p = predictor.predict(depth, a.crop);
+  const orange::Prediction p = predictor.predict(depth, a.crop, a.fx);
   std::filesystem::create_directories(a.out);
   const std::filesystem::path out(a.out);
 
@@ -114,6 +115,10 @@ void addPredictCommand(CLI::App& app) {
   sub->add_option("--crop", args->crop,
                   "centred square crop in pixels before resizing (0: the whole shorter side; "
                   "default: the model's own, from its card)");
+  sub->add_option("--fx", args->fx,
+                  "the camera's focal length in pixels: a model that crops by metres "
+                  "(input_extent_m in its card) needs it to see its scale")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--threads", args->threads, "torch threads (0: torch's default)");
   sub->add_option("--precision", args->precision, "fp32 or bf16 arithmetic")
       ->check(CLI::IsMember({"fp32", "bf16"}))

@@ -75,6 +75,13 @@ void addNetworkOptions(CLI::App* sub, TrainArgs& a) {
                   "whole shorter side); the model keeps it for inference")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  sub->add_option("--extent", o.card.input_extent,
+                  "crop by metres instead: the centred square this many metres wide at the depth "
+                  "of the image's middle, from each image's focal length (its scene file or the "
+                  "set's camera.json), so that the model sees one scale through any camera; 0: "
+                  "--crop pixels")
+      ->check(CLI::Range(0.0, 5.0))
+      ->capture_default_str();
   sub->add_option("--width-scale", a.width_scale,
                   "map pixels that W = 1 stands for (default: 150 at S = 320, scaled to S)");
   sub->add_option("--decode-sigma", o.card.decode_sigma,

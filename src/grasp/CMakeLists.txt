@@ -3,5 +3,5 @@ orangesim_library(grasp
           pictures.cc rasterize.cc reconstruction.cc rectangle.cc split.cc synthetic_dataset.cc
           view.cc
   PUBLIC orangesim::core ${OpenCV_LIBS}
-  PRIVATE TIFF::TIFF)
+  PRIVATE TIFF::TIFF nlohmann_json::nlohmann_json)
 target_include_directories(orangesim_grasp SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,8 +1,12 @@
 #include "grasp/dataset.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <regex>
+
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "grasp/cornell.h"
@@ -130,6 +134,38 @@ cv::Size Dataset::imageSize(std::size_t i) const {
     if (!p->empty()) return readImageSize(*p);
   }
   throw Error("sample " + s.name + " has no image next to " + s.grasps + " to take its size from");
+}
+
+namespace {
+
+// camera.intrinsics.fx of a scene file, or fx of a camera file.
+double focalLengthIn(const std::string& path, bool scene_file) {
+  std::ifstream in(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+    const nlohmann::json& fx = scene_file ? j.at("camera").at("intrinsics").at("fx") : j.at("fx");
+    const double value = fx.get<double>();
+    if (value > 0 && std::isfinite(value)) return value;
+  } catch (const nlohmann::json::exception&) {
+  }
+  throw Error(path + ": no positive focal length (" + (scene_file ? "camera.intrinsics.fx" : "fx") +
+              ") in it");
+}
+
+}  // namespace
+
+double Dataset::focalLength(std::size_t i) const {
+  const Sample& s = samples_.at(i);
+  const std::string suffix = "_grasps.txt";
+  if (s.grasps.size() > suffix.size() &&
+      s.grasps.compare(s.grasps.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    const std::string scene = s.grasps.substr(0, s.grasps.size() - suffix.size()) + "_scene.json";
+    if (std::filesystem::exists(scene)) return focalLengthIn(scene, true);
+  }
+  const std::string camera = root_ + "/camera.json";
+  if (std::filesystem::exists(camera)) return focalLengthIn(camera, false);
+  return 0;
 }
 
 }  // namespace orangesim::grasp

@@ -51,6 +51,11 @@ class Dataset {
   cv::Mat depth(std::size_t i) const;
   // The image size (width x height) without decoding the depth where the header allows.
   cv::Size imageSize(std::size_t i) const;
+  // The camera's horizontal focal length (pixels) for sample i: from the scene file beside it
+  // (<stem>_scene.json, camera.intrinsics.fx: a set made by `orangesim dataset generate`), else
+  // from DIR/camera.json ({"fx": ...}) for a whole set; 0 when neither says. Throws Error for one
+  // that is unreadable or holds no positive fx.
+  double focalLength(std::size_t i) const;
 
  private:
   std::string root_;

@@ -28,7 +28,10 @@ const PreparedImage& ImageCache::get(int index) {
 
 PreparedImage ImageCache::prepare(int index) const {
   try {
-    NetworkInput in = prepareDepth(dataset_.depth(std::size_t(index)), size_, crop_);
+    const cv::Mat depth = dataset_.depth(std::size_t(index));
+    const int crop =
+        extent_ > 0 ? metricCrop(depth, extent_, dataset_.focalLength(std::size_t(index))) : crop_;
+    NetworkInput in = prepareDepth(depth, size_, crop);
     return {in.depth, in.view, dataset_.grasps(std::size_t(index))};
   } catch (const Error& e) {
     throw Error(dataset_.samples()[std::size_t(index)].depth + ": " + e.what());

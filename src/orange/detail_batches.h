@@ -30,10 +30,14 @@ struct PreparedImage {
 // step's share) and kept while they fit in `budget_bytes`; the rest are prepared when used.
 class ImageCache {
  public:
-  ImageCache(const grasp::Dataset& dataset, int size, int crop, std::size_t budget_bytes)
+  // `crop` pixels of each image, or when `extent` > 0 that many metres (metricCrop, each image's
+  // focal length from the dataset).
+  ImageCache(const grasp::Dataset& dataset, int size, int crop, double extent,
+             std::size_t budget_bytes)
       : dataset_(dataset),
         size_(size),
         crop_(crop),
+        extent_(extent),
         budget_(budget_bytes),
         images_(dataset.size()) {}
 
@@ -45,6 +49,7 @@ class ImageCache {
 
   const grasp::Dataset& dataset_;
   int size_, crop_;
+  double extent_;
   std::size_t budget_, used_ = 0;
   std::vector<std::optional<PreparedImage>> images_;
   PreparedImage scratch_;

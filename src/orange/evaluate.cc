@@ -17,7 +17,9 @@ ModelEvaluation evaluateModel(const Model& model, const grasp::Dataset& dataset,
   std::optional<ProgressBar> bar;
   if (o.progress) bar.emplace(indices.size(), "evaluating", "img");
   for (int i : indices) {
-    const Prediction p = predictor.predict(dataset.depth(std::size_t(i)));
+    // A metric model needs each image's focal length (its scene file or the set's camera.json).
+    const double fx = model.card().input_extent > 0 ? dataset.focalLength(std::size_t(i)) : 0;
+    const Prediction p = predictor.predict(dataset.depth(std::size_t(i)), -1, fx);
     ImageResult r;
     r.index = i;
     const std::vector<grasp::GraspRect>& truth = dataset.grasps(std::size_t(i));

@@ -39,6 +39,7 @@ nlohmann::json ModelCard::toJson() const {
           {"unet_width", network.unet_width},
           {"input_size", input_size},
           {"input_crop", input_crop},
+          {"input_extent_m", input_extent},
           {"width_scale", width_scale},
           {"decode_sigma", decode_sigma},
           {"soft_quality", soft_quality},
@@ -68,6 +69,9 @@ ModelCard ModelCard::fromJson(const nlohmann::json& j, const std::string& origin
     c.input_size = field("input_size").get<int>();
     c.input_crop = j.value("input_crop", 0);
     if (c.input_crop < 0) throw Error("input_crop must be 0 or more pixels");
+    c.input_extent = j.value("input_extent_m", 0.0);
+    if (!(c.input_extent >= 0 && c.input_extent < 10))
+      throw Error("input_extent_m must be 0 (a pixel crop) or a side in metres");
     c.width_scale = j.value("width_scale", c.width_scale);
     c.decode_sigma = j.value("decode_sigma", c.decode_sigma);
     c.soft_quality = j.value("soft_quality", c.soft_quality);

@@ -23,6 +23,10 @@ struct ModelCard {
   // Camera pixels of the centred square the network sees, resized to S (0: the whole shorter
   // side). A simulated view centred on its object trains on its middle, where the object is.
   int input_crop = 0;
+  // When above 0 the crop is metric instead (m): the side of the square the network sees at the
+  // depth of the image's middle (its pixels: input_extent * fx / depth), so that one model sees
+  // the same scale through any camera. It needs the camera's focal length for every image.
+  double input_extent = 0;
   double width_scale = 150.0;  // map pixels that W = 1 stands for
   // ORANGE heads: GG-CNN's filter on each bin's maps before the argmax, in pixels (0: the paper's
   // raw argmax; grasp::OrangeDecodeOptions).

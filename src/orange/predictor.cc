@@ -1,5 +1,7 @@
 #include "orange/predictor.h"
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 #include "orange/detail_decode.h"
 #include "orange/detail_model.h"
@@ -55,9 +57,20 @@ Predictor::Predictor(const Model& model, int threads, Precision precision, Backe
 
 Predictor::~Predictor() = default;
 
-Prediction Predictor::predict(const cv::Mat& depth, int crop) const {
+int modelCrop(const ModelCard& card, const cv::Mat& depth, double fx) {
+  if (card.input_extent <= 0) return card.input_crop;
+  if (!(fx > 0))
+    throw Error(fmt::format(
+        "this model sees {:.3f} m squares (input_extent_m in its card): it needs the camera's "
+        "focal length (a scene file's intrinsics, camera.json, or --fx)",
+        card.input_extent));
+  return metricCrop(depth, card.input_extent, fx);
+}
+
+Prediction Predictor::predict(const cv::Mat& depth, int crop, double fx) const {
   const ModelCard& card = model_.card();
-  const NetworkInput in = prepareDepth(depth, card.input_size, crop < 0 ? card.input_crop : crop);
+  const NetworkInput in =
+      prepareDepth(depth, card.input_size, crop < 0 ? modelCrop(card, depth, fx) : crop);
   internal::HeadOutputs out;
   {
     c10::InferenceMode inference;

@@ -32,6 +32,11 @@ struct Prediction {
 // reference the tests hold the plan against).
 enum class Backend { kOneDnn, kTorch };
 
+// The crop (pixels, as prepareDepth's) a model takes of an image through a camera of focal
+// length `fx`: card.input_crop, or its metric extent there (metricCrop). Throws orangesim::Error
+// for a metric model without fx, naming what to give.
+int modelCrop(const ModelCard& card, const cv::Mat& depth, double fx);
+
 class Predictor {
  public:
   // `threads` > 0 sets torch's intra-op threads (process-wide); 0 keeps torch's default.
@@ -40,8 +45,10 @@ class Predictor {
   ~Predictor();
 
   // `depth` in metres (CV_32F, NaN or 0 where unknown); `crop` as prepareDepth's, -1 for the
-  // model's own (card.input_crop, what it trained on). Throws orangesim::Error for a bad image.
-  Prediction predict(const cv::Mat& depth, int crop = -1) const;
+  // model's own (modelCrop: what it trained on), which for a metric crop needs the camera's
+  // focal length `fx` (pixels). Throws orangesim::Error for a bad image, or a metric model and
+  // no fx.
+  Prediction predict(const cv::Mat& depth, int crop = -1, double fx = 0) const;
 
  private:
   struct Plan;  // the oneDNN plan (predictor.cc)

@@ -107,7 +107,8 @@ class Trainer {
         val_(spread(split_.val, o.max_val_images)),
         schedule_(o.schedule),
         model_(seededModel(o)),
-        cache_(dataset_, o.card.input_size, o.card.input_crop, std::size_t(4) << 30),
+        cache_(dataset_, o.card.input_size, o.card.input_crop, o.card.input_extent,
+               std::size_t(4) << 30),
         builder_(o.card.mapOptions()) {
     if (o.batch < 1) throw Error("train: the batch size must be at least 1");
     if (o.resume) {
@@ -169,7 +170,9 @@ class Trainer {
         toString(c.network.heads),
         c.network.heads == Heads::kOrange ? fmt::format(", N = {}", c.network.bins) : "",
         c.input_size,
-        c.input_crop > 0 ? fmt::format(" from the centred {} px of each image", c.input_crop) : "",
+        c.input_extent > 0 ? fmt::format(" from the centred {:.3f} m of each image", c.input_extent)
+        : c.input_crop > 0 ? fmt::format(" from the centred {} px of each image", c.input_crop)
+                           : "",
         model_.parameterCount());
   }
 

@@ -297,8 +297,14 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("| all | 4 |"));
   EXPECT_TRUE(std::filesystem::exists(dir / "o/sgt.jsonl"));
-  r = run("train --dataset " + data + " --size 32 --epochs 1 --threads 2 --no-progress " +
-          "--split 0.5,0.25 --out " + model);
+  // A model that crops by metres: each image's focal length comes from its scene file.
+  r = run("train --dataset " + data + " --size 32 --extent 0.3 --epochs 1 --threads 2 " +
+          "--no-progress --split 0.5,0.25 --out " + model);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("from the centred 0.300 m of each image"));
+  EXPECT_THAT(orangesim::testing::readFile(model + "/card.json"),
+              HasSubstr("\"input_extent_m\": 0.3"));
+  r = run("eval --dataset " + data + " --model " + model + " --split all --no-progress");
   ASSERT_EQ(r.status, 0) << r.out;
   r = run("sgt --dataset " + data + " --model " + model + " --no-progress");
   ASSERT_EQ(r.status, 0) << r.out;

@@ -44,6 +44,29 @@ TEST(Dataset, WalksJacquardLayoutAndDetectsFormat) {
   EXPECT_TRUE(d.samples()[0].rgb.empty());
 }
 
+// A camera's focal length, for a model that crops by metres: from each image's scene file, else
+// from the set's camera.json, else unknown (0); a file without a positive one is an error.
+TEST(Dataset, FocalLengthComesFromTheSceneFileOrTheSetsCameraFile) {
+  TempDir dir;
+  for (int i = 0; i < 2; ++i) {
+    const std::string stem = dir / ("a/" + std::to_string(i) + "_a");
+    std::filesystem::create_directories(dir.path() / "a");
+    writeJacquardGrasps(stem + "_grasps.txt", {{{10, 10}, 0, 20, 5}});
+    writeDepthTiff(stem + "_perfect_depth.tiff", cv::Mat(8, 8, CV_32F, cv::Scalar(0.5f)));
+  }
+  testing::writeFile(dir / "a/0_a_scene.json", R"({"camera": {"intrinsics": {"fx": 512.5}}})");
+  const Dataset d = Dataset::open(dir.path().string());
+  EXPECT_DOUBLE_EQ(d.focalLength(0), 512.5);
+  EXPECT_DOUBLE_EQ(d.focalLength(1), 0);
+  testing::writeFile(dir / "camera.json", R"({"fx": 600})");
+  EXPECT_DOUBLE_EQ(d.focalLength(1), 600);
+  EXPECT_DOUBLE_EQ(d.focalLength(0), 512.5);  // the image's own camera first
+  testing::writeFile(dir / "camera.json", R"({"fx": -1})");
+  EXPECT_THAT(errorOf([&] { d.focalLength(1); }), HasSubstr("camera.json: no positive focal"));
+  testing::writeFile(dir / "a/0_a_scene.json", "{}");
+  EXPECT_THAT(errorOf([&] { d.focalLength(0); }), HasSubstr("camera.intrinsics.fx"));
+}
+
 TEST(Dataset, CornellLayoutAndClearErrors) {
   TempDir dir;
   std::filesystem::create_directories(dir.path() / "01");

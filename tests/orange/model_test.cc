@@ -19,6 +19,7 @@ ModelCard card(Backbone backbone, int bins) {
   c.network = {backbone, Heads::kOrange, bins, 8};
   c.input_size = 64;
   c.input_crop = 200;
+  c.input_extent = 0.25;          // kept too
   c.loss.masked_geometry = true;  // not the default, so that the round trip shows it is kept
   c.training_data = "unit test";
   c.scores = {{"iou_0.25", 0.5}};
@@ -41,6 +42,7 @@ TEST(Model, SaveAndLoadRoundTripBitExactly) {
       const Model loaded = Model::load(dir / "m");
       EXPECT_EQ(loaded.card().toJson(), original.card().toJson());
       EXPECT_TRUE(loaded.card().loss.masked_geometry);
+      EXPECT_DOUBLE_EQ(loaded.card().input_extent, 0.25);
       auto a = original.impl().network->named_parameters();
       auto c = loaded.impl().network->named_parameters();
       ASSERT_EQ(a.size(), c.size());
@@ -76,6 +78,13 @@ TEST(Model, CardThatDoesNotFitTheWeightsIsNamed) {
   EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "m"); }),
               ::testing::HasSubstr("'heads.maps.weight' is [16, 16, 1, 1] but the card "
                                    "(ggcnn2, orange maps, 6 bins) needs [31, 16, 1, 1]"));
+  j["bins"] = 3;
+  j["input_extent_m"] = -0.2;
+  std::ofstream(dir / "m/card.json") << j.dump();
+  EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "m"); }),
+              ::testing::HasSubstr("input_extent_m must be 0"));
+  j["bins"] = 6;
+  j["input_extent_m"] = 0.2;
   j["backbone"] = "unet";
   std::ofstream(dir / "m/card.json") << j.dump();
   EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "m"); }), ::testing::HasSubstr("has no '"));

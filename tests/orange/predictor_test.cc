@@ -4,8 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "core/units.h"
 #include "orange/detail_decode.h"
 #include "orange/detail_model.h"
+#include "orange/preprocess.h"
+#include "render/camera.h"
 
 namespace orangesim::orange {
 namespace {
@@ -69,6 +77,83 @@ TEST(Predictor, UsesTheCropTheModelTrainedOn) {
   EXPECT_DOUBLE_EQ(own.view.left, (640 - 160) / 2);
   EXPECT_DOUBLE_EQ(own.view.top, (480 - 160) / 2);
   EXPECT_DOUBLE_EQ(predictor.predict(cameraDepth(), 0).view.scale, 64.0 / 480);
+}
+
+// Straight down from 0.7 m onto a 3 x 6 cm block, 4 cm tall, on a floor (z = 0): the depth a
+// square camera of `pixels` and a 35 degree field of view sees.
+struct BlockView {
+  render::Camera camera;
+  cv::Mat depth;
+};
+BlockView blockView(int pixels) {
+  const auto k =
+      render::CameraIntrinsics::fromFieldOfView(pixels, pixels, degreesToRadians(35), 0.1, 4.0);
+  BlockView v{render::Camera(k, render::lookAt({0.01, 0.02, 0.7}, {0.01, 0.02, 0.0})), {}};
+  v.depth = cv::Mat(pixels, pixels, CV_32F);
+  const Eigen::Vector3d eye = v.camera.worldFromOptical().translation();
+  const Eigen::AlignedBox3d block(Eigen::Vector3d(-0.025, -0.05, 0),
+                                  Eigen::Vector3d(0.025, 0.05, 0.05));
+  for (int r = 0; r < pixels; ++r)
+    for (int c = 0; c < pixels; ++c) {
+      const Eigen::Vector3d dir = (v.camera.deproject(c + 0.5, r + 0.5, 1.0) - eye).normalized();
+      double t = -eye.z() / dir.z();  // the floor
+      double lo = 0, hi = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a) {
+        const double p = (block.min()[a] - eye[a]) / dir[a], q = (block.max()[a] - eye[a]) / dir[a];
+        lo = std::max(lo, std::min(p, q));
+        hi = std::min(hi, std::max(p, q));
+      }
+      if (lo <= hi) t = std::min(t, lo);
+      v.depth.at<float>(r, c) =
+          float((v.camera.worldFromOptical().inverse() * (eye + t * dir)).z());
+    }
+  return v;
+}
+
+// A model that crops by metres (card.input_extent) sees the same scene through a camera of twice
+// the resolution as the same network image, so its grasp is the same in metres: its centre on
+// the floor plane's scale, its opening and its angle.
+// The best grasp through a camera of `pixels`, in metres: its centre's surface point, its
+// opening there and its angle.
+struct MetricGrasp {
+  Eigen::Vector3d centre;
+  double opening = 0, angle = 0;
+};
+MetricGrasp metricGrasp(const Predictor& predictor, int pixels) {
+  const BlockView v = blockView(pixels);
+  const double fx = v.camera.intrinsics().fx;
+  const Prediction p = predictor.predict(v.depth, -1, fx);
+  if (!p.best) throw Error("no grasp");
+  const grasp::GraspRect& g = p.best->rect;
+  const double d = v.depth.at<float>(int(g.center.row), int(g.center.col));
+  return {v.camera.deproject(g.center.col + 0.5, g.center.row + 0.5, d), g.opening * d / fx,
+          g.angle};
+}
+
+// A model that crops by metres (card.input_extent) sees the same scene through a camera of twice
+// the resolution as the same network image, so its grasp is the same in metres: its centre, its
+// opening and its angle. A pixel crop sees another part of the scene at another scale.
+TEST(Predictor, AMetricCropGivesTheSameGraspInMetresAtTwoResolutions) {
+  Model model = Model::load(std::string(ORANGESIM_SOURCE_DIR) + "/models/default");
+  model.card().input_extent = 0.24;
+  const Predictor predictor(model, 1);
+  const BlockView v = blockView(640);
+  EXPECT_EQ(modelCrop(model.card(), v.depth, v.camera.intrinsics().fx),
+            metricCrop(v.depth, 0.24, v.camera.intrinsics().fx));
+  const MetricGrasp a = metricGrasp(predictor, 320), b = metricGrasp(predictor, 640);
+  EXPECT_LT((a.centre - b.centre).norm(), 0.005);
+  EXPECT_NEAR(a.opening, b.opening, 0.005);
+  EXPECT_LT(grasp::angleDifference(a.angle, b.angle), degreesToRadians(10));
+  // Without the focal length it cannot know its scale, and says so.
+  EXPECT_THROW(predictor.predict(v.depth), Error);
+
+  model.card().input_extent = 0;
+  model.card().input_crop =
+      metricCrop(blockView(320).depth, 0.24, blockView(320).camera.intrinsics().fx);
+  const Predictor pixels(model, 1);
+  const MetricGrasp c = metricGrasp(pixels, 320), d = metricGrasp(pixels, 640);
+  EXPECT_LT((a.centre - c.centre).norm(), 1e-3);  // at 320 px the two crops are one
+  EXPECT_GT((c.centre - d.centre).norm() + std::abs(c.opening - d.opening), 0.01);
 }
 
 // A head that no loss term trained is left out of the final quality: with Gamma's logits at -20

@@ -54,7 +54,7 @@ TEST(PrepareDepth, BadImagesAreErrors) {
   EXPECT_THAT(testing::errorOf([] { prepareDepth(cv::Mat(10, 10, CV_8U, cv::Scalar(1))); }),
               ::testing::HasSubstr("one float channel"));
   EXPECT_THAT(
-      testing::errorOf([] { prepareDepth(cv::Mat(100, 50, CV_32F, cv::Scalar(1)), 32, 60); }),
+      testing::errorOf([] { prepareDepth(cv::Mat(100, 50, CV_32F, cv::Scalar(1)), 32, 201); }),
       ::testing::HasSubstr("does not fit"));
   EXPECT_THAT(testing::errorOf([] { prepareDepth(cv::Mat(20, 20, CV_32F, cv::Scalar(0)), 16); }),
               ::testing::HasSubstr("no pixel in the crop has a depth"));
@@ -71,6 +71,45 @@ TEST(CropSeesDepth, OnlyDepthInsideTheCropCounts) {
   depth.at<float>(50, 100) = 0.8f;
   EXPECT_TRUE(cropSeesDepth(depth, 60));
   EXPECT_TRUE(cropSeesDepth(cv::Mat(10, 10, CV_8U, cv::Scalar(0)), 0));
+}
+
+// A crop larger than the image reaches past its edges, which repeat outwards; its view still maps
+// a network pixel back to its camera pixel.
+TEST(PrepareDepth, ACropBeyondTheImageRepeatsItsEdges) {
+  cv::Mat depth(100, 160, CV_32F, cv::Scalar(1.0f));
+  depth(cv::Rect(70, 40, 20, 20)).setTo(0.8f);  // a step at the image's middle
+  const NetworkInput in = prepareDepth(depth, 100, 200);
+  EXPECT_DOUBLE_EQ(in.view.left, -20);
+  EXPECT_DOUBLE_EQ(in.view.top, -50);
+  EXPECT_DOUBLE_EQ(in.view.scale, 0.5);
+  // The corners repeat the image's border: the wall's value, as in its middle rows.
+  EXPECT_FLOAT_EQ(in.depth.at<float>(0, 0), in.depth.at<float>(10, 50));
+  double lo;
+  cv::minMaxLoc(in.depth, &lo);
+  const cv::Moments m = cv::moments(in.depth < lo + 1e-4, true);
+  const grasp::ImagePoint at = in.view.toImage(grasp::ImagePoint{m.m01 / m.m00, m.m10 / m.m00});
+  EXPECT_NEAR(at.col, 80, 1.0);
+  EXPECT_NEAR(at.row, 50, 1.0);
+  EXPECT_TRUE(cropSeesDepth(depth, 200));
+  EXPECT_FALSE(cropSeesDepth(cv::Mat(100, 160, CV_32F, cv::Scalar(0.0f)), 200));
+}
+
+// A metric crop: the extent at the median depth of the image's middle, through the camera's
+// focal length, in even pixels; the middle's depth, not the rim's, decides it.
+TEST(MetricCrop, IsTheExtentAtTheMiddlesDepth) {
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(2.0f));
+  depth(cv::Rect(280, 200, 80, 80)).setTo(0.5f);  // the object in the middle, at 0.5 m
+  EXPECT_EQ(metricCrop(depth, 0.2, 500), 200);    // 0.2 m * 500 px / 0.5 m
+  EXPECT_EQ(metricCrop(depth, 0.2, 501), 200);    // 200.4: even
+  EXPECT_EQ(metricCrop(depth, 0.2, 1000), 400);   // twice the focal length, twice the pixels
+  cv::Mat hole = depth.clone();
+  hole(cv::Rect(260, 180, 120, 120)).setTo(0.0f);  // nothing in the middle: the whole image's
+  EXPECT_EQ(metricCrop(hole, 0.2, 500), 50);
+  EXPECT_EQ(metricCrop(depth, 0.001, 500), 8);
+  EXPECT_THAT(testing::errorOf([&] { metricCrop(depth, 0.2, 0); }),
+              ::testing::HasSubstr("focal length"));
+  EXPECT_THAT(testing::errorOf([] { metricCrop(cv::Mat(8, 8, CV_32F, cv::Scalar(0)), 0.2, 500); }),
+              ::testing::HasSubstr("no pixel has a depth"));
 }
 
 }  // namespace
