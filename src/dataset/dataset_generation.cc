@@ -32,7 +32,8 @@ using namespace internal;
 // Bumped whenever the code changes what an image holds for given options (objects, drop,
 // camera, candidates, trial), so that --resume does not mix two generators in one folder.
 // 2: objects named "<number>_<family>"; a YCB object's family is its id.
-constexpr int kGeneratorVersion = 2;
+// 3: a scene view's carried grasps are executed again from its own rectangle.
+constexpr int kGeneratorVersion = 3;
 
 // Everything that decides an image's content (not how many images, nor how many processes).
 json contentOptions(const DatasetOptions& o) {

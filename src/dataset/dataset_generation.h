@@ -31,9 +31,10 @@ struct DatasetOptions {
   int views = 2;  // images per object
   // Images per drop: every `scene_views` consecutive views of an object show one drop, the first
   // from a camera drawn as below, the others along its optical axis from another distance, roll
-  // and offset (the approach of the dataset's protocol is the same there). The grasps are
-  // executed once, from the first; each success is annotated in every view where its rectangle
-  // reads back to the grasp executed.
+  // and offset (the approach of the dataset's protocol is the same there). The candidates are
+  // drawn and executed in the first; each success is carried into every view where its
+  // rectangle reads back to about the grasp executed, executed again as that view places it,
+  // and written there when it succeeds.
   int scene_views = 1;
   // The share of images whose object is stood on the plane as made (upright, a random turn about
   // the vertical) instead of dropped from a random orientation: the robot's table holds objects
@@ -65,7 +66,7 @@ struct ImageRecord {
   std::string family;
   // candidates and trials: those executed in this image's drop, counted on its first image only.
   // successes: the distinct successful grasps annotated here (jaw sizes aside), of which
-  // `reused` were executed from another view of the drop.
+  // `reused` were carried from the drop's first view (and executed again from this one).
   int candidates = 0, trials = 0, successes = 0, reused = 0, lines = 0;
   double seconds = 0;
   double trial_seconds = 0;  // wall time spent executing grasps

@@ -2,9 +2,10 @@
 // along the first view's optical axis, so that a grasp executed from the first view's rectangle
 // (the approach along the optical axis: the dataset's protocol) is the grasp each of them
 // would place too, and differ in distance, roll about the axis and where in the image the
-// object lies. An executed grasp is annotated in a further view only when the rectangle it makes
-// there reads back (trial/placement.h) to the grasp that was executed: hidden or cut-off grasps
-// do not.
+// object lies. A successful grasp is carried into a further view only when the rectangle it
+// makes there reads back (trial/placement.h) to about the grasp that was executed (hidden or
+// cut-off grasps do not), and it is written there only when the grasp that rectangle places
+// succeeds when executed too: near a grasp that held, one 2 mm away may not.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -33,9 +34,10 @@ ViewRect rectInView(const grasp::GraspRect& rect, double depth, const render::Ca
                     const render::Camera& to);
 
 // Whether `rect`, placed over `depth` seen by `camera`, gives the grasp `executed`: the TCP
-// within 2 mm, the closing direction within 1 degree and the opening within 2 mm of it.
+// within 2 mm, the closing direction within 1 degree and the opening within 2 mm of it. The
+// grasp it places is kept in `placed` when given.
 bool readsBackTo(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                  const trial::PlacementOptions& placement, const trial::GraspPlacement& aim,
-                 const trial::PlacedGrasp& executed);
+                 const trial::PlacedGrasp& executed, trial::PlacedGrasp* placed = nullptr);
 
 }  // namespace orangesim::dataset::internal

@@ -163,9 +163,11 @@ grasp::GraspRect asWritten(const grasp::GraspRect& rect, const std::string& stem
 }
 
 // A grasp executed from the first image (its rectangle `rect`, `jaws` the jaw sizes that
-// succeeded) annotated in every further image where it reads back to `executed`.
+// succeeded) carried into every further image where it reads back to about `executed`, and
+// written there for each jaw with which the grasp that image places succeeds too.
 void annotateFurther(const grasp::GraspRect& rect, const trial::PlacedGrasp& executed,
-                     const std::vector<int>& jaws, std::vector<SceneImage>& images) {
+                     const std::vector<int>& jaws, const GraspTrials& trials,
+                     std::vector<SceneImage>& images) {
   const SceneImage& first = images[0];
   const render::Camera from(first.file.intrinsics, first.file.camera_pose);
   const double depth = trial::centreDepth(first.perfect, rect.center.row, rect.center.col);
@@ -177,13 +179,23 @@ void annotateFurther(const grasp::GraspRect& rect, const trial::PlacedGrasp& exe
     grasp::GraspRect there = seen.rect;
     there.jaw = 0.01 * jaws[0] * to.intrinsics().fx / seen.depth;
     there = asWritten(there, image.stem);
+    trial::PlacedGrasp g;
     if (!readsBackTo(there, image.perfect, to, first.file.candidates.placement,
-                     first.file.candidates.aim(), executed))
+                     first.file.candidates.aim(), executed, &g))
       continue;
-    ++image.record.successes;
-    ++image.record.reused;
-    for (int jaw : jaws) {
-      there.jaw = 0.01 * jaw * to.intrinsics().fx / seen.depth;
+    // Executed again as this view places it: every written line was executed and succeeded.
+    for (std::size_t j = 0; j < jaws.size(); ++j) {
+      const TrialOutcome t = trials.run(g, jaws[j]);
+      ++images[0].record.trials;
+      if (!t.success) {
+        if (j == 0) break;
+        continue;
+      }
+      if (j == 0) {
+        ++image.record.successes;
+        ++image.record.reused;
+      }
+      there.jaw = 0.01 * jaws[j] * to.intrinsics().fx / seen.depth;
       image.lines.push_back(asWritten(there, image.stem));
     }
   }
@@ -241,7 +253,7 @@ void annotate(const DatasetOptions& o, const std::string& root, std::vector<Scen
       rect.jaw = 0.01 * o.jaws[j] * fx / c.depth;
       first.lines.push_back(rect);
     }
-    if (!succeeded.empty()) annotateFurther(rect, g, succeeded, images);
+    if (!succeeded.empty()) annotateFurther(rect, g, succeeded, trials, images);
   }
   r.trial_seconds = secondsSince(trial_start);
   if (o.log_candidates) writeFileAtomically(first.stem + "_candidates.jsonl", log);

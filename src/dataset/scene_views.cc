@@ -48,9 +48,10 @@ ViewRect rectInView(const grasp::GraspRect& rect, double depth, const render::Ca
 
 bool readsBackTo(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                  const trial::PlacementOptions& placement, const trial::GraspPlacement& aim,
-                 const trial::PlacedGrasp& executed) {
+                 const trial::PlacedGrasp& executed, trial::PlacedGrasp* placed) {
   trial::PlacedGrasp g;
   if (!trial::graspFromRect(rect, depth, camera, placement, g, aim)) return false;
+  if (placed) *placed = g;
   const double cos_tolerance = std::cos(degreesToRadians(1.0));
   const Eigen::Matrix3d a = g.tcp.rotation(), b = executed.tcp.rotation();
   // The gripper is symmetric about its approach: a closing direction and its reverse are one.

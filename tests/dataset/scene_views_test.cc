@@ -114,9 +114,13 @@ TEST(SceneViews, ARectangleCarriedIntoAnotherViewReadsBackToTheSameGrasp) {
   EXPECT_FALSE(readsBackTo(shifted, depth_b, b, placement, {}, executed));
 }
 
-TEST(SceneViews, EveryViewOfADropHoldsGraspsThatReplayFromIt) {
+// Jacquard's optical-axis protocol and the level closing alike.
+class EveryView : public ::testing::TestWithParam<trial::ApproachAxis> {};
+
+TEST_P(EveryView, OfADropHoldsGraspsThatReplayFromIt) {
   testing::TempDir dir;
   DatasetOptions o;
+  o.candidates.approach = GetParam();
   o.out = dir / "d";
   o.images = 3;
   o.views = 3;
@@ -127,10 +131,17 @@ TEST(SceneViews, EveryViewOfADropHoldsGraspsThatReplayFromIt) {
   o.candidates.angles = 3;
   o.jaws = {2};
   o.progress = false;
+  if (GetParam() == trial::ApproachAxis::kLevel) {  // as the robot's head sees the table
+    o.min_tilt_deg = 35;
+    o.max_tilt_deg = 45;
+    o.candidates.centers = 12;
+  }
   const DatasetSummary s = generateDataset(o, kRoot);
   EXPECT_EQ(s.images, 3);
   ASSERT_GT(s.successes, 0);
-  EXPECT_GT(s.annotated, 2 * s.successes);  // most successes are seen in the other two views
+  // Successes carried into the other two views (executed again there, and kept where they
+  // held): nearly all of them straight down, fewer in the tilted views of the level closing.
+  EXPECT_GT(s.annotated, (GetParam() == trial::ApproachAxis::kLevel ? 1 : 2) * s.successes);
   const grasp::Dataset d = grasp::Dataset::open(dir / "d");
   ASSERT_EQ(d.size(), 3u);
   std::vector<SceneFile> scenes;
@@ -142,7 +153,7 @@ TEST(SceneViews, EveryViewOfADropHoldsGraspsThatReplayFromIt) {
     EXPECT_FALSE(d.grasps(i).empty());
   }
   // Every line of the further views, executed again from its own view's rectangle and scene
-  // file, as the simulated grasp test does.
+  // file, as the simulated grasp test does: each was executed there and held.
   int replayed = 0, held = 0;
   for (std::size_t i = 1; i < scenes.size(); ++i) {
     const SceneFile& sf = scenes[i];
@@ -150,13 +161,20 @@ TEST(SceneViews, EveryViewOfADropHoldsGraspsThatReplayFromIt) {
     const GraspTrials trials(sf.scene, kRoot, sf.trial, {2});
     for (const grasp::GraspRect& rect : d.grasps(i)) {
       trial::PlacedGrasp g;
-      ASSERT_TRUE(trial::graspFromRect(rect, d.depth(i), camera, sf.candidates.placement, g));
+      ASSERT_EQ(sf.candidates.approach, GetParam());
+      ASSERT_TRUE(trial::graspFromRect(rect, d.depth(i), camera, sf.candidates.placement, g,
+                                       sf.candidates.aim()));
       ++replayed;
       held += trials.run(g, 2).success;
     }
   }
-  EXPECT_GE(held, 0.9 * replayed) << held << " of " << replayed;
+  EXPECT_EQ(held, replayed);
 }
+
+INSTANTIATE_TEST_SUITE_P(Approaches, EveryView,
+                         ::testing::Values(trial::ApproachAxis::kOpticalAxis,
+                                           trial::ApproachAxis::kLevel),
+                         [](const auto& info) { return trial::toString(info.param); });
 
 TEST(SceneViews, AStoppedDropIsMadeAgainWhole) {
   testing::TempDir dir;
