@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "sim/urdf_loader.h"
 
@@ -141,6 +142,24 @@ TEST(DepthCamera, SameStateGivesIdenticalFrames) {
   EXPECT_EQ(a.ids, b.ids);
   DepthCamera another(astraIntrinsics());
   EXPECT_EQ(another.capture(world, cameraAlongX(0.1)).depth, a.depth);
+}
+
+// A camera dropped while another lives (made for a new image size, say) takes only its own GL
+// objects with it: the other still renders. Their objects share names in their two contexts.
+TEST(DepthCamera, DroppingOneCameraLeavesAnotherRendering) {
+  sim::World world(still());
+  world.addBody(shapeUrdf("ball3", "<sphere radius='0.1'/>"), poseAt(1.0, 0.0, 0.0), true, "ball");
+  auto first = std::make_unique<DepthCamera>(astraIntrinsics());
+  const Frame before = first->capture(world, cameraAlongX());
+  auto second =
+      std::make_unique<DepthCamera>(CameraIntrinsics::fromFieldOfView(320, 240, 1.1, 0.1, 8));
+  first.reset();
+  const Frame after = second->capture(world, cameraAlongX());
+  int seen_before = 0, seen_after = 0;
+  for (float d : before.depth) seen_before += d > 0;
+  for (float d : after.depth) seen_after += d > 0;
+  EXPECT_GT(seen_before, 1000);
+  EXPECT_GT(seen_after, 250);
 }
 
 }  // namespace
