@@ -149,17 +149,17 @@ TEST(DepthCamera, SameStateGivesIdenticalFrames) {
 TEST(DepthCamera, DroppingOneCameraLeavesAnotherRendering) {
   sim::World world(still());
   world.addBody(shapeUrdf("ball3", "<sphere radius='0.1'/>"), poseAt(1.0, 0.0, 0.0), true, "ball");
-  auto first = std::make_unique<DepthCamera>(astraIntrinsics());
-  const Frame before = first->capture(world, cameraAlongX());
-  auto second =
+  auto first =
       std::make_unique<DepthCamera>(CameraIntrinsics::fromFieldOfView(320, 240, 1.1, 0.1, 8));
+  const Frame before = first->capture(world, cameraAlongX());
+  auto second = std::make_unique<DepthCamera>(astraIntrinsics());  // larger than the first
   first.reset();
   const Frame after = second->capture(world, cameraAlongX());
   int seen_before = 0, seen_after = 0;
   for (float d : before.depth) seen_before += d > 0;
   for (float d : after.depth) seen_after += d > 0;
-  EXPECT_GT(seen_before, 1000);
-  EXPECT_GT(seen_after, 250);
+  EXPECT_GT(seen_before, 250);
+  EXPECT_GT(seen_after, 1000);
 }
 
 }  // namespace
