@@ -4,6 +4,7 @@
 
 #include <map>
 
+#include "core/error.h"
 #include "render/framebuffer.h"
 #include "render/gl_context.h"
 #include "render/scene_renderer.h"
@@ -22,7 +23,15 @@ DepthCamera::DepthCamera(const CameraIntrinsics& intrinsics) : intrinsics_(intri
   gl_ = std::make_unique<Gl>(intrinsics_);
 }
 
-DepthCamera::~DepthCamera() = default;
+DepthCamera::~DepthCamera() {
+  // Its framebuffer and meshes are deleted in whichever context is current: make that its own,
+  // or another camera's objects of the same names would go instead.
+  if (!gl_) return;
+  try {
+    gl_->context.makeCurrent();
+  } catch (const Error&) {
+  }
+}
 
 Frame DepthCamera::capture(const sim::World& world, const Pose& world_from_optical,
                            Segmentation segmentation) {

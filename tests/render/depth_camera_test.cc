@@ -144,22 +144,30 @@ TEST(DepthCamera, SameStateGivesIdenticalFrames) {
   EXPECT_EQ(another.capture(world, cameraAlongX(0.1)).depth, a.depth);
 }
 
-// A camera dropped while another lives (made for a new image size, say) takes only its own GL
-// objects with it: the other still renders. Their objects share names in their two contexts.
+// A camera dropped while another lives (made for a new image size, as dataset generation does)
+// takes only its own GL objects with it: the other still renders. Their objects have the same
+// names in their two contexts, and GL deletes by name in whichever context is current: before
+// the fix the first camera deleted the second's unit box, and the wall vanished.
 TEST(DepthCamera, DroppingOneCameraLeavesAnotherRendering) {
   sim::World world(still());
   world.addBody(shapeUrdf("ball3", "<sphere radius='0.1'/>"), poseAt(1.0, 0.0, 0.0), true, "ball");
+  // A static box: the renderer draws it with the unit box it makes when the camera is made.
+  world.addStaticBox("wall", {0.02, 1, 1}, poseAt(2.0, 0, 0));
   auto first =
       std::make_unique<DepthCamera>(CameraIntrinsics::fromFieldOfView(320, 240, 1.1, 0.1, 8));
   const Frame before = first->capture(world, cameraAlongX());
   auto second = std::make_unique<DepthCamera>(astraIntrinsics());  // larger than the first
   first.reset();
   const Frame after = second->capture(world, cameraAlongX());
-  int seen_before = 0, seen_after = 0;
-  for (float d : before.depth) seen_before += d > 0;
-  for (float d : after.depth) seen_after += d > 0;
-  EXPECT_GT(seen_before, 250);
-  EXPECT_GT(seen_after, 1000);
+  int wall_before = 0, wall_after = 0, ball_after = 0;
+  for (float d : before.depth) wall_before += std::abs(d - 1.99f) < 0.01f;
+  for (float d : after.depth) {
+    wall_after += std::abs(d - 1.99f) < 0.01f;
+    ball_after += d > 0 && d < 1.0f;
+  }
+  EXPECT_GT(wall_before, 1000);
+  EXPECT_GT(wall_after, 1000);
+  EXPECT_GT(ball_after, 1000);
 }
 
 }  // namespace
