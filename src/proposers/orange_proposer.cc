@@ -16,9 +16,11 @@ std::unique_ptr<OrangeProposer> OrangeProposer::load(const std::string& folder, 
 }
 
 std::vector<grasp::DecodedGrasp> OrangeProposer::propose(const trial::DepthView& view) const {
-  // A view of nothing has no grasp (the network would be shown an all-zero image).
-  if (!orange::cropSeesDepth(view.depth, 0)) return {};
-  const int crop = orange::modelCrop(model_->card(), view.depth, view.camera.intrinsics().fx);
+  // A view of nothing has no grasp (the network would be shown an all-zero image). A metric
+  // crop is sized from the depth, so it needs some first.
+  const orange::ModelCard& card = model_->card();
+  if (card.input_extent > 0 && !orange::cropSeesDepth(view.depth, 0)) return {};
+  const int crop = orange::modelCrop(card, view.depth, view.camera.intrinsics().fx);
   if (!orange::cropSeesDepth(view.depth, crop)) return {};
   orange::Prediction p = predictor_->predict(view.depth, crop);
   if (!p.per_bin.empty()) return std::move(p.per_bin);

@@ -15,9 +15,9 @@ Eigen::Vector2d openingDirection(double angle) {
 
 namespace {
 const std::pair<ApproachAxis, const char*> kApproachNames[] = {
-    {ApproachAxis::kOpticalAxis, "axis"}, {ApproachAxis::kRay, "ray"},
+    {ApproachAxis::kOpticalAxis, "axis"},     {ApproachAxis::kRay, "ray"},
     {ApproachAxis::kSurfaceNormal, "normal"}, {ApproachAxis::kSide, "side"},
-    {ApproachAxis::kVertical, "vertical"}, {ApproachAxis::kLevel, "level"}};
+    {ApproachAxis::kVertical, "vertical"},    {ApproachAxis::kLevel, "level"}};
 }  // namespace
 
 std::string toString(ApproachAxis approach) {
@@ -69,6 +69,21 @@ Pose tcpPose(const Eigen::Vector3d& approach, const Eigen::Vector3d& closing,
   p.linear().col(2) = approach.cross(closing);
   p.translation() = position;
   return p;
+}
+
+// `tcp` moved back along `approach` (when it points down) so that the pads' lowest tip (10 mm
+// pads outside the opening) stays `plane_clearance` above the floor.
+Eigen::Vector3d tipsAboveFloor(Eigen::Vector3d tcp, const Eigen::Vector3d& approach,
+                               const Eigen::Vector3d& closing, double opening,
+                               const PlacementOptions& o, const GraspPlacement& placement) {
+  double lowest = 1e300;
+  for (double side : {-1.0, 1.0})
+    lowest = std::min(lowest,
+                      (tcp + o.pad_reach * approach + side * (opening / 2 + 0.01) * closing).z());
+  const double clearance = placement.floor_z + o.plane_clearance;
+  if (lowest < clearance && approach.z() < -1e-6)
+    tcp -= approach * ((clearance - lowest) / -approach.z());
+  return tcp;
 }
 
 // The unit normal, towards the camera, of the surface seen within `radius` m of the centre
@@ -126,9 +141,11 @@ double highestNear(const cv::Mat& depth, const render::Camera& camera,
 }
 
 // The level segment the rectangle spans through `surface`: its ends where their rays meet the
-// level plane through the surface point. false when a ray runs level or away from that plane.
+// level plane through the surface point give the closing direction and the opening (widened by
+// the margin, within the stroke). false when a ray runs level or away from that plane.
 bool levelSpan(const grasp::GraspRect& rect, const render::Camera& camera,
-               const Eigen::Vector3d& surface, Eigen::Vector3d& closing, double& width) {
+               const Eigen::Vector3d& surface, const PlacementOptions& o,
+               const GraspPlacement& placement, Eigen::Vector3d& closing, double& opening) {
   const Eigen::Vector2d dir = openingDirection(rect.angle);
   const Eigen::Vector3d eye = camera.worldFromOptical().translation();
   Eigen::Vector3d ends[2];
@@ -142,9 +159,10 @@ bool levelSpan(const grasp::GraspRect& rect, const render::Camera& camera,
     ends[s] = eye + t * ray;
   }
   const Eigen::Vector3d span = ends[0] - ends[1];
-  width = span.norm();
+  const double width = span.norm();
   if (width < 1e-6) return false;
   closing = span / width;
+  opening = std::clamp(width + 2 * placement.opening_margin, 0.0, o.max_opening);
   return true;
 }
 
@@ -154,10 +172,8 @@ bool verticalGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
                    const PlacementOptions& o, const GraspPlacement& placement,
                    const Eigen::Vector3d& surface, PlacedGrasp& out) {
   Eigen::Vector3d closing;
-  double width = 0;
-  if (!levelSpan(rect, camera, surface, closing, width)) return false;
+  if (!levelSpan(rect, camera, surface, o, placement, closing, out.opening)) return false;
   const Eigen::Vector3d approach = -Eigen::Vector3d::UnitZ();
-  out.opening = std::clamp(width + 2 * placement.opening_margin, 0.0, o.max_opening);
   double tcp_z = surface.z() - o.descent;
   const Eigen::Vector3d across = approach.cross(closing);
   for (double side : {-1.0, 1.0})
@@ -207,22 +223,13 @@ bool levelGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render
                 const PlacementOptions& o, const GraspPlacement& placement,
                 const Eigen::Vector3d& surface, PlacedGrasp& out) {
   Eigen::Vector3d closing;
-  double width = 0;
-  if (!levelSpan(rect, camera, surface, closing, width)) return false;
+  if (!levelSpan(rect, camera, surface, o, placement, closing, out.opening)) return false;
   const Eigen::Vector3d axis = camera.worldFromOptical().rotation().col(2);
   const Eigen::Vector3d approach = (axis - axis.dot(closing) * closing).normalized();
-  out.opening = std::clamp(width + 2 * placement.opening_margin, 0.0, o.max_opening);
   const double travel = padTravel(depth, camera, o, surface, approach, closing, out.opening);
   if (travel < 0.01 - o.pad_reach) return false;  // the pads would not reach 1 cm down
-  Eigen::Vector3d tcp = surface + travel * approach;
-  // The pads' lowest tip (10 mm pads outside the opening) stays above the floor.
-  double lowest = 1e300;
-  for (double side : {-1.0, 1.0})
-    lowest = std::min(
-        lowest, (tcp + o.pad_reach * approach + side * (out.opening / 2 + 0.01) * closing).z());
-  const double clearance = placement.floor_z + o.plane_clearance;
-  if (lowest < clearance && approach.z() < -1e-6)
-    tcp -= approach * ((clearance - lowest) / -approach.z());
+  const Eigen::Vector3d tcp =
+      tipsAboveFloor(surface + travel * approach, approach, closing, out.opening, o, placement);
   out.tcp = tcpPose(approach, closing, tcp);
   return true;
 }
@@ -315,15 +322,8 @@ bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const ren
     }
   }
   if (descent < 0.01 - o.pad_reach) return false;
-  Eigen::Vector3d tcp = surface + descent * approach;
-  // The pads' lowest tip (10 mm pads outside the opening) stays above the plane.
-  double lowest = 1e300;
-  for (double side : {-1.0, 1.0})
-    lowest = std::min(
-        lowest, (tcp + o.pad_reach * approach + side * (out.opening / 2 + 0.01) * closing).z());
-  const double clearance = placement.floor_z + o.plane_clearance;
-  if (lowest < clearance && approach.z() < -1e-6)
-    tcp -= approach * ((clearance - lowest) / -approach.z());
+  const Eigen::Vector3d tcp =
+      tipsAboveFloor(surface + descent * approach, approach, closing, out.opening, o, placement);
   out.tcp = tcpPose(approach, closing, tcp);
   return true;
 }

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -22,13 +21,6 @@ namespace orangesim::dataset {
 namespace {
 
 const std::string kRoot = ORANGESIM_SOURCE_DIR;
-
-std::string contents(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 DatasetOptions tiny(const std::string& out) {
   DatasetOptions o;
@@ -76,7 +68,7 @@ TEST(DatasetGeneration, TinyDatasetReadsBackAndTheOracleReplaysIt) {
 
 // nlohmann's parse of a scene file without its timing.
 nlohmann::json sceneWithoutTimes(const std::string& path) {
-  nlohmann::json j = nlohmann::json::parse(contents(path));
+  nlohmann::json j = nlohmann::json::parse(testing::readFile(path));
   j.erase("statistics");
   return j;
 }
@@ -96,7 +88,7 @@ TEST(DatasetGeneration, TheSameSeedGivesTheSameFilesInOneProcessOrTwo) {
     EXPECT_EQ(x.name, y.name);
     for (auto file : {&grasp::Sample::grasps, &grasp::Sample::depth, &grasp::Sample::stereo_depth,
                       &grasp::Sample::rgb, &grasp::Sample::mask})
-      EXPECT_EQ(contents(x.*file), contents(y.*file)) << x.*file;
+      EXPECT_EQ(testing::readFile(x.*file), testing::readFile(y.*file)) << x.*file;
     EXPECT_EQ(sceneWithoutTimes(sceneFileOf(x.grasps)), sceneWithoutTimes(sceneFileOf(y.grasps)));
   }
 }
@@ -135,8 +127,8 @@ TEST(DatasetGeneration, YcbObjectsAreCopiedAndEachIsItsOwnFamily) {
   const SceneFile scene = readSceneFile(dir / "y/001_chips_can/0_001_chips_can_scene.json");
   EXPECT_EQ(scene.object, "001_chips_can");
   EXPECT_EQ(scene.family, "001_chips_can");
-  EXPECT_EQ(contents(dir / "y/001_chips_can/001_chips_can.urdf"),
-            contents(kRoot + "/objects/001_chips_can/001_chips_can.urdf"));
+  EXPECT_EQ(testing::readFile(dir / "y/001_chips_can/001_chips_can.urdf"),
+            testing::readFile(kRoot + "/objects/001_chips_can/001_chips_can.urdf"));
 }
 
 // The robot's view: objects standing as made (a pure turn about the vertical) and the camera
@@ -167,7 +159,7 @@ TEST(DatasetGeneration, UprightObjectsStandAndTheTiltStaysInItsRange) {
     EXPECT_GT(distance, 0.5) << stem;  // to the bounds' centre 0.55-0.6 m, the base near it
     EXPECT_LT(distance, 0.75) << stem;
   }
-  const nlohmann::json g = nlohmann::json::parse(contents(dir / "u/generation.json"));
+  const nlohmann::json g = nlohmann::json::parse(testing::readFile(dir / "u/generation.json"));
   EXPECT_EQ(g.at("upright"), 1.0);
   EXPECT_EQ(g.at("min_tilt_deg"), 35.0);
   o.upright = 0.5;

@@ -7,8 +7,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/units.h"
 #include "dataset/dataset_generation.h"
@@ -27,11 +25,19 @@ using internal::rectInView;
 
 const std::string kRoot = ORANGESIM_SOURCE_DIR;
 
-std::string contents(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+// One drop of one object seen `views` times, `centers` x `angles` candidates, one jaw.
+DatasetOptions oneDrop(const std::string& out, int views, ObjectFamily family, int size,
+                       int centers, int angles) {
+  DatasetOptions o;
+  o.out = out;
+  o.images = o.views = o.scene_views = views;
+  o.families = {family};
+  o.image_size = size;
+  o.candidates.centers = centers;
+  o.candidates.angles = angles;
+  o.jaws = {2};
+  o.progress = false;
+  return o;
 }
 
 render::Camera topDown(double height) {
@@ -119,18 +125,8 @@ class EveryView : public ::testing::TestWithParam<trial::ApproachAxis> {};
 
 TEST_P(EveryView, OfADropHoldsGraspsThatReplayFromIt) {
   testing::TempDir dir;
-  DatasetOptions o;
+  DatasetOptions o = oneDrop(dir / "d", 3, ObjectFamily::kCylinder, 160, 6, 3);
   o.candidates.approach = GetParam();
-  o.out = dir / "d";
-  o.images = 3;
-  o.views = 3;
-  o.scene_views = 3;
-  o.families = {ObjectFamily::kCylinder};
-  o.image_size = 160;
-  o.candidates.centers = 6;
-  o.candidates.angles = 3;
-  o.jaws = {2};
-  o.progress = false;
   if (GetParam() == trial::ApproachAxis::kLevel) {  // as the robot's head sees the table
     o.min_tilt_deg = 35;
     o.max_tilt_deg = 45;
@@ -178,27 +174,17 @@ INSTANTIATE_TEST_SUITE_P(Approaches, EveryView,
 
 TEST(SceneViews, AStoppedDropIsMadeAgainWhole) {
   testing::TempDir dir;
-  DatasetOptions o;
-  o.out = dir / "d";
-  o.images = 2;
-  o.views = 2;
-  o.scene_views = 2;
-  o.families = {ObjectFamily::kBox};
-  o.image_size = 128;
-  o.candidates.centers = 3;
-  o.candidates.angles = 2;
-  o.jaws = {2};
-  o.progress = false;
+  DatasetOptions o = oneDrop(dir / "d", 2, ObjectFamily::kBox, 128, 3, 2);
   generateDataset(o, kRoot);
   const grasp::Dataset d = grasp::Dataset::open(dir / "d");
   const std::string second = d.samples()[1].grasps;
-  const std::string before = contents(second);
+  const std::string before = testing::readFile(second);
   std::filesystem::remove(second);
   o.resume = true;
   const DatasetSummary s = generateDataset(o, kRoot);
   EXPECT_EQ(s.resumed, 0);  // the drop's first image is made again with its second
   EXPECT_EQ(s.images, 2);
-  EXPECT_EQ(contents(second), before);
+  EXPECT_EQ(testing::readFile(second), before);
   o.scene_views = 3;
   EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
               ::testing::HasSubstr("--scene-views"));
