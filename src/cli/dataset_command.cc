@@ -35,6 +35,7 @@ struct GenerateArgs {
   dataset::DatasetOptions o;
   std::string objects = "all";
   std::string approach = "axis";
+  double trial_rate = 1 / o.trial.physics.time_step;
   std::vector<double> distance{o.min_distance, o.max_distance};
   std::string root = defaultProjectRoot();
   bool no_progress = false;
@@ -47,6 +48,7 @@ void runGenerate(GenerateArgs& a) {
     a.o.families = dataset::parseObjectFamilies(a.objects);
   }
   a.o.candidates.approach = *trial::approachAxisNamed(a.approach);  // checked by the option
+  a.o.trial.physics.time_step = 1 / a.trial_rate;
   a.o.min_distance = a.distance.at(0);
   a.o.max_distance = a.distance.at(1);
   a.o.progress = !a.no_progress;
@@ -145,6 +147,15 @@ void addCandidateOptions(CLI::App* g, GenerateArgs& gen) {
                 "others too")
       ->delimiter(',')
       ->check(CLI::IsMember({1, 2, 3, 4, 6}))
+      ->capture_default_str();
+  g->add_option("--trial-rate", gen.trial_rate,
+                "physics steps per second in the trials and the drop (the robot's holds take 240)")
+      ->check(CLI::Range(60.0, 2000.0))
+      ->capture_default_str();
+  g->add_option("--trial-iterations", o.trial.physics.solver_iterations,
+                "solver iterations per physics step at most, in the trials and the drop (the "
+                "robot's holds take 50)")
+      ->check(CLI::Range(1, 500))
       ->capture_default_str();
 }
 

@@ -20,6 +20,12 @@ bool isFinger(const std::string& link) { return link.find("finger") != std::stri
 
 }  // namespace
 
+sim::WorldSettings annotationPhysics() {
+  sim::WorldSettings w;
+  w.solver_iterations = 15;
+  return w;
+}
+
 sim::SceneDescription planeScene(const TrialScene& scene, const sim::WorldSettings& physics) {
   sim::SceneDescription d;
   d.physics = physics;

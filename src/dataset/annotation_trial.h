@@ -19,6 +19,14 @@
 
 namespace orangesim::dataset {
 
+// The protocol's physics: 240 Hz as the robot's holds, at most 15 solver iterations a step where
+// they take 50 (docs/RESULTS.md, "A cheaper trial"). On 48 images the same candidates succeed as
+// often either way, and the outcomes that differ go both ways as many times (90 and 91 of 1,381),
+// about as many as differ between two runs at 50 iterations whose tolerance alone moves tenfold:
+// a sixth of the outcomes lie that close to the edge. At 10 iterations fewer succeed; at 120 Hz
+// more do (pears, spheres and tori held at 120 Hz slip out at 240 Hz).
+sim::WorldSettings annotationPhysics();
+
 struct GraspTrialSettings {
   double pregrasp = 0.08;         // m back along the approach axis
   double approach_speed = 0.3;    // m/s
@@ -31,7 +39,7 @@ struct GraspTrialSettings {
   // Fraction of `lift` the object's centre of mass must rise (less than 1: an object held by its
   // rim or handle swings and hangs lower than the fingers).
   double min_lift = 0.3;
-  sim::WorldSettings physics;  // 240 Hz, as the scripted holds
+  sim::WorldSettings physics = annotationPhysics();
 };
 
 // The world of one dataset image: a plane (top at z = 0) and one object at rest on it.

@@ -241,7 +241,8 @@ void annotate(const DatasetOptions& o, const std::string& root, std::vector<Scen
                     {"success", t.success},
                     {"reason", t.reason},
                     {"detail", t.detail},
-                    {"steps", t.steps}}
+                    {"steps", t.steps},
+                    {"solver_iterations", t.solver_iterations}}
                    .dump() +
                "\n";
       if (!t.success) {

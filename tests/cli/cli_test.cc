@@ -259,6 +259,27 @@ TEST(Cli, TrainEvalPredictAndAblationEndToEnd) {
   EXPECT_THAT(r.out, HasSubstr("binz"));
 }
 
+// The trials' physics is the protocol's: recorded with the set, and a resume with other physics is
+// refused.
+TEST(Cli, GenerateRecordsItsTrialPhysics) {
+  TempDir dir;
+  const std::string data = dir / "sim";
+  const std::string made = "dataset generate --out " + data +
+                           " --views 1 --objects box --size 96 --centers 2 --angles 2 --jaws 2 "
+                           "--no-progress";
+  CommandResult r = run(made + " --images 1 --trial-rate 120 --trial-iterations 30");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string generation = orangesim::testing::readFile(data + "/generation.json");
+  EXPECT_THAT(generation, HasSubstr("\"solver_iterations\": 30"));
+  EXPECT_THAT(generation, HasSubstr("\"time_step\": 0.00833333"));
+  r = run(made + " --images 2 --resume");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("solver_iterations"));
+  r = run(made + " --images 1 --trial-rate 10");
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.out, HasSubstr("--trial-rate"));
+}
+
 // The simulator's dataset, the grasp test of a model trained on it, the oracle and the errors.
 TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   TempDir dir;
