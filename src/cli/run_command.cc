@@ -28,12 +28,14 @@ struct RunArgs {
   bool resume = false, no_images = false;
 };
 
-// ORANGE's best grasp of each bin, with the model's own crop and decoding; one thread per
-// process (the workers are the parallelism).
-std::unique_ptr<trial::GraspProposer> modelProposer(const std::string& folder) {
+// ORANGE's best grasps of each bin (as many as the experiment's proposals ask), with the model's
+// own crop and decoding; one thread per process (the workers are the parallelism).
+std::unique_ptr<trial::GraspProposer> modelProposer(const std::string& folder,
+                                                    const scenario::RobotExperiment& e) {
   std::unique_ptr<proposers::OrangeProposer> p = proposers::OrangeProposer::load(folder, 1);
   if (p->model().card().network.heads != orange::Heads::kOrange)
     throw Error(folder + ": the robot experiment needs a model with ORANGE maps (per-bin grasps)");
+  p->keepPeaks(e.proposals);
   return p;
 }
 
@@ -49,7 +51,7 @@ void runRunCommand(const RunArgs& a) {
   o.images = !a.no_images;
   log().info("run {}: model {}", e.name, model);
   const experiment::RobotRunSummary s =
-      experiment::runRobotExperiment(e, a.root, o, [&] { return modelProposer(model); });
+      experiment::runRobotExperiment(e, a.root, o, [&] { return modelProposer(model, e); });
   const std::string md = experiment::summaryMarkdown(e, s);
   writeFileAtomically(o.out + "/summary.md", md);
   writeFileAtomically(o.out + "/summary.csv", experiment::summaryCsv(e, s));

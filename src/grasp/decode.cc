@@ -63,16 +63,32 @@ cv::Mat finalQuality(const OrangeMaps& maps, int bin) {
 
 OrangeDecoding decodeOrange(const OrangeMaps& maps, const OrangeDecodeOptions& options) {
   OrangeDecoding out;
+  if (maps.bins() == 0) return out;
   cv::Mat q;
+  const cv::Size size = maps.quality[0].size();
+  // A border that leaves nothing is ignored rather than leaving no grasp.
+  const int border =
+      std::clamp(options.peaks.border, 0, std::max(0, (std::min(size.width, size.height) - 1) / 2));
+  const cv::Rect inner(border, border, size.width - 2 * border, size.height - 2 * border);
   for (int b = 0; b < maps.bins(); ++b) {
     cv::multiply(maps.quality[b], maps.graspability, q);
     cv::multiply(q, maps.occupancy[b], q);
     if (options.sigma > 0) q = gaussianBlur(q, options.sigma);
     double best;
     cv::Point at;
-    cv::minMaxLoc(q, nullptr, &best, nullptr, &at);
+    cv::minMaxLoc(q(inner), nullptr, &best, nullptr, &at);
+    at += inner.tl();
     out.per_bin.push_back(orangeGraspAt(maps, b, at.y, at.x, best, options));
     if (b == 0 || best > out.best.score) out.best = out.per_bin.back();
+    if (options.peaks.per_bin <= 1) continue;
+    // The argmax is a local maximum too, and the highest: it comes first and is dropped here.
+    int kept = 1;
+    for (const cv::Point& p :
+         findPeaks(q, options.peaks.distance, 0.0, options.peaks.per_bin, border)) {
+      if (p == at || kept == options.peaks.per_bin) continue;
+      out.runners_up.push_back(orangeGraspAt(maps, b, p.y, p.x, q.at<float>(p), options));
+      ++kept;
+    }
   }
   return out;
 }

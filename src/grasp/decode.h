@@ -19,6 +19,10 @@ struct DecodedGrasp {
 struct OrangeDecoding {
   DecodedGrasp best;                  // argmax over (bin, row, col)
   std::vector<DecodedGrasp> per_bin;  // argmax over (row, col) of each bin
+  // Each bin's next local maxima after its argmax (PeakOptions::per_bin), bin by bin, highest
+  // first within a bin: more grasps of each orientation for an arm that cannot reach the best one
+  // (not in the paper).
+  std::vector<DecodedGrasp> runners_up;
 };
 
 // ORANGE's decoding takes the raw argmax (the paper). `sigma` > 0 applies GG-CNN's filter to
@@ -26,16 +30,29 @@ struct OrangeDecoding {
 // blurred by sigma at the chosen pixel and W by sigma / 2 (GG-CNN's 2, 2 and 1 at sigma = 2).
 // It picks the centre of a consistent region over a lone high pixel; on the shipped model's
 // validation split it did not help (docs/RESULTS.md, "The default model").
+// Which grasps each bin offers beyond the paper's one: its local maxima of q_b, the argmax first,
+// each more than `distance` pixels (Chebyshev) from the bin's others, none within `border` pixels
+// of the maps' edge (a network's maps peak along a crop's edge, where the depth it was shown is
+// cut off). The defaults are the paper's: one grasp a bin, the argmax over every pixel.
+struct PeakOptions {
+  int per_bin = 1;
+  int distance = 10;
+  int border = 0;
+};
+
 struct OrangeDecodeOptions {
   double width_scale = 150.0;
   double sigma = 0;  // pixels; 0: the paper's raw argmax
+  PeakOptions peaks;
 };
 
 // Final quality q_b = Q_b * Graspability * O_b; the first maximum in (bin, row, col) order wins
 // ties. Angle = atan2(sin, cos) / 2 and opening = width_scale * W at the chosen pixel.
 OrangeDecoding decodeOrange(const OrangeMaps& maps, const OrangeDecodeOptions& options);
 inline OrangeDecoding decodeOrange(const OrangeMaps& maps, double width_scale = 150.0) {
-  return decodeOrange(maps, OrangeDecodeOptions{width_scale, 0});
+  OrangeDecodeOptions options;
+  options.width_scale = width_scale;
+  return decodeOrange(maps, options);
 }
 
 // q_b for one bin (for pictures).

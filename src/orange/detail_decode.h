@@ -15,12 +15,15 @@
 namespace orangesim::orange::internal {
 
 struct DecodedOutputs {
-  grasp::OrangeMaps maps;                    // ORANGE only
-  std::vector<cv::Mat> final_quality;        // ORANGE only, per bin
-  std::optional<grasp::DecodedGrasp> best;   // empty when GG-CNN finds no peak
-  std::vector<grasp::DecodedGrasp> per_bin;  // ORANGE only
+  grasp::OrangeMaps maps;                       // ORANGE only
+  std::vector<cv::Mat> final_quality;           // ORANGE only, per bin
+  std::optional<grasp::DecodedGrasp> best;      // empty when GG-CNN finds no peak
+  std::vector<grasp::DecodedGrasp> per_bin;     // ORANGE only
+  std::vector<grasp::DecodedGrasp> runners_up;  // ORANGE only, with peaks_per_bin > 1
 };
 
-DecodedOutputs decodeOutputs(const ModelCard& card, const HeadOutputs& out, int index);
+// `peaks`: which grasps each ORANGE bin offers (the default: the paper's one).
+DecodedOutputs decodeOutputs(const ModelCard& card, const HeadOutputs& out, int index,
+                             const grasp::PeakOptions& peaks = {});
 
 }  // namespace orangesim::orange::internal

@@ -13,7 +13,8 @@ namespace orangesim::orange {
 
 namespace internal {
 
-DecodedOutputs decodeOutputs(const ModelCard& card, const HeadOutputs& out, int index) {
+DecodedOutputs decodeOutputs(const ModelCard& card, const HeadOutputs& out, int index,
+                             const grasp::PeakOptions& peaks) {
   DecodedOutputs d;
   if (card.network.heads == Heads::kOrange) {
     d.maps = orangeMaps(out, index);
@@ -23,10 +24,14 @@ DecodedOutputs decodeOutputs(const ModelCard& card, const HeadOutputs& out, int 
       for (cv::Mat& o : d.maps.occupancy) o.setTo(1.0);
     for (int b = 0; b < d.maps.bins(); ++b)
       d.final_quality.push_back(grasp::finalQuality(d.maps, b));
-    grasp::OrangeDecoding decoded =
-        grasp::decodeOrange(d.maps, {card.width_scale, card.decode_sigma});
+    grasp::OrangeDecodeOptions options;
+    options.width_scale = card.width_scale;
+    options.sigma = card.decode_sigma;
+    options.peaks = peaks;
+    grasp::OrangeDecoding decoded = grasp::decodeOrange(d.maps, options);
     d.best = decoded.best;
     d.per_bin = std::move(decoded.per_bin);
+    d.runners_up = std::move(decoded.runners_up);
   } else {
     grasp::GgcnnDecodeOptions options;
     options.width_scale = card.width_scale;
@@ -57,6 +62,15 @@ Predictor::Predictor(const Model& model, int threads, Precision precision, Backe
 
 Predictor::~Predictor() = default;
 
+void Predictor::keepPeaks(const grasp::PeakOptions& peaks) {
+  if (peaks.per_bin < 1 || peaks.distance < 0 || peaks.border < 0)
+    throw Error(
+        fmt::format("predictor: {} grasps a bin, {} px apart, {} px from the edge: give at "
+                    "least one, and no negative distances",
+                    peaks.per_bin, peaks.distance, peaks.border));
+  peaks_ = peaks;
+}
+
 int modelCrop(const ModelCard& card, const cv::Mat& depth, double fx) {
   if (card.input_extent <= 0) return card.input_crop;
   if (!(fx > 0))
@@ -77,7 +91,7 @@ Prediction Predictor::predict(const cv::Mat& depth, int crop, double fx) const {
     const torch::Tensor x = internal::depthBatch({in.depth});
     out = plan_ ? plan_->onednn->forward(x) : model_.impl().network->forward(x);
   }
-  internal::DecodedOutputs d = internal::decodeOutputs(card, out, 0);
+  internal::DecodedOutputs d = internal::decodeOutputs(card, out, 0, peaks_);
   Prediction p;
   p.view = in.view;
   p.maps = std::move(d.maps);
@@ -89,6 +103,10 @@ Prediction Predictor::predict(const cv::Mat& depth, int crop, double fx) const {
   for (grasp::DecodedGrasp g : d.per_bin) {
     g.rect = in.view.toImage(g.rect);
     p.per_bin.push_back(g);
+  }
+  for (grasp::DecodedGrasp g : d.runners_up) {
+    g.rect = in.view.toImage(g.rect);
+    p.runners_up.push_back(g);
   }
   return p;
 }

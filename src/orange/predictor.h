@@ -25,6 +25,8 @@ struct Prediction {
   std::vector<cv::Mat> final_quality;       // per bin, network pixels; ORANGE only
   std::optional<grasp::DecodedGrasp> best;  // camera pixels; empty when GG-CNN finds no peak
   std::vector<grasp::DecodedGrasp> per_bin;  // camera pixels, one per bin; ORANGE only
+  // Camera pixels: each bin's next peaks after its best (Predictor::keepPeaks); ORANGE only.
+  std::vector<grasp::DecodedGrasp> runners_up;
 };
 
 // Who runs the forward pass: a chain of oneDNN primitives built once from the weights (the
@@ -50,10 +52,15 @@ class Predictor {
   // no fx.
   Prediction predict(const cv::Mat& depth, int crop = -1, double fx = 0) const;
 
+  // ORANGE heads: which grasps each bin offers, in network pixels (grasp::PeakOptions; the
+  // default is the paper's one a bin). Throws orangesim::Error for none or a negative distance.
+  void keepPeaks(const grasp::PeakOptions& peaks);
+
  private:
   struct Plan;  // the oneDNN plan (predictor.cc)
   const Model& model_;
   std::shared_ptr<Plan> plan_;
+  grasp::PeakOptions peaks_;
 };
 
 }  // namespace orangesim::orange

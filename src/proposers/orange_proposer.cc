@@ -10,6 +10,8 @@ OrangeProposer::OrangeProposer(std::shared_ptr<const orange::Model> model, std::
       folder_(std::move(folder)),
       predictor_(std::make_unique<orange::Predictor>(*model_, threads, precision)) {}
 
+void OrangeProposer::keepPeaks(const grasp::PeakOptions& peaks) { predictor_->keepPeaks(peaks); }
+
 std::unique_ptr<OrangeProposer> OrangeProposer::load(const std::string& folder, int threads) {
   return std::make_unique<OrangeProposer>(
       std::make_shared<const orange::Model>(orange::Model::load(folder)), folder, threads);
@@ -23,7 +25,11 @@ std::vector<grasp::DecodedGrasp> OrangeProposer::propose(const trial::DepthView&
   const int crop = orange::modelCrop(card, view.depth, view.camera.intrinsics().fx);
   if (!orange::cropSeesDepth(view.depth, crop)) return {};
   orange::Prediction p = predictor_->predict(view.depth, crop);
-  if (!p.per_bin.empty()) return std::move(p.per_bin);
+  if (!p.per_bin.empty()) {
+    std::vector<grasp::DecodedGrasp> out = std::move(p.per_bin);
+    out.insert(out.end(), p.runners_up.begin(), p.runners_up.end());
+    return out;
+  }
   if (p.best) return {*p.best};
   return {};
 }

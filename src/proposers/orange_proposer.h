@@ -24,8 +24,11 @@ class OrangeProposer : public trial::GraspProposer {
   // The model in `folder` (a model card and its weights); throws Error for a bad folder.
   static std::unique_ptr<OrangeProposer> load(const std::string& folder, int threads = 0);
 
+  // ORANGE heads: each bin's best grasp, then each bin's next peaks (keepPeaks).
   std::vector<grasp::DecodedGrasp> propose(const trial::DepthView& view) const override;
   std::string describe() const override { return "model " + folder_; }
+  // Which grasps each bin offers (orange::Predictor::keepPeaks); throws Error for none.
+  void keepPeaks(const grasp::PeakOptions& peaks);
 
   const orange::Model& model() const { return *model_; }
 

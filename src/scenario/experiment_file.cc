@@ -149,13 +149,28 @@ void readPaper(const Config& c, RobotExperiment& e) {
   }
 }
 
+// proposals {per_bin, min_distance, border}: which of the model's grasps each bin offers.
+void readProposals(const Config& c, RobotExperiment& e) {
+  const Config section = c.section("proposals");
+  section.allowOnly({"per_bin", "min_distance", "border"});
+  grasp::PeakOptions& p = e.proposals;
+  p.per_bin = section.integer("per_bin", p.per_bin);
+  p.distance = section.integer("min_distance", p.distance);
+  p.border = section.integer("border", p.border);
+  if (p.per_bin < 1 || p.per_bin > 50)
+    throw Error(section.where("per_bin") + ": must be 1 to 50 grasps a bin");
+  for (const char* key : {"min_distance", "border"})
+    if (section.integer(key, 0) < 0)
+      throw Error(section.where(key) + ": must be at least 0 pixels");
+}
+
 }  // namespace
 
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root) {
   const Config c = Config::load(path);
   c.allowOnly({"name", "objects", "arms", "trials", "seed", "model", "placement", "table",
                "object_friction", "settle_time", "approach", "grasp", "motion", "planning",
-               "physics", "hand", "judge", "paper"});
+               "physics", "hand", "judge", "proposals", "paper"});
   RobotExperiment e;
   readPlan(c, path, project_root, e);
   RobotTrialScenario base;
@@ -178,6 +193,7 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
     s.physics = readPhysics(c.section("physics"), physics);
     e.scenarios[arm] = s;
   }
+  readProposals(c, e);
   readPaper(c, e);
   return e;
 }

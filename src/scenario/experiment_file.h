@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp/decode.h"
 #include "scene/effector.h"
 #include "trial/robot_trial.h"
 
@@ -23,6 +24,9 @@ struct RobotExperiment {
   // phalanges); object_id is set per trial.
   std::map<scene::Effector, trial::RobotTrialScenario> scenarios;
   std::string model;  // model folder; "" for the shipped default
+  // The model's grasps offered to the arms (network pixels): the best of each orientation bin,
+  // then each bin's next peaks (orange::Predictor::keepPeaks). The default is the paper's one.
+  grasp::PeakOptions proposals;
   // The paper's successes per arm and object (in `objects` order), of paper_trials each.
   std::map<scene::Effector, std::vector<int>> paper;
   int paper_trials = 0;
@@ -35,8 +39,9 @@ struct RobotExperiment {
 // approach, opening_margin, side_clearance, low_pitch, low_clearance, palm_shift}}, motion
 // {close_time, lift, lift_speed, speed_fraction}, planning {planner, time_limit, resolution,
 // simplify, margin}, physics (both arms; the right arm's step is 1 ms unless given), hand,
-// judge, and paper {trials, left: [...], right: [...]} (successes per object, in the objects'
-// order). Throws Error naming file, line and key.
+// judge, proposals {per_bin, min_distance, border (network pixels)}, and paper {trials, left:
+// [...], right: [...]} (successes per object, in the objects' order). Throws Error naming file,
+// line and key.
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root);
 
 }  // namespace orangesim::scenario

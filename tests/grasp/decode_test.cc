@@ -62,10 +62,10 @@ TEST(DecodeOrange, TheFilterPrefersARegionToALonePixel) {
   m.graspability.at<float>(10, 80) = 1;
   m.occupancy[1].at<float>(10, 80) = 1;
   m.width[1].at<float>(10, 80) = 0.01;
-  const OrangeDecoding raw = decodeOrange(m, {150.0, 0});
+  const OrangeDecoding raw = decodeOrange(m, {150.0, 0, {}});
   EXPECT_EQ(raw.best.rect.center.row, 10);
   EXPECT_EQ(raw.best.rect.center.col, 80);
-  const OrangeDecoding filtered = decodeOrange(m, {150.0, 2.0});
+  const OrangeDecoding filtered = decodeOrange(m, {150.0, 2.0, {}});
   EXPECT_EQ(filtered.best.bin, 1);
   EXPECT_NEAR(filtered.best.rect.center.row, grasp.center.row, 1.0);
   EXPECT_NEAR(filtered.best.rect.center.col, grasp.center.col, 1.0);
@@ -74,6 +74,43 @@ TEST(DecodeOrange, TheFilterPrefersARegionToALonePixel) {
   // centre is the annotated opening.
   EXPECT_NEAR(filtered.best.rect.opening, grasp.opening, 0.5);
   EXPECT_LT(filtered.best.score, 0.8);  // the blurred final quality
+}
+
+// More grasps a bin for an arm that cannot reach the best: the next peak of the same bin, far from
+// the best; none from a bin that is zero everywhere, and none at all by default (the paper).
+TEST(DecodeOrange, KeepsEachBinsNextPeaks) {
+  MapBuilder builder(smallMaps());
+  OrangeMaps m;
+  const GraspRect grasp{{50, 40}, 0.0, 45, 12};
+  builder.buildOrange({grasp}, m);
+  m.quality[1] *= 0.8;
+  m.quality[1].at<float>(10, 80) = 0.95;
+  m.graspability.at<float>(10, 80) = 1;
+  m.occupancy[1].at<float>(10, 80) = 1;
+  EXPECT_TRUE(decodeOrange(m).runners_up.empty());
+  OrangeDecodeOptions o;
+  o.peaks.per_bin = 2;
+  o.peaks.distance = 10;
+  const OrangeDecoding d = decodeOrange(m, o);
+  EXPECT_EQ(d.per_bin[1].rect.center.row, 10);
+  ASSERT_EQ(d.runners_up.size(), 1u);
+  const DecodedGrasp& next = d.runners_up[0];
+  EXPECT_EQ(next.bin, 1);
+  EXPECT_NEAR(next.score, 0.8, 1e-6);
+  EXPECT_NEAR(next.rect.center.row, grasp.center.row, 12.0);
+  EXPECT_NEAR(next.rect.center.col, grasp.center.col, 12.0);
+  EXPECT_NEAR(angleDifference(next.rect.angle, grasp.angle), 0, 1e-5);
+  o.peaks.per_bin = 5;
+  for (const DecodedGrasp& g : decodeOrange(m, o).runners_up) {
+    EXPECT_EQ(g.bin, 1);
+    EXPECT_GT(std::max(std::abs(g.rect.center.row - 10), std::abs(g.rect.center.col - 80)), 10);
+  }
+  // A border of 12 px leaves the spike out: the bin's best is the grasp's region.
+  o.peaks.border = 12;
+  const OrangeDecoding inner = decodeOrange(m, o);
+  EXPECT_NEAR(inner.per_bin[1].score, 0.8, 1e-6);
+  EXPECT_NEAR(inner.per_bin[1].rect.center.row, grasp.center.row, 12.0);
+  for (const DecodedGrasp& g : inner.runners_up) EXPECT_GE(g.rect.center.row, 12);
 }
 
 TEST(GaussianAt, MatchesTheFullBlur) {

@@ -52,6 +52,38 @@ TEST(Predictor, OrangeGivesPerBinMapsAndGraspsInCameraPixels) {
   EXPECT_NEAR(p.best->rect.opening, in_map.rect.opening / p.view.scale, 1e-9);
 }
 
+// More grasps a bin: the per-bin best stay the paper's, the next peaks come in camera pixels as
+// the decoding of the same maps gives them, and a request for none is an error.
+TEST(Predictor, KeepsEachBinsNextPeaksInCameraPixels) {
+  torch::manual_seed(2);
+  ModelCard card;
+  card.network = {Backbone::kGgCnn2, Heads::kOrange, 3, 16};
+  card.input_size = 96;
+  const Model model(card);
+  Predictor predictor(model, 1);
+  const Prediction one = predictor.predict(cameraDepth(), 400);
+  EXPECT_TRUE(one.runners_up.empty());
+  const grasp::PeakOptions peaks{3, 8, 4};
+  predictor.keepPeaks(peaks);
+  const Prediction more = predictor.predict(cameraDepth(), 400);
+  ASSERT_EQ(more.per_bin.size(), 3u);
+  EXPECT_LE(more.runners_up.size(), 6u);
+  EXPECT_FALSE(more.runners_up.empty());
+  grasp::OrangeDecodeOptions o;
+  o.width_scale = card.width_scale;
+  o.peaks = peaks;
+  const grasp::OrangeDecoding in_map = grasp::decodeOrange(more.maps, o);
+  ASSERT_EQ(in_map.runners_up.size(), more.runners_up.size());
+  for (std::size_t i = 0; i < in_map.runners_up.size(); ++i) {
+    const grasp::GraspRect r = more.view.toImage(in_map.runners_up[i].rect);
+    EXPECT_NEAR(more.runners_up[i].rect.center.row, r.center.row, 1e-9);
+    EXPECT_NEAR(more.runners_up[i].rect.center.col, r.center.col, 1e-9);
+    EXPECT_EQ(more.runners_up[i].bin, in_map.runners_up[i].bin);
+  }
+  EXPECT_THROW(predictor.keepPeaks({0, 8, 0}), Error);
+  EXPECT_THROW(predictor.keepPeaks({2, -1, 0}), Error);
+}
+
 TEST(Predictor, GgcnnHeadsUseTheBaselinesDecoding) {
   ModelCard card;
   card.network = {Backbone::kGgCnn2, Heads::kGgCnn, 1, 16};

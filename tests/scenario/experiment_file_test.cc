@@ -56,6 +56,18 @@ TEST(ExperimentFile, BadExperimentFilesNameTheirMistake) {
               ::testing::ThrowsMessage<Error>(HasSubstr("placement.toward_arm")));
   EXPECT_THAT([&] { load("objects: [016_pear]\ngrasp: {right: {low_pitch: 2}}\n"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("grasp.right.low_pitch")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\nproposals: {per_bin: 0}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("proposals.per_bin")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\nproposals: {peaks: 3}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("peaks")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\nproposals: {border: -1}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("proposals.border")));
+  const RobotExperiment e =
+      load("objects: [016_pear]\nproposals: {per_bin: 4, min_distance: 6, border: 3}\n");
+  EXPECT_EQ(e.proposals.per_bin, 4);
+  EXPECT_EQ(e.proposals.distance, 6);
+  EXPECT_EQ(e.proposals.border, 3);
+  EXPECT_EQ(load("objects: [016_pear]\n").proposals.per_bin, 1);  // the paper's one grasp a bin
 }
 
 // toward_arm puts the object on the executing arm's side: +y for the left arm, -y for the right.
