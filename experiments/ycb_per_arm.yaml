@@ -1,7 +1,7 @@
 # The paper's robot experiment: the five YCB objects, five trials each, for the left arm (parallel
 # gripper) and the right arm (underactuated hand). Each trial places the object in front of the
 # robot with a random yaw and up to 3 cm of position noise; the head camera looks at it, the
-# shipped ORANGE model (models/default) proposes the best grasp of each orientation bin, the arm
+# shipped ORANGE model (models/default) proposes the best grasps of each orientation bin, the arm
 # plans torso and arm to the best feasible one, grasps, lifts it 0.2 m and must hold it for 10 s.
 # Run: build/orangesim run experiments/ycb_per_arm.yaml --jobs 2   (results/ycb_per_arm/)
 name: ycb_per_arm
@@ -28,6 +28,11 @@ approach: {along: ray, speed: 0.05}
 grasp: {right: {approach: side, low_pitch: 0.8, low_clearance: 0.04}}
 motion: {close_time: 1.5, lift: 0.2, lift_speed: 0.05}
 planning: {planner: rrtconnect, time_limit: 1.0, margin: 0.01}
+# The model offers each arm more than the paper's best grasp of each bin: each bin's five highest
+# peaks, more than 10 network pixels apart and 8 from the crop's edge, best first. Chosen on seeds
+# 1-3 (docs/RESULTS.md, "More grasps a bin"): the gripper held 16.3 of 25 on average, against 11.3
+# with one a bin.
+proposals: {per_bin: 5, min_distance: 10, border: 8}
 judge: {hold_time: 10.0}
 # The paper's successes per object (same order as objects), of 5 trials each.
 paper:

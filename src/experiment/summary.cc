@@ -17,6 +17,7 @@ const char* const kReasons[] = {"held",        "no_feasible_grasp", "plan_failed
 struct Tally {
   int trials = 0, successes = 0;
   std::map<std::string, int> reasons;
+  int executed = 0, on_object = 0;  // executed grasps whose head-camera record says what they saw
 };
 
 std::map<std::pair<Effector, std::string>, Tally> tally(const RobotRunSummary& s) {
@@ -26,6 +27,10 @@ std::map<std::pair<Effector, std::string>, Tally> tally(const RobotRunSummary& s
     ++k.trials;
     k.successes += t.success;
     ++k.reasons[t.reason];
+    if (!t.executed_sees.empty()) {
+      ++k.executed;
+      k.on_object += t.executed_sees == "object";
+    }
   }
   return out;
 }
@@ -91,6 +96,16 @@ std::string outcomeTable(const scenario::RobotExperiment& e, const Tallies& t) {
     }
     md += "\n";
   }
+  // The world's truth about the pictures: the head camera's ray through each executed grasp's
+  // centre meets the object, or something else first (the table beside it, say).
+  md += "| executed grasps centred on the object |";
+  for (Effector arm : e.arms) {
+    int executed = 0, on_object = 0;
+    for (const auto& [key, k] : t)
+      if (key.first == arm) executed += k.executed, on_object += k.on_object;
+    md += fmt::format(" {}/{} |", on_object, executed);
+  }
+  md += "\n";
   return md;
 }
 

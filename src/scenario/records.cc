@@ -31,6 +31,7 @@ nlohmann::json toJson(const trial::RobotTrialRecord& r) {
                {"width_px", c.rect.opening},
                {"score", c.score},
                {"placed", c.placed},
+               {"sees", c.sees},
                {"arms", arms}};
     if (c.placed) {
       const Eigen::Vector3d t = c.tcp.translation(), a = c.tcp.rotation().col(0),
@@ -53,6 +54,7 @@ nlohmann::json toJson(const trial::RobotTrialRecord& r) {
             {"object_yaw_rad", r.object_yaw},
             {"candidates", candidates},
             {"executed_bin", r.executed_bin},
+            {"executed_candidate", r.executed_candidate},
             {"success", r.success},
             {"reason", r.reason},
             {"detail", r.detail},
@@ -77,6 +79,9 @@ TrialResult trialResultFromJson(const nlohmann::json& j) {
   t.seed = j.at("seed").get<std::uint64_t>();
   t.success = j.at("success").get<bool>();
   t.reason = j.at("reason").get<std::string>();
+  const int executed = j.value("executed_candidate", -1);
+  if (executed >= 0 && std::size_t(executed) < j.at("candidates").size())
+    t.executed_sees = j.at("candidates").at(std::size_t(executed)).value("sees", "");
   const nlohmann::json& s = j.at("times_s");
   t.settle_seconds = s.at("settle");
   t.render_seconds = s.at("render");

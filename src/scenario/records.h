@@ -27,6 +27,9 @@ struct TrialResult {
   std::uint64_t seed = 0;
   bool success = false;
   std::string reason;
+  // What the head camera's ray through the executed grasp's centre met first ("object",
+  // "table", ...): "" when no grasp was executed, or for records written before it was kept.
+  std::string executed_sees;
   double settle_seconds = 0, render_seconds = 0, propose_seconds = 0, plan_seconds = 0,
          execute_seconds = 0, wall_seconds = 0, sim_seconds = 0;
 };

@@ -204,6 +204,17 @@ void World::checkHealth() const {
   }
 }
 
+std::optional<RayHit> World::firstHit(const Eigen::Vector3d& from,
+                                      const Eigen::Vector3d& to) const {
+  const btVector3 a = toBt(from), b = toBt(to);
+  btCollisionWorld::ClosestRayResultCallback hit(a, b);
+  impl_->world.rayTest(a, b, hit);
+  if (!hit.hasHit()) return std::nullopt;
+  const auto owner = impl_->owners.find(hit.m_collisionObject);
+  if (owner == impl_->owners.end()) return std::nullopt;
+  return RayHit{owner->second.first, owner->second.second, toEigen(hit.m_hitPointWorld)};
+}
+
 std::vector<ContactPoint> World::contacts(const std::string& body_a,
                                           const std::string& body_b) const {
   std::vector<ContactPoint> out;

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ class SimulationError : public Error {
 };
 
 // One contact point between two colliders, world frame.
+struct RayHit {
+  std::string body, link;  // link "" for a static box or a body's base collider
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // m, world
+};
+
 struct ContactPoint {
   std::string body_a, link_a, body_b, link_b;
   Eigen::Vector3d position;  // m, on body b
@@ -79,6 +85,10 @@ class World {
   // Current contacts, optionally only those between two bodies (by name; "" = any).
   std::vector<ContactPoint> contacts(const std::string& body_a = "",
                                      const std::string& body_b = "") const;
+
+  // The first collider the segment from `from` to `to` (world, m) meets, as of the last step;
+  // nullopt where it meets none.
+  std::optional<RayHit> firstHit(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
 
   // Solver iterations per solved island and step, mean since construction: how well warm
   // starting works (at most settings().solver_iterations).

@@ -62,7 +62,6 @@ struct RobotTrials::Stages {
   sim::Body& robot;
   sim::Body& object;
   RobotTrialRecord& record;
-  std::size_t executed = 0;  // the executed candidate's index in record.candidates
 
   // The head turns to the object, and everything holds still while it settles.
   void settle() {
@@ -74,6 +73,16 @@ struct RobotTrials::Stages {
     sim::ParallelGripperController gripper(world, robot, scene::kLeftFingerJoint,
                                            scene::kRightFingerJoint);
     world.stepFor(sc.settle_time);
+  }
+
+  // What the camera's ray through a pixel meets first in the world (BinCandidate::sees).
+  std::string seenAt(const DepthView& view, const grasp::GraspRect& rect) const {
+    const Eigen::Vector3d eye = view.camera.worldFromOptical().translation();
+    const Eigen::Vector3d ahead = view.camera.deproject(rect.center.col, rect.center.row, 1.0);
+    const std::optional<sim::RayHit> hit = world.firstHit(eye, eye + 5.0 * (ahead - eye));
+    if (!hit) return "";
+    if (hit->body == names::kBody) return "robot/" + hit->link;
+    return hit->body;
   }
 
   // Each grasp in 3-D for each arm, and what each arm can make of it; the motion of the executing
@@ -97,6 +106,7 @@ struct RobotTrials::Stages {
       c.bin = g.bin;
       c.rect = g.rect;
       c.score = g.score;
+      c.sees = seenAt(view, g.rect);
       // The executing arm's placement is the candidate's record; the other arm's feasibility is
       // judged on its own placement.
       for (Effector arm : {sc.arm, otherArm(sc.arm)}) {
@@ -120,7 +130,7 @@ struct RobotTrials::Stages {
         if (wanted && c.arms[arm].feasible) {
           chosen = m;
           record.executed_bin = c.bin;
-          executed = record.candidates.size();
+          record.executed_candidate = int(record.candidates.size());
         }
       }
       record.candidates.push_back(c);
@@ -221,8 +231,9 @@ void RobotTrials::drawPictures(const RobotTrialRecord& record, const sim::World&
                                TrialImages& images) {
   if (!images.head_depth.empty()) {
     std::vector<DrawnGrasp> drawn;
-    for (const BinCandidate& c : record.candidates)
-      drawn.push_back({c.rect, c.bin, c.bin == record.executed_bin});
+    for (std::size_t i = 0; i < record.candidates.size(); ++i)
+      drawn.push_back({record.candidates[i].rect, record.candidates[i].bin,
+                       int(i) == record.executed_candidate});
     images.grasps = drawGraspsOnDepth(images.head_depth, drawn);
   }
   images.final_frame = sideView(*side_, world);
@@ -281,7 +292,7 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
     if (!chosen) {
       s.noFeasibleGrasp();
     } else {
-      s.execute(*chosen, record.candidates[s.executed]);
+      s.execute(*chosen, record.candidates[std::size_t(record.executed_candidate)]);
     }
     record.execute_seconds = secondsSince(t);
   } catch (const sim::SimulationError& e) {

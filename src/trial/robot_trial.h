@@ -1,6 +1,6 @@
 // trial: the paper's robot trial, stage by stage. The robot stands at the table with one object
 // on it (scene/), turns its head camera to the object and renders it; a grasp proposer gives the
-// best grasp of each orientation bin (perception.h); each grasp is placed in the world for each
+// best grasps of each orientation bin (perception.h); each grasp is placed in the world for each
 // arm (arm_grasp.h: the gripper on the left arm, the hand's power grasp on the right); each arm
 // keeps the ones it can reach (feasibility.h: IK, an OMPL plan of torso and arm, a straight
 // approach and lift); the arm under test executes its best feasible one (arm_motion.h, then
@@ -66,6 +66,10 @@ struct BinCandidate {
   Pose tcp = Pose::Identity();  // gripper convention: x approach, y closing (world)
   double opening = 0;           // m
   std::map<scene::Effector, ArmFeasibility> arms;
+  // What the head camera's ray through the rectangle's centre meets first: "object", "table",
+  // a robot link ("robot/<link>"), or "" for nothing. The world's truth, for the record and the
+  // pictures' tally; nothing that chooses a grasp reads it.
+  std::string sees;
 };
 
 struct RobotTrialRecord {
@@ -77,6 +81,7 @@ struct RobotTrialRecord {
   double object_yaw = 0;                                      // rad, as placed
   std::vector<BinCandidate> candidates;
   int executed_bin = -1;
+  int executed_candidate = -1;  // its index in `candidates`; -1 when none was executed
   bool success = false;
   // "held", "no_feasible_grasp", "plan_failed", "missed", "knocked_off" (pushed off the table
   // before the lift), "slipped", "dropped", "sim_error"

@@ -52,16 +52,23 @@ TEST(DecodeOrange, OccupancyAndGraspabilityGateTheQuality) {
 // A network's ragged map: a lone spike off the grasp beats the grasp's region pixel by pixel.
 // The raw argmax (the paper) takes the spike; the filter takes the region's centre, and reads the
 // angle and the opening there.
-TEST(DecodeOrange, TheFilterPrefersARegionToALonePixel) {
+// kRegion's maps with its bin's quality at 0.8 and a lone spike of 0.95 at (10, 80), far from it.
+const GraspRect kRegion{{50, 40}, 0.0, 45, 12};
+OrangeMaps regionAndSpike() {
   MapBuilder builder(smallMaps());
   OrangeMaps m;
-  const GraspRect grasp{{50, 40}, 0.0, 45, 12};
-  builder.buildOrange({grasp}, m);
+  builder.buildOrange({kRegion}, m);
   m.quality[1] *= 0.8;
   m.quality[1].at<float>(10, 80) = 0.95;
   m.graspability.at<float>(10, 80) = 1;
   m.occupancy[1].at<float>(10, 80) = 1;
   m.width[1].at<float>(10, 80) = 0.01;
+  return m;
+}
+
+TEST(DecodeOrange, TheFilterPrefersARegionToALonePixel) {
+  const OrangeMaps m = regionAndSpike();
+  const GraspRect& grasp = kRegion;
   const OrangeDecoding raw = decodeOrange(m, {150.0, 0, {}});
   EXPECT_EQ(raw.best.rect.center.row, 10);
   EXPECT_EQ(raw.best.rect.center.col, 80);
@@ -79,14 +86,8 @@ TEST(DecodeOrange, TheFilterPrefersARegionToALonePixel) {
 // More grasps a bin for an arm that cannot reach the best: the next peak of the same bin, far from
 // the best; none from a bin that is zero everywhere, and none at all by default (the paper).
 TEST(DecodeOrange, KeepsEachBinsNextPeaks) {
-  MapBuilder builder(smallMaps());
-  OrangeMaps m;
-  const GraspRect grasp{{50, 40}, 0.0, 45, 12};
-  builder.buildOrange({grasp}, m);
-  m.quality[1] *= 0.8;
-  m.quality[1].at<float>(10, 80) = 0.95;
-  m.graspability.at<float>(10, 80) = 1;
-  m.occupancy[1].at<float>(10, 80) = 1;
+  const OrangeMaps m = regionAndSpike();
+  const GraspRect& grasp = kRegion;
   EXPECT_TRUE(decodeOrange(m).runners_up.empty());
   OrangeDecodeOptions o;
   o.peaks.per_bin = 2;

@@ -25,11 +25,17 @@ cv::Mat cameraDepth() {
   return depth;
 }
 
-TEST(Predictor, OrangeGivesPerBinMapsAndGraspsInCameraPixels) {
+// An untrained GG-CNN2 with three ORANGE bins and a 96-pixel input, the same weights each time.
+ModelCard untrainedOrangeCard() {
   torch::manual_seed(2);
   ModelCard card;
   card.network = {Backbone::kGgCnn2, Heads::kOrange, 3, 16};
   card.input_size = 96;
+  return card;
+}
+
+TEST(Predictor, OrangeGivesPerBinMapsAndGraspsInCameraPixels) {
+  const ModelCard card = untrainedOrangeCard();
   const Model model(card);
   const Predictor predictor(model, 1);
   const Prediction p = predictor.predict(cameraDepth(), 400);
@@ -55,10 +61,7 @@ TEST(Predictor, OrangeGivesPerBinMapsAndGraspsInCameraPixels) {
 // More grasps a bin: the per-bin best stay the paper's, the next peaks come in camera pixels as
 // the decoding of the same maps gives them, and a request for none is an error.
 TEST(Predictor, KeepsEachBinsNextPeaksInCameraPixels) {
-  torch::manual_seed(2);
-  ModelCard card;
-  card.network = {Backbone::kGgCnn2, Heads::kOrange, 3, 16};
-  card.input_size = 96;
+  const ModelCard card = untrainedOrangeCard();
   const Model model(card);
   Predictor predictor(model, 1);
   const Prediction one = predictor.predict(cameraDepth(), 400);
