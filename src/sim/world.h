@@ -26,12 +26,13 @@ class SimulationError : public Error {
   using Error::Error;
 };
 
-// One contact point between two colliders, world frame.
+// Where a ray meets a collider first (World::firstHit).
 struct RayHit {
   std::string body, link;  // link "" for a static box or a body's base collider
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // m, world
 };
 
+// One contact point between two colliders, world frame.
 struct ContactPoint {
   std::string body_a, link_a, body_b, link_b;
   Eigen::Vector3d position;  // m, on body b
