@@ -19,7 +19,7 @@ struct DecodedOutputs {
   std::vector<cv::Mat> final_quality;           // ORANGE only, per bin
   std::optional<grasp::DecodedGrasp> best;      // empty when GG-CNN finds no peak
   std::vector<grasp::DecodedGrasp> per_bin;     // ORANGE only
-  std::vector<grasp::DecodedGrasp> runners_up;  // ORANGE only, with peaks_per_bin > 1
+  std::vector<grasp::DecodedGrasp> runners_up;  // ORANGE only, with peaks.per_bin > 1
 };
 
 // `peaks`: which grasps each ORANGE bin offers (the default: the paper's one).
