@@ -85,7 +85,8 @@ OrangeDecoding decodeOrange(const OrangeMaps& maps, const OrangeDecodeOptions& o
     int kept = 1;
     for (const cv::Point& p :
          findPeaks(q, options.peaks.distance, 0.0, options.peaks.per_bin, border)) {
-      if (p == at || kept == options.peaks.per_bin) continue;
+      if (kept == options.peaks.per_bin) break;
+      if (p == at) continue;
       out.runners_up.push_back(orangeGraspAt(maps, b, p.y, p.x, q.at<float>(p), options));
       ++kept;
     }

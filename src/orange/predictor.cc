@@ -100,14 +100,11 @@ Prediction Predictor::predict(const cv::Mat& depth, int crop, double fx) const {
     d.best->rect = in.view.toImage(d.best->rect);
     p.best = d.best;
   }
-  for (grasp::DecodedGrasp g : d.per_bin) {
-    g.rect = in.view.toImage(g.rect);
-    p.per_bin.push_back(g);
-  }
-  for (grasp::DecodedGrasp g : d.runners_up) {
-    g.rect = in.view.toImage(g.rect);
-    p.runners_up.push_back(g);
-  }
+  // Network pixels to camera pixels, in place.
+  for (auto* grasps : {&d.per_bin, &d.runners_up})
+    for (grasp::DecodedGrasp& g : *grasps) g.rect = in.view.toImage(g.rect);
+  p.per_bin = std::move(d.per_bin);
+  p.runners_up = std::move(d.runners_up);
   return p;
 }
 

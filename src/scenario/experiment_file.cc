@@ -159,9 +159,8 @@ void readProposals(const Config& c, RobotExperiment& e) {
   p.border = section.integer("border", p.border);
   if (p.per_bin < 1 || p.per_bin > 50)
     throw Error(section.where("per_bin") + ": must be 1 to 50 grasps a bin");
-  for (const char* key : {"min_distance", "border"})
-    if (section.integer(key, 0) < 0)
-      throw Error(section.where(key) + ": must be at least 0 pixels");
+  if (p.distance < 0) throw Error(section.where("min_distance") + ": must be at least 0 pixels");
+  if (p.border < 0) throw Error(section.where("border") + ": must be at least 0 pixels");
 }
 
 }  // namespace
