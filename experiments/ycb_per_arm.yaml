@@ -33,6 +33,10 @@ planning: {planner: rrtconnect, time_limit: 1.0, margin: 0.01}
 # 1-3 (docs/RESULTS.md, "More grasps a bin"): the gripper held 16.3 of 25 on average, against 11.3
 # with one a bin.
 proposals: {per_bin: 5, min_distance: 10, border: 8}
+# The head camera reads its depth through a structured-light sensor model (render/depth_noise.h:
+# disparity noise and steps, holes at depth edges), as the paper's robot looked through one; each
+# trial draws its own errors. noise: false gives the renderer's perfect depth.
+camera: {noise: true}
 judge: {hold_time: 10.0}
 # The paper's successes per object (same order as objects), of 5 trials each.
 paper:

@@ -54,10 +54,10 @@ Table accuracyTable(const grasp::Accuracy& accuracy, double custom_iou, long cus
 }
 
 void runModelEval(const EvalArgs& a) {
-  const grasp::Dataset dataset = a.dataset.open();
   const std::string model_folder = modelFolderOrDefault(a.model);
   orange::Model model = orange::Model::load(model_folder);
   a.decode.apply(model.card());
+  const grasp::Dataset dataset = a.dataset.open(model.card().input_depth);
   // "all" needs no split (a dataset of other objects than the training set's, say).
   std::vector<int> indices(dataset.size());
   std::iota(indices.begin(), indices.end(), 0);
@@ -126,6 +126,7 @@ void addEvalCommand(CLI::App& app) {
                                      "Score a model's or any predicted grasps against a dataset "
                                      "(IoU 0.25/0.30/0.50)");
   args->dataset.add(*sub);
+  args->dataset.addDepth(*sub);
   sub->add_option("--model", args->model,
                   "a model folder: run it on --split of the dataset (the default without "
                   "--predictions: models/default)")

@@ -31,9 +31,25 @@ void DatasetFlags::add(CLI::App& sub) {
       ->capture_default_str();
 }
 
-grasp::Dataset DatasetFlags::open() const {
-  if (format == "auto") return grasp::Dataset::open(folder);
-  return grasp::Dataset::open(folder, grasp::parseDatasetFormat(format));
+void DatasetFlags::addDepth(CLI::App& sub) {
+  sub.add_option("--depth", depth,
+                 "the images' depth: perfect, stereo (the sensor's, _stereo_depth.tiff), or model "
+                 "(the one the model was trained on, input_depth in its card)")
+      ->check(CLI::IsMember({"model", "perfect", "stereo"}))
+      ->capture_default_str();
+}
+
+grasp::Dataset DatasetFlags::open(grasp::DepthSource model_depth) const {
+  grasp::Dataset d = format == "auto"
+                         ? grasp::Dataset::open(folder)
+                         : grasp::Dataset::open(folder, grasp::parseDatasetFormat(format));
+  useDepth(d, model_depth);
+  return d;
+}
+
+void DatasetFlags::useDepth(grasp::Dataset& d, grasp::DepthSource model_depth) const {
+  if (d.format() == grasp::DatasetFormat::kCornell && depth == "model") return;
+  d.useDepth(depth == "model" ? model_depth : grasp::parseDepthSource(depth));
 }
 
 void MetricFlags::add(CLI::App& sub) {

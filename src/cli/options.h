@@ -25,9 +25,16 @@ std::string modelFolderOrDefault(const std::string& given);
 struct DatasetFlags {
   std::string folder;
   std::string format = "auto";
+  std::string depth = "model";  // with addDepth: perfect, stereo, or the model's own
 
   void add(CLI::App& sub);
-  grasp::Dataset open() const;
+  // --depth, for the commands that run a model on the images.
+  void addDepth(CLI::App& sub);
+  // The set, reading the depth --depth names: "model" is `model_depth`, the depth the model
+  // that will see the images was trained on.
+  grasp::Dataset open(grasp::DepthSource model_depth = grasp::DepthSource::kPerfect) const;
+  // Sets an open set's depth as open() does.
+  void useDepth(grasp::Dataset& d, grasp::DepthSource model_depth) const;
 };
 
 // --iou-method and --hit, parsed into grasp::MatchOptions and grasp::HitRule.

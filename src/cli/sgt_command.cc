@@ -32,7 +32,7 @@ struct SgtArgs {
 
 // The proposer the flags name: the oracle, a prediction file, or a model (the shipped one when
 // none is named); a model's training split is written to `split`.
-std::unique_ptr<trial::GraspProposer> proposerOf(const SgtArgs& a, const grasp::Dataset& dataset,
+std::unique_ptr<trial::GraspProposer> proposerOf(const SgtArgs& a, grasp::Dataset& dataset,
                                                  grasp::SplitOptions& split) {
   const int methods = int(!a.model.empty()) + int(!a.predictions.empty()) + int(a.oracle);
   if (methods > 1) throw Error("sgt: give at most one of --model, --predictions and --oracle");
@@ -44,6 +44,7 @@ std::unique_ptr<trial::GraspProposer> proposerOf(const SgtArgs& a, const grasp::
   auto model = std::make_shared<orange::Model>(orange::Model::load(folder));
   a.decode.apply(model->card());
   split = model->card().trainingSplit();
+  a.dataset.useDepth(dataset, model->card().input_depth);
   return std::make_unique<proposers::OrangeProposer>(model, folder, a.threads,
                                                      orange::parsePrecision(a.precision));
 }
@@ -64,7 +65,8 @@ void writeSgtFiles(const std::string& out, const dataset::SgtSummary& s, const s
 }
 
 void runSgtCommand(const SgtArgs& a) {
-  const grasp::Dataset dataset = a.dataset.open();
+  // The perfect depth for the oracle and prediction files, the model's own for a model.
+  grasp::Dataset dataset = a.dataset.open();
   grasp::SplitOptions split;
   const std::unique_ptr<trial::GraspProposer> proposer = proposerOf(a, dataset, split);
   std::vector<int> indices;
@@ -94,6 +96,7 @@ void addSgtCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "sgt", "Simulated grasp test: execute one grasp per image of a generated dataset");
   args->dataset.add(*sub);
+  args->dataset.addDepth(*sub);
   sub->add_option("--model", args->model,
                   "a model folder: its best grasp per image (the default: models/default)")
       ->check(CLI::ExistingDirectory);

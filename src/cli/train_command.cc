@@ -15,7 +15,8 @@ namespace {
 
 struct TrainArgs {
   orange::TrainOptions o;
-  std::string backbone = "ggcnn2", maps = "orange", schedule = "plateau", precision = "fp32";
+  std::string backbone = "ggcnn2", maps = "orange", schedule = "plateau", precision = "fp32",
+              depth = "perfect";
   double width_scale = 0;  // 0: 150 px at S = 320, scaled to S (ORANGE.md)
   std::vector<double> split{0.8, 0.1};
   bool no_regression = false, no_orientation = false, no_graspability = false, no_attention = false,
@@ -26,6 +27,7 @@ void runTrain(TrainArgs& a) {
   orange::TrainOptions& o = a.o;
   o.card.network.backbone = orange::parseBackbone(a.backbone);
   o.card.network.heads = orange::parseHeads(a.maps);
+  o.card.input_depth = grasp::parseDepthSource(a.depth);
   o.card.width_scale = a.width_scale > 0 ? a.width_scale : 150.0 * o.card.input_size / 320;
   o.card.soft_quality = !a.binary_q;
   o.card.jaw = a.max_jaw ? grasp::JawChoice::kLargest : grasp::JawChoice::kSmallest;
@@ -81,6 +83,11 @@ void addNetworkOptions(CLI::App* sub, TrainArgs& a) {
                   "set's camera.json), so that the model sees one scale through any camera; 0: "
                   "--crop pixels")
       ->check(CLI::Range(0.0, 5.0))
+      ->capture_default_str();
+  sub->add_option("--depth", a.depth,
+                  "the images' depth to train on: perfect (_perfect_depth.tiff) or stereo (the "
+                  "sensor's, _stereo_depth.tiff); the card keeps it for eval and sgt")
+      ->check(CLI::IsMember({"perfect", "stereo"}))
       ->capture_default_str();
   sub->add_option("--width-scale", a.width_scale,
                   "map pixels that W = 1 stands for (default: 150 at S = 320, scaled to S)");

@@ -125,9 +125,8 @@ std::string timeTable(const RobotRunSummary& s) {
   std::string md = "\n## Time per trial (mean, s)\n\n| phase | wall time |\n| --- | --- |\n";
   md += fmt::format("| build and settle | {:.3f} |\n| render the head camera | {:.3f} |\n",
                     settle / n, render / n);
-  md += fmt::format(
-      "| propose grasps (network) | {:.3f} |\n| IK and planning, both arms | {:.3f} |\n",
-      propose / n, plan / n);
+  md += fmt::format("| propose grasps (network) | {:.3f} |\n| IK and planning | {:.3f} |\n",
+                    propose / n, plan / n);
   md += fmt::format("| execute and hold (physics) | {:.3f} |\n| **trial** | **{:.3f}** |\n",
                     execute / n, wall / n);
   md += fmt::format("\nSimulated {:.1f} s per trial ({:.0f}x real time per process). ", sim / n,

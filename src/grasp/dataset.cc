@@ -78,6 +78,16 @@ DatasetFormat parseDatasetFormat(const std::string& name) {
   throw Error("unknown dataset format '" + name + "' (use jacquard or cornell)");
 }
 
+std::string toString(DepthSource source) {
+  return source == DepthSource::kStereo ? "stereo" : "perfect";
+}
+
+DepthSource parseDepthSource(const std::string& name) {
+  if (name == "perfect") return DepthSource::kPerfect;
+  if (name == "stereo") return DepthSource::kStereo;
+  throw Error("unknown depth '" + name + "' (use perfect or stereo)");
+}
+
 Dataset Dataset::open(const std::string& root) {
   if (!fs::is_directory(root)) throw Error("dataset folder " + root + " does not exist");
   for (DatasetFormat f : {DatasetFormat::kJacquard, DatasetFormat::kCornell}) {
@@ -124,7 +134,20 @@ cv::Mat Dataset::depth(std::size_t i) const {
   const Sample& s = samples_.at(i);
   if (s.depth.empty()) throw Error("sample " + s.name + " has no depth image next to " + s.grasps);
   if (format_ == DatasetFormat::kCornell) return inpaintDepth(readCornellPointCloudDepth(s.depth));
-  return readDepth(s.depth);
+  return readDepth(depth_source_ == DepthSource::kStereo ? s.stereo_depth : s.depth);
+}
+
+Dataset& Dataset::useDepth(DepthSource source) {
+  if (source == DepthSource::kStereo) {
+    if (format_ == DatasetFormat::kCornell)
+      throw Error(root_ + ": a Cornell set has one depth (its point clouds), no stereo depth");
+    for (const Sample& s : samples_)
+      if (s.stereo_depth.empty())
+        throw Error("the stereo depth was asked for, but " + s.name + " in " + root_ +
+                    " has no _stereo_depth.tiff beside " + s.grasps);
+  }
+  depth_source_ = source;
+  return *this;
 }
 
 cv::Size Dataset::imageSize(std::size_t i) const {

@@ -18,6 +18,13 @@ enum class DatasetFormat { kJacquard, kCornell };
 std::string toString(DatasetFormat format);
 DatasetFormat parseDatasetFormat(const std::string& name);
 
+// Which of a Jacquard image's depths to read: the renderer's perfect one (_perfect_depth.tiff) or
+// the sensor's (_stereo_depth.tiff: Jacquard's stereo reconstruction, or orangesim's
+// structured-light model of render/depth_noise.h). Cornell has one depth, the sensor's own.
+enum class DepthSource { kPerfect, kStereo };
+std::string toString(DepthSource source);               // "perfect" / "stereo"
+DepthSource parseDepthSource(const std::string& name);  // throws Error on anything else
+
 // The files of one image. Paths that the dataset does not have are empty.
 struct Sample {
   std::string name;    // file stem: "3_1a2b3c" (Jacquard), "pcd0101" (Cornell)
@@ -47,8 +54,13 @@ class Dataset {
   // The annotated rectangles of sample i in image pixels (all jaw sizes). Cornell rectangles
   // with NaN corners are skipped and counted in `skipped` when given.
   std::vector<GraspRect> grasps(std::size_t i, int* skipped = nullptr) const;
-  // Depth in metres; Cornell point clouds are inpainted as the reference pipelines do.
+  // Depth in metres, from the source useDepth chose (the perfect depth unless told); Cornell
+  // point clouds are inpainted as the reference pipelines do.
   cv::Mat depth(std::size_t i) const;
+  // Reads `source` from now on. Throws Error for the stereo depth of a Cornell set, or naming the
+  // first image that has no such file.
+  Dataset& useDepth(DepthSource source);
+  DepthSource depthSource() const { return depth_source_; }
   // The image size (width x height) without decoding the depth where the header allows.
   cv::Size imageSize(std::size_t i) const;
   // The camera's horizontal focal length (pixels) for sample i: from the scene file beside it
@@ -60,6 +72,7 @@ class Dataset {
  private:
   std::string root_;
   DatasetFormat format_ = DatasetFormat::kJacquard;
+  DepthSource depth_source_ = DepthSource::kPerfect;
   std::vector<Sample> samples_;
   std::map<std::string, int> by_name_;
 };

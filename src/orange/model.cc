@@ -40,6 +40,7 @@ nlohmann::json ModelCard::toJson() const {
           {"input_size", input_size},
           {"input_crop", input_crop},
           {"input_extent_m", input_extent},
+          {"input_depth", grasp::toString(input_depth)},
           {"width_scale", width_scale},
           {"decode_sigma", decode_sigma},
           {"soft_quality", soft_quality},
@@ -72,6 +73,7 @@ ModelCard ModelCard::fromJson(const nlohmann::json& j, const std::string& origin
     c.input_extent = j.value("input_extent_m", 0.0);
     if (!(c.input_extent >= 0 && c.input_extent < 10))
       throw Error("input_extent_m must be 0 (a pixel crop) or a side in metres");
+    c.input_depth = grasp::parseDepthSource(j.value("input_depth", std::string("perfect")));
     c.width_scale = j.value("width_scale", c.width_scale);
     c.decode_sigma = j.value("decode_sigma", c.decode_sigma);
     c.soft_quality = j.value("soft_quality", c.soft_quality);

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grasp/dataset.h"
 #include "grasp/maps.h"
 #include "grasp/split.h"
 #include "orange/loss_switches.h"
@@ -28,6 +29,9 @@ struct ModelCard {
   // the same scale through any camera. It needs the camera's focal length for every image.
   double input_extent = 0;
   double width_scale = 150.0;  // map pixels that W = 1 stands for
+  // The depth it was trained on: the renderer's perfect depth or a sensor's (a set's
+  // _stereo_depth.tiff). `eval` and `sgt` read a set's images of that kind unless told otherwise.
+  grasp::DepthSource input_depth = grasp::DepthSource::kPerfect;
   // ORANGE heads: GG-CNN's filter on each bin's maps before the argmax, in pixels (0: the paper's
   // raw argmax; grasp::OrangeDecodeOptions).
   double decode_sigma = 0;

@@ -101,7 +101,8 @@ class Trainer {
  public:
   explicit Trainer(const TrainOptions& o)
       : o_(o),
-        dataset_(grasp::Dataset::open(o.dataset)),
+        // The set, reading the depth the model trains on.
+        dataset_(std::move(grasp::Dataset::open(o.dataset).useDepth(o.card.input_depth))),
         split_(grasp::splitByObject(dataset_, o.split)),
         train_(spread(split_.train, o.max_train_images)),
         val_(spread(split_.val, o.max_val_images)),

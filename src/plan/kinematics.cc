@@ -152,7 +152,10 @@ IkResult solveIk(const KinematicChain& chain, const Pose& target, const JointVec
   result.best_position_error = result.best_angle_error = 1e300;
   double best_score = 1e300;
   const double lambda2 = o.damping * o.damping;
+  bool any_converged = false;
   for (int attempt = 0; attempt <= o.restarts; ++attempt) {
+    if (o.give_up_after > 0 && attempt >= o.give_up_after && !any_converged) break;
+    ++result.starts;
     JointVector q(chain.dof());
     if (attempt == 0) {
       q = start.cwiseMax(lower).cwiseMin(upper);
@@ -172,6 +175,7 @@ IkResult solveIk(const KinematicChain& chain, const Pose& target, const JointVec
         result.best_angle_error = da;
       }
       if (dp <= o.position_tolerance && da <= o.angle_tolerance) {
+        any_converged = true;
         bool is_new = true;
         for (const JointVector& s : result.solutions)
           is_new &= (s - q).cwiseAbs().maxCoeff() >= o.distinct;

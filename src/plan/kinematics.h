@@ -66,6 +66,10 @@ struct IkOptions {
   double position_tolerance = 5e-4;  // m
   double angle_tolerance = 5e-3;     // rad
   int max_solutions = 4;             // stop after this many distinct solutions
+  // Stop after this many starts when none of them has converged (accepted or not): a target
+  // that no start reaches is out of reach, and the remaining restarts would only confirm it.
+  // 0: run every restart.
+  int give_up_after = 0;
   double distinct = 0.2;  // rad (or m): solutions closer than this in every joint are one
   std::uint64_t seed = 1;
   // When set, a converged solution counts only if this accepts it (a collision check, say), so
@@ -77,6 +81,7 @@ struct IkResult {
   std::vector<JointVector> solutions;  // within limits and tolerances, the given start's first
   double best_position_error = 0;      // m, of the closest attempt (for "unreachable" reports)
   double best_angle_error = 0;         // rad
+  int starts = 0;                      // starts tried (the given one included)
   bool reached() const { return !solutions.empty(); }
 };
 

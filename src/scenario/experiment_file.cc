@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "core/error.h"
 #include "scenario/detail_fields.h"
@@ -27,7 +28,8 @@ ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
 
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
   c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance", "approach",
-               "opening_margin", "side_clearance", "low_pitch", "low_clearance", "palm_shift"});
+               "opening_margin", "side_clearance", "side_height", "side_centring", "low_pitch",
+               "low_clearance", "palm_shift"});
   g.pregrasp = c.number("pregrasp", g.pregrasp);
   g.min_pregrasp = c.number("min_pregrasp", g.min_pregrasp);
   g.placement.descent = c.number("descent", g.placement.descent);
@@ -36,6 +38,10 @@ ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
   if (c.has("approach")) g.aim.approach = parseApproachAxis(c, "approach");
   g.aim.opening_margin = c.number("opening_margin", g.aim.opening_margin);
   g.aim.side_clearance = c.number("side_clearance", g.aim.side_clearance);
+  g.aim.side_height = c.number("side_height", g.aim.side_height);
+  g.aim.side_centring = c.flag("side_centring", g.aim.side_centring);
+  if (!(g.aim.side_height >= 0 && g.aim.side_height <= 1))
+    throw Error(c.where("side_height") + ": must be a fraction of the height, 0 to 1");
   g.aim.low_pitch = c.number("low_pitch", g.aim.low_pitch);
   g.aim.low_clearance = c.number("low_clearance", g.aim.low_clearance);
   g.palm_shift = c.number("palm_shift", g.palm_shift);
@@ -127,12 +133,13 @@ void readMotionAndPlanning(const Config& c, RobotTrialScenario& base) {
   if (!(base.speed_fraction > 0 && base.speed_fraction <= 1))
     throw Error(motion.where("speed_fraction") + ": must be in (0, 1]");
   const Config planning = c.section("planning");
-  planning.allowOnly({"planner", "time_limit", "resolution", "simplify", "margin"});
+  planning.allowOnly({"planner", "time_limit", "resolution", "simplify", "margin", "other_arm"});
   base.planning.planner = planning.text("planner", base.planning.planner);
   base.planning.time_limit = planning.number("time_limit", base.planning.time_limit);
   base.planning.resolution = planning.number("resolution", base.planning.resolution);
   base.planning.simplify = planning.flag("simplify", base.planning.simplify);
   base.collision.margin = planning.number("margin", base.collision.margin);
+  base.other_arm = planning.flag("other_arm", base.other_arm);
   if (!(base.planning.time_limit > 0) || !(base.planning.resolution > 0))
     throw Error(c.where("planning") + ": time_limit and resolution must be positive");
 }
@@ -147,6 +154,28 @@ void readPaper(const Config& c, RobotExperiment& e) {
     for (double v : paper.numbers(scene::armName(arm), e.objects.size()))
       e.paper[arm].push_back(int(v));
   }
+}
+
+// camera {noise, baseline, disparity_sigma, disparity_step, edge_jump, edge_width, dropout}: the
+// head camera's sensor model (render/depth_noise.h), on unless noise is false.
+std::optional<render::DepthNoise> readCamera(const Config& c) {
+  const Config camera = c.section("camera");
+  camera.allowOnly({"noise", "baseline", "disparity_sigma", "disparity_step", "edge_jump",
+                    "edge_width", "dropout"});
+  render::DepthNoise n;
+  n.baseline = camera.number("baseline", n.baseline);
+  n.disparity_sigma = camera.number("disparity_sigma", n.disparity_sigma);
+  n.disparity_step = camera.number("disparity_step", n.disparity_step);
+  n.edge_jump = camera.number("edge_jump", n.edge_jump);
+  n.edge_width = camera.integer("edge_width", n.edge_width);
+  n.dropout = camera.number("dropout", n.dropout);
+  try {
+    n.check();
+  } catch (const Error& e) {
+    throw Error(c.where("camera") + ": " + e.what());
+  }
+  if (!camera.flag("noise", true)) return std::nullopt;
+  return n;
 }
 
 // proposals {per_bin, min_distance, border}: which of the model's grasps each bin offers.
@@ -167,9 +196,10 @@ void readProposals(const Config& c, RobotExperiment& e) {
 
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root) {
   const Config c = Config::load(path);
-  c.allowOnly({"name", "objects", "arms", "trials", "seed", "model", "placement", "table",
-               "object_friction", "settle_time", "approach", "grasp", "motion", "planning",
-               "physics", "hand", "judge", "proposals", "paper"});
+  c.allowOnly({"name",     "objects",   "arms",      "trials",          "seed",
+               "model",    "placement", "table",     "object_friction", "settle_time",
+               "approach", "grasp",     "motion",    "planning",        "physics",
+               "hand",     "judge",     "proposals", "camera",          "paper"});
   RobotExperiment e;
   readPlan(c, path, project_root, e);
   RobotTrialScenario base;
@@ -177,6 +207,7 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   base.table_height = robotTableHeight(c, base.table_height);
   base.object_friction = c.number("object_friction", -1.0);
   base.settle_time = c.number("settle_time", base.settle_time);
+  base.camera_noise = readCamera(c);
   readGrasps(c, base);
   readMotionAndPlanning(c, base);
   base.hand = readHand(c.section("hand"), base.hand);

@@ -95,6 +95,10 @@ std::vector<Pregrasp> pregrasps(const plan::KinematicChain& chain, PregraspCheck
   // Reaching a pre-grasp near the head and torso takes many starts: most solutions there put a
   // link into the body.
   ik.restarts = 150;
+  // But a pose that no start reaches at all is out of reach. In 20 trials of the robot experiment
+  // the first start to converge was the 72nd at the latest (and the first in 99 % of the solves
+  // that converged), while 3,177 solves converged in none of their 151 starts.
+  ik.give_up_after = 80;
   ik.accept = [&](const plan::JointVector& q) {
     std::optional<Pregrasp> p = check(q, rejection);
     if (p) accepted.push_back(std::move(*p));

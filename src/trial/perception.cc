@@ -20,8 +20,10 @@ std::optional<grasp::DecodedGrasp> bestProposal(const GraspProposer& proposer,
 }
 
 DepthView captureView(render::DepthCamera& camera, const sim::World& world,
-                      const Pose& world_from_optical) {
-  const render::Frame frame = camera.capture(world, world_from_optical);
+                      const Pose& world_from_optical,
+                      const std::optional<render::DepthNoise>& noise, std::uint64_t noise_seed) {
+  render::Frame frame = camera.capture(world, world_from_optical);
+  if (noise) frame.depth = render::noisyDepth(frame.depth, camera.intrinsics(), *noise, noise_seed);
   const cv::Mat depth =
       cv::Mat(frame.height, frame.width, CV_32F, const_cast<float*>(frame.depth.data())).clone();
   return {depth, render::Camera(camera.intrinsics(), world_from_optical), ""};

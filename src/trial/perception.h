@@ -6,6 +6,7 @@
 // tests/proposers/conformance_test.cc holds every one to the contract below.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "grasp/decode.h"
 #include "render/camera.h"
 #include "render/depth_camera.h"
+#include "render/depth_noise.h"
 #include "sim/world.h"
 
 namespace orangesim::trial {
@@ -47,8 +49,12 @@ std::vector<grasp::DecodedGrasp> rankedProposals(const GraspProposer& proposer,
 std::optional<grasp::DecodedGrasp> bestProposal(const GraspProposer& proposer,
                                                 const DepthView& view);
 
-// What `camera` sees of `world` from the optical frame `world_from_optical`, as a proposer's view.
+// What `camera` sees of `world` from the optical frame `world_from_optical`, as a proposer's view:
+// the perfect rendered depth, or with `noise` what that sensor would read (render/depth_noise.h,
+// drawn from `noise_seed`).
 DepthView captureView(render::DepthCamera& camera, const sim::World& world,
-                      const Pose& world_from_optical);
+                      const Pose& world_from_optical,
+                      const std::optional<render::DepthNoise>& noise = std::nullopt,
+                      std::uint64_t noise_seed = 0);
 
 }  // namespace orangesim::trial

@@ -234,9 +234,50 @@ bool levelGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render
   return true;
 }
 
-// kSide: from the surface point seen at the centre, a level line at half the object's height
-// there (pitched down for low objects), marched towards the object in 2 mm steps until it passes
-// behind the surface the depth image shows: the object's front at that height.
+// How far along `direction` from `start` a line first comes within 3 mm of what the depth image
+// shows, or behind it, marched in 2 mm steps up to 0.6 m and only while it stays above `lowest`
+// (m, world z); nullopt when it reaches nothing.
+std::optional<double> reachAlong(const Eigen::Vector3d& start, const Eigen::Vector3d& direction,
+                                 const cv::Mat& depth, const render::Camera& camera,
+                                 double lowest) {
+  const Pose optical_from_world = camera.worldFromOptical().inverse();
+  for (double t = 0; t < 0.6; t += 0.002) {
+    const Eigen::Vector3d q = start + t * direction;
+    if (q.z() < lowest) return std::nullopt;
+    const Eigen::Vector3d uv = camera.project(q);
+    if (uv.z() <= 0) continue;
+    const float seen = depthAt(depth, int(std::floor(uv.y())), int(std::floor(uv.x())));
+    if (seen > 0 && (optical_from_world * q).z() >= seen - 0.003) return t;
+  }
+  return std::nullopt;
+}
+
+// side_centring: the wrap's line moved sideways (along `closing`) to the middle of the object
+// at its height: of the run of parallel lines, 4 mm apart and up to 12 cm either way, that meet
+// something above the table next to the proposal's own line, within 6 cm of where that one does
+// (further on, a line passes into the space hidden behind the object, which the depth image
+// cannot tell from the object). A side wrap closes across the object, so off its middle the
+// fingers meet it on one side only.
+Eigen::Vector3d centredStart(const Eigen::Vector3d& start, const Eigen::Vector3d& approach,
+                             const Eigen::Vector3d& closing, const cv::Mat& depth,
+                             const render::Camera& camera, double floor_z) {
+  const double step = 0.004, reach = 0.12, lowest = floor_z + 0.01, window = 0.06;
+  const std::optional<double> own = reachAlong(start, approach, depth, camera, lowest);
+  if (!own) return start;
+  auto meets = [&](double u) {
+    const std::optional<double> t =
+        reachAlong(start + u * closing, approach, depth, camera, lowest);
+    return t && *t < *own + window;
+  };
+  double lo = 0, hi = 0;
+  while (lo > -reach && meets(lo - step)) lo -= step;
+  while (hi < reach && meets(hi + step)) hi += step;
+  return start + 0.5 * (lo + hi) * closing;
+}
+
+// kSide: from the surface point seen at the centre, a level line at side_height of the object's
+// height there (pitched down for low objects), marched towards the object in 2 mm steps until it
+// passes behind the surface the depth image shows: the object's front at that height.
 bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                const PlacementOptions& o, const GraspPlacement& placement,
                const Eigen::Vector3d& surface, const Eigen::Vector3d& ray, PlacedGrasp& out) {
@@ -247,7 +288,7 @@ bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render:
   // Too low to wrap level at half its height (the highest point seen within 5 cm under twice the
   // clearance): the wrap pitches down, the palm's lower edge and the forearm swing up off the
   // table, so the TCP may come lower.
-  const double half = 0.5 * (surface.z() - placement.floor_z);
+  const double wanted = placement.side_height * (surface.z() - placement.floor_z);
   double clearance = placement.side_clearance;
   const bool low = placement.low_pitch > 0 &&
                    highestNear(depth, camera, surface, 0.05) - placement.floor_z < 2 * clearance;
@@ -256,22 +297,17 @@ bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render:
                std::sin(placement.low_pitch) * Eigen::Vector3d::UnitZ();
     clearance = placement.low_clearance;
   }
-  const double height = std::max(half, clearance);
-  const Eigen::Vector3d start =
+  const double height = std::max(wanted, clearance);
+  Eigen::Vector3d start =
       Eigen::Vector3d(surface.x(), surface.y(), placement.floor_z + height) - 0.3 * approach;
+  if (placement.side_centring)
+    start = centredStart(start, approach, closing, depth, camera, placement.floor_z);
+  const std::optional<double> t = reachAlong(start, approach, depth, camera, -1e9);
+  if (!t) return false;
+  const Eigen::Vector3d front = start + *t * approach;
   const Pose optical_from_world = camera.worldFromOptical().inverse();
-  std::optional<Eigen::Vector3d> front;
-  for (double t = 0; t < 0.6 && !front; t += 0.002) {
-    const Eigen::Vector3d q = start + t * approach;
-    const Eigen::Vector3d uv = camera.project(q);
-    if (uv.z() <= 0) continue;
-    const float seen = depthAt(depth, int(std::floor(uv.y())), int(std::floor(uv.x())));
-    // Within 3 mm of what the camera sees, or behind it: the line has reached the object.
-    if (seen > 0 && (optical_from_world * q).z() >= seen - 0.003) front = q;
-  }
-  if (!front) return false;
-  out.opening = metricOpening(rect, (optical_from_world * *front).z(), camera, o, placement);
-  out.tcp = tcpPose(approach, closing, *front + o.descent * approach);
+  out.opening = metricOpening(rect, (optical_from_world * front).z(), camera, o, placement);
+  out.tcp = tcpPose(approach, closing, front + o.descent * approach);
   return true;
 }
 

@@ -64,7 +64,13 @@ struct GraspPlacement {
   // than a regressed width, which errs short, so that its pads come down clear of the material.
   double opening_margin = 0;
   double side_clearance = 0.05;  // m, kSide: the TCP's least height above the floor
-  // kSide on an object too low to be wrapped level at half its height (the highest point seen
+  // kSide: the wrap's height above the floor, as a fraction of the height of the surface point
+  // seen at the rectangle's centre (0.5: halfway up there; 0: as low as side_clearance allows).
+  double side_height = 0.5;
+  // kSide: move the wrap sideways to the middle of what the depth shows at its height, instead of
+  // wrapping through the rectangle's centre (trial/placement.cc, centredStart).
+  bool side_centring = false;
+  // kSide on an object too low to be wrapped level (the highest point seen
   // within 5 cm of the centre under twice side_clearance): the approach pitches down by
   // low_pitch (rad; 0 keeps it level), the closing stays level, and the TCP may come down to
   // low_clearance above the floor.

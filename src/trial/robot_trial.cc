@@ -35,6 +35,7 @@ struct TrialDraw {
   Eigen::Vector2d xy;
   double yaw = 0;
   std::uint64_t plan_seed = 0;
+  std::uint64_t noise_seed = 0;  // the head camera's sensor errors
 };
 
 TrialDraw drawTrial(const RobotTrialScenario& sc, std::uint64_t seed, int trial) {
@@ -49,6 +50,7 @@ TrialDraw drawTrial(const RobotTrialScenario& sc, std::uint64_t seed, int trial)
                                               uniform(rng, -sc.position_noise, sc.position_noise));
   d.yaw = sc.random_yaw ? uniform(rng, -kPi, kPi) : sc.object_yaw;
   d.plan_seed = rng();
+  d.noise_seed = rng();
   return d;
 }
 
@@ -109,7 +111,9 @@ struct RobotTrials::Stages {
       c.sees = seenAt(view, g.rect);
       // The executing arm's placement is the candidate's record; the other arm's feasibility is
       // judged on its own placement.
-      for (Effector arm : {sc.arm, otherArm(sc.arm)}) {
+      std::vector<Effector> arms{sc.arm};
+      if (sc.other_arm) arms.push_back(otherArm(sc.arm));
+      for (Effector arm : arms) {
         const ArmGraspSettings& gs = sc.grasp.at(arm);
         std::string why_not;
         const std::optional<PlacedGrasp> placed =
@@ -277,7 +281,8 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
     record.settle_seconds = secondsSince(wall_start);
 
     auto t = Clock::now();
-    const DepthView view = captureView(*head_, *world, s.robot.linkPose(names::kCameraLink));
+    const DepthView view = captureView(*head_, *world, s.robot.linkPose(names::kCameraLink),
+                                       sc.camera_noise, draw.noise_seed);
     if (images) images->head_depth = view.depth;
     record.render_seconds = secondsSince(t);
     t = Clock::now();

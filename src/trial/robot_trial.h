@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "grasp/rectangle.h"
 #include "plan/collision.h"
 #include "plan/planner.h"
+#include "render/depth_noise.h"
 #include "scene/robot_model.h"
 #include "sim/hand_controller.h"
 #include "sim/world_settings.h"
@@ -41,6 +43,9 @@ struct RobotTrialScenario {
   double table_height = 0.72;    // m, top surface
   double object_friction = -1;   // lateral, overrides the URDF's when >= 0
   double settle_time = 0.5;      // s before the camera looks
+  // The head camera's sensor errors (a structured-light sensor's, as the paper's robot had), drawn
+  // anew for every trial; nullopt: the perfect rendered depth.
+  std::optional<render::DepthNoise> camera_noise = render::DepthNoise{};
   std::map<scene::Effector, ArmGraspSettings> grasp{
       {scene::Effector::kGripper, defaultGraspSettings(scene::Effector::kGripper)},
       {scene::Effector::kHand, defaultGraspSettings(scene::Effector::kHand)}};
@@ -50,6 +55,11 @@ struct RobotTrialScenario {
   double lift_speed = 0.05;      // m/s
   double speed_fraction = 0.5;   // of the joints' velocity limits along planned paths
   plan::PlanOptions planning;    // its seed is replaced by the trial's
+  // Also judge each candidate's feasibility for the arm not under test (BinCandidate::arms then
+  // holds both): a record of what the other arm could have done, which nothing in the trial
+  // reads. Off, the trial checks only its own arm (IK and planning for the hand's side grasps cost
+  // a third of the main job's planning time).
+  bool other_arm = false;
   plan::CollisionOptions collision;
   sim::WorldSettings physics;
   sim::HandSettings hand;
@@ -65,7 +75,7 @@ struct BinCandidate {
   bool placed = false;          // false: no depth at its centre, or no room for the fingers
   Pose tcp = Pose::Identity();  // gripper convention: x approach, y closing (world)
   double opening = 0;           // m
-  std::map<scene::Effector, ArmFeasibility> arms;
+  std::map<scene::Effector, ArmFeasibility> arms;  // the arm under test's; both with other_arm
   // What the head camera's ray through the rectangle's centre meets first: "object", "table",
   // a robot link ("robot/<link>"), or "" for nothing. The world's truth, for the record and the
   // pictures' tally; nothing that chooses a grasp reads it.

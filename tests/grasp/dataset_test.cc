@@ -44,6 +44,30 @@ TEST(Dataset, WalksJacquardLayoutAndDetectsFormat) {
   EXPECT_TRUE(d.samples()[0].rgb.empty());
 }
 
+// The sensor's depth instead of the perfect one, where every image has it.
+TEST(Dataset, ReadsTheStereoDepthWhenToldAndSaysWhichImageLacksIt) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "a");
+  for (int i = 0; i < 2; ++i) {
+    const std::string stem = dir / ("a/" + std::to_string(i) + "_a");
+    writeJacquardGrasps(stem + "_grasps.txt", {{{10, 10}, 0, 20, 5}});
+    writeDepthTiff(stem + "_perfect_depth.tiff", cv::Mat(8, 8, CV_32F, cv::Scalar(0.5f)));
+    writeDepthTiff(stem + "_stereo_depth.tiff", cv::Mat(8, 8, CV_32F, cv::Scalar(0.51f)));
+  }
+  Dataset d = Dataset::open(dir.path().string());
+  EXPECT_EQ(d.depthSource(), DepthSource::kPerfect);
+  EXPECT_NEAR(d.depth(1).at<float>(3, 3), 0.5f, 1e-7);
+  d.useDepth(DepthSource::kStereo);
+  EXPECT_NEAR(d.depth(1).at<float>(3, 3), 0.51f, 1e-7);
+  EXPECT_EQ(parseDepthSource(toString(DepthSource::kStereo)), DepthSource::kStereo);
+  EXPECT_THAT(errorOf([] { parseDepthSource("noisy"); }), HasSubstr("perfect or stereo"));
+  std::filesystem::remove(dir / "a/1_a_stereo_depth.tiff");
+  Dataset without = Dataset::open(dir.path().string());
+  EXPECT_THAT(errorOf([&] { without.useDepth(DepthSource::kStereo); }),
+              HasSubstr("1_a in " + dir.path().string() + " has no _stereo_depth.tiff"));
+  EXPECT_EQ(without.depthSource(), DepthSource::kPerfect);
+}
+
 // A camera's focal length, for a model that crops by metres: from each image's scene file, else
 // from the set's camera.json, else unknown (0); a file without a positive one is an error.
 TEST(Dataset, FocalLengthComesFromTheSceneFileOrTheSetsCameraFile) {

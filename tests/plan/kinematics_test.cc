@@ -132,6 +132,25 @@ TEST(InverseKinematics, ReportsAnUnreachablePose) {
   EXPECT_GT(r.best_position_error, 1.0);
 }
 
+// A target that no start reaches ends the search after give_up_after starts; one that converges
+// (but is turned down, so that the restarts go on) runs them all.
+TEST(InverseKinematics, GivesUpOnATargetNoStartReaches) {
+  const KinematicChain chain = arm("left", "gripper_grasping_frame");
+  IkOptions o;
+  o.restarts = 40;
+  o.give_up_after = 6;
+  const IkResult far = solveIk(chain, poseAt(2.5, 0.0, 1.0), JointVector::Zero(chain.dof()), o);
+  EXPECT_FALSE(far.reached());
+  EXPECT_EQ(far.starts, 6);
+  const Pose near = chain.forward((chain.lowerLimits() + chain.upperLimits()) / 2);
+  o.accept = [](const JointVector&) { return false; };
+  const IkResult refused = solveIk(chain, near, JointVector::Zero(chain.dof()), o);
+  EXPECT_FALSE(refused.reached());
+  EXPECT_EQ(refused.starts, 41);
+  o.give_up_after = 0;
+  EXPECT_EQ(solveIk(chain, poseAt(2.5, 0.0, 1.0), JointVector::Zero(chain.dof()), o).starts, 41);
+}
+
 TEST(InverseKinematics, TheSameSeedGivesTheSameSolutions) {
   const KinematicChain chain = arm("right", "hand_link");
   const Pose target = chain.forward((chain.lowerLimits() + chain.upperLimits()) / 3);

@@ -68,6 +68,33 @@ TEST(ExperimentFile, BadExperimentFilesNameTheirMistake) {
   EXPECT_EQ(e.proposals.distance, 6);
   EXPECT_EQ(e.proposals.border, 3);
   EXPECT_EQ(load("objects: [016_pear]\n").proposals.per_bin, 1);  // the paper's one grasp a bin
+  EXPECT_FALSE(load("objects: [016_pear]\n").scenarios.at(Effector::kHand).other_arm);
+  EXPECT_TRUE(load("objects: [016_pear]\nplanning: {other_arm: true}\n")
+                  .scenarios.at(Effector::kGripper)
+                  .other_arm);
+  // The head camera's sensor model is on unless turned off; its numbers are checked.
+  const auto noise = load("objects: [016_pear]\n").scenarios.at(Effector::kGripper).camera_noise;
+  ASSERT_TRUE(noise.has_value());
+  EXPECT_DOUBLE_EQ(noise->baseline, render::DepthNoise{}.baseline);
+  EXPECT_FALSE(load("objects: [016_pear]\ncamera: {noise: false}\n")
+                   .scenarios.at(Effector::kHand)
+                   .camera_noise.has_value());
+  EXPECT_DOUBLE_EQ(load("objects: [016_pear]\ncamera: {disparity_sigma: 0.2}\n")
+                       .scenarios.at(Effector::kHand)
+                       .camera_noise->disparity_sigma,
+                   0.2);
+  EXPECT_THAT([&] { load("objects: [016_pear]\ncamera: {baseline: -1}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("camera")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\ncamera: {noice: true}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("noice")));
+  const RobotExperiment low =
+      load("objects: [016_pear]\ngrasp: {right: {side_height: 0, side_centring: true}}\n");
+  EXPECT_DOUBLE_EQ(low.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.side_height, 0);
+  EXPECT_TRUE(low.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.side_centring);
+  EXPECT_THAT([&] { load("objects: [016_pear]\ngrasp: {right: {side_height: 2}}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("side_height")));
+  EXPECT_THAT([&] { load("objects: [016_pear]\nplanning: {other_arm: 3}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("other_arm")));
 }
 
 // toward_arm puts the object on the executing arm's side: +y for the left arm, -y for the right.

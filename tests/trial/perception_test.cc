@@ -57,6 +57,14 @@ TEST(Perception, ACapturedViewIsTheCamerasDepthAndItsCamera) {
   EXPECT_NEAR(v.depth.at<float>(24, 32), 1.0f, 1e-3);
   EXPECT_TRUE(v.camera.worldFromOptical().isApprox(optical));
   EXPECT_EQ(v.camera.intrinsics().width, 64);
+  // Through the sensor model: other depths, about the same on average, the same for one seed.
+  const DepthView a = captureView(camera, *world, optical, render::DepthNoise{}, 7);
+  const DepthView b = captureView(camera, *world, optical, render::DepthNoise{}, 7);
+  const DepthView c = captureView(camera, *world, optical, render::DepthNoise{}, 8);
+  EXPECT_EQ(cv::countNonZero(a.depth != b.depth), 0);
+  EXPECT_GT(cv::countNonZero(a.depth != v.depth), 64 * 48 / 4);
+  EXPECT_GT(cv::countNonZero(a.depth != c.depth), 0);
+  EXPECT_NEAR(cv::mean(a.depth)[0], cv::mean(v.depth)[0], 0.01);
 }
 
 }  // namespace

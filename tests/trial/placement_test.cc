@@ -116,6 +116,26 @@ TEST(GraspFromRect, TheSideApproachComesLevelIntoTheFrontAtHalfTheHeight) {
   EXPECT_NEAR(g.tcp.translation().z(), 0.15, 1e-9);
 }
 
+// side_height 0 wraps as low as side_clearance allows; side_centring moves the wrap from a
+// rectangle near the box's edge to the middle of its 6 cm front.
+TEST(GraspFromRect, TheSideWrapMayComeLowAndCentredOnTheObject) {
+  const Scene s = boxScene();
+  PlacementOptions o;
+  PlacedGrasp g;
+  GraspPlacement side{0.0, ApproachAxis::kSide};
+  side.side_clearance = 0.03;
+  side.side_height = 0;
+  const Eigen::Vector3d near_edge(0.5, 0.022, 0.16);
+  ASSERT_TRUE(graspFromRect(rectAt(s, near_edge), s.depth, s.camera, o, g, side));
+  EXPECT_NEAR(g.tcp.translation().z(), 0.03, 1e-9);
+  EXPECT_GT(g.tcp.translation().y(), 0.015);  // through the rectangle's centre
+  side.side_centring = true;
+  ASSERT_TRUE(graspFromRect(rectAt(s, near_edge), s.depth, s.camera, o, g, side));
+  EXPECT_NEAR(g.tcp.translation().y(), 0.0, 0.005);
+  EXPECT_NEAR(g.tcp.translation().x(), 0.5 + o.descent, 0.004);
+  EXPECT_NEAR(g.tcp.translation().z(), 0.03, 1e-9);
+}
+
 // An object too low to wrap level at half its height is wrapped pitched down: the approach
 // tilts by low_pitch, the closing stays level, and the line through half the height meets the
 // front higher up. A tall one stays level.

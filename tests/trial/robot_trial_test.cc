@@ -48,7 +48,14 @@ RobotTrialScenario pearOutOfReach() {
 
 TEST(RobotTrial, AGraspOutOfReachIsNoFeasibleGraspForEitherArm) {
   RobotTrials trials = trialsWith(middleGrasp);
-  const RobotTrialRecord r = trials.run(pearOutOfReach(), 1, 0);
+  RobotTrialScenario sc = pearOutOfReach();
+  // Only the arm under test is checked unless the other arm is asked for too.
+  const RobotTrialRecord own = trials.run(sc, 1, 0);
+  ASSERT_EQ(own.candidates.size(), 1u);
+  EXPECT_EQ(own.candidates.front().arms.size(), 1u);
+  EXPECT_EQ(own.candidates.front().arms.count(sc.arm), 1u);
+  sc.other_arm = true;
+  const RobotTrialRecord r = trials.run(sc, 1, 0);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.reason, "no_feasible_grasp");
   ASSERT_EQ(r.candidates.size(), 1u);
