@@ -24,8 +24,10 @@ approach: {along: ray, speed: 0.05}
 # The hand wraps the object from the side at half its height (the free hand's hold); along the ray
 # its palm came down on the top, and it held 1 of 25.
 # Objects too low to wrap level at half their height (the pear, the mug, the brick) are wrapped
-# pitched 46 degrees down, the TCP down to 4 cm over the table.
-grasp: {right: {approach: side, low_pitch: 0.8, low_clearance: 0.04}}
+# pitched 46 degrees down, the TCP down to 4 cm over the table. The wrap is moved sideways to the
+# middle of what the head camera sees at its height (side_centring; chosen on seeds 1-3, where
+# the hand held 11.7 of 25 on average against 9.7 through the proposal's own centre).
+grasp: {right: {approach: side, low_pitch: 0.8, low_clearance: 0.04, side_centring: true}}
 motion: {close_time: 1.5, lift: 0.2, lift_speed: 0.05}
 planning: {planner: rrtconnect, time_limit: 1.0, margin: 0.01}
 # The model offers each arm more than the paper's best grasp of each bin: each bin's five highest

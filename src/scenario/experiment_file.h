@@ -36,12 +36,12 @@ struct RobotExperiment {
 // folder, relative to the file), placement {position [x, y], toward_arm, noise, yaw (rad, or
 // "random")}, table {height}, object_friction, settle_time, approach {along: ray, axis, normal
 // or side; speed}, grasp {left|right: {pregrasp, min_pregrasp, descent, pad_reach, clearance,
-// approach, opening_margin, side_clearance, side_height, side_centring, low_pitch, low_clearance, palm_shift}},
-// motion {close_time, lift, lift_speed, speed_fraction}, planning {planner, time_limit, resolution,
-// simplify, margin, other_arm}, physics (both arms; the right arm's step is 1 ms unless given),
-// hand, judge, proposals {per_bin, min_distance, border (network pixels)}, camera {noise (on unless
-// false), baseline, disparity_sigma, disparity_step, edge_jump, edge_width, dropout}, and paper
-// {trials, left:
+// approach, opening_margin, side_clearance, side_height, side_centring, low_pitch, low_clearance,
+// palm_shift, min_centre_height}}, motion {close_time, lift, lift_speed, speed_fraction}, planning
+// {planner, time_limit, resolution, simplify, margin, other_arm}, physics (both arms; the right
+// arm's step is 1 ms unless given), hand, judge, proposals {per_bin, min_distance, border (network
+// pixels)}, camera {noise (on unless false), baseline, disparity_sigma, disparity_step, edge_jump,
+// edge_width, dropout}, and paper {trials, left:
 // [...], right: [...]} (successes per object, in the objects' order). Throws Error naming file,
 // line and key.
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root);

@@ -30,6 +30,10 @@ struct ArmGraspSettings {
   // object sits deeper in the hand, towards the thumb: with the object centred on the frame the
   // fingertips alone reached it, 1.5 cm deeper the hand on the arm held the chips can.
   double palm_shift = 0;
+  // m: a rectangle whose centre the depth shows less than this above the table top is centred on
+  // the table, not on the object, and is not placed (0: any centre). The robot knows its table's
+  // height as it knows the floor the pads must clear.
+  double min_centre_height = 0;
 };
 ArmGraspSettings defaultGraspSettings(scene::Effector e);
 

@@ -91,6 +91,13 @@ TEST(ExperimentFile, BadExperimentFilesNameTheirMistake) {
       load("objects: [016_pear]\ngrasp: {right: {side_height: 0, side_centring: true}}\n");
   EXPECT_DOUBLE_EQ(low.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.side_height, 0);
   EXPECT_TRUE(low.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.side_centring);
+  EXPECT_DOUBLE_EQ(load("objects: [016_pear]\ngrasp: {left: {min_centre_height: 0.01}}\n")
+                       .scenarios.at(Effector::kGripper)
+                       .grasp.at(Effector::kGripper)
+                       .min_centre_height,
+                   0.01);
+  EXPECT_THAT([&] { load("objects: [016_pear]\ngrasp: {left: {min_centre_height: -1}}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("min_centre_height")));
   EXPECT_THAT([&] { load("objects: [016_pear]\ngrasp: {right: {side_height: 2}}\n"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("side_height")));
   EXPECT_THAT([&] { load("objects: [016_pear]\nplanning: {other_arm: 3}\n"); },

@@ -79,6 +79,14 @@ TEST(ArmGrasp, WhatCannotBePlacedSaysWhy) {
   side.aim.approach = ApproachAxis::kSide;  // straight down there is no side to come from
   EXPECT_FALSE(placeForArm(acrossTheBlock(), TopView().depth, v.camera, side, 0.0, why));
   EXPECT_THAT(why, ::testing::HasSubstr("side wrap"));
+  // A centre on the floor is the floor's with min_centre_height; the block's top (0.1 m) is not.
+  ArmGraspSettings above = defaultGraspSettings(Effector::kGripper);
+  above.min_centre_height = 0.01;
+  EXPECT_FALSE(placeForArm(acrossTheBlock(), v.depth, v.camera, above, 0.0, why));
+  EXPECT_THAT(why, ::testing::HasSubstr("centre is on the table"));
+  EXPECT_TRUE(placeForArm(acrossTheBlock(), TopView().depth, v.camera, above, 0.0, why));
+  above.min_centre_height = 0.15;
+  EXPECT_FALSE(placeForArm(acrossTheBlock(), TopView().depth, v.camera, above, 0.0, why));
 }
 
 }  // namespace
