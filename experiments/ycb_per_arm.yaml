@@ -26,7 +26,8 @@ approach: {along: ray, speed: 0.05}
 # Objects too low to wrap level at half their height (the pear, the mug, the brick) are wrapped
 # pitched 46 degrees down, the TCP down to 4 cm over the table. The wrap is moved sideways to the
 # middle of what the head camera sees at its height (side_centring; chosen on seeds 1-3, where
-# the hand held 11.7 of 25 on average against 9.7 through the proposal's own centre).
+# the hand held 11.7 of 25 on average against 9.7 through the proposal's own centre; on seeds
+# 4-6, 9.7 against 9.3).
 grasp: {right: {approach: side, low_pitch: 0.8, low_clearance: 0.04, side_centring: true}}
 motion: {close_time: 1.5, lift: 0.2, lift_speed: 0.05}
 planning: {planner: rrtconnect, time_limit: 1.0, margin: 0.01}
