@@ -1,9 +1,9 @@
 // proposers: the ORANGE model behind the trial's perception seam (trial/perception.h). A model
 // with ORANGE heads proposes the best grasp of each orientation bin (final quality Q * Gamma * O
 // at its peak), and each bin's next peaks where asked (keepPeaks); one with GG-CNN heads its
-// filtered peak; both with the model's own crop and
-// decoding, in the view's pixels. The model runs on the depth alone (orange/ knows nothing of
-// cameras); the view's camera is for methods that need it.
+// filtered peak; both with the model's own crop and decoding, in the view's pixels. The model runs
+// on the depth alone (orange/ knows nothing of cameras); the view's camera is for methods that need
+// it.
 #pragma once
 
 #include <memory>

@@ -30,8 +30,7 @@ std::optional<PlacedGrasp> placeForArm(const grasp::GraspRect& rect, const cv::M
                                        double floor_z, std::string& why_not) {
   if (s.min_centre_height > 0) {
     const double d = centreDepth(depth, rect.center.row, rect.center.col);
-    if (d > 0 && camera.deproject(rect.center.col + 0.5, rect.center.row + 0.5, d).z() <
-                     floor_z + s.min_centre_height) {
+    if (d > 0 && centrePoint(rect, camera, d).z() < floor_z + s.min_centre_height) {
       why_not = "not_placed: its centre is on the table";
       return std::nullopt;
     }

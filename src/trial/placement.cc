@@ -313,14 +313,18 @@ bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render:
 
 }  // namespace
 
+Eigen::Vector3d centrePoint(const grasp::GraspRect& rect, const render::Camera& camera, double d) {
+  // Pixel (c, r) has its centre at (c + 0.5, r + 0.5) in the camera's image coordinates.
+  return camera.deproject(rect.center.col + 0.5, rect.center.row + 0.5, d);
+}
+
 bool graspFromRect(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                    const PlacementOptions& o, PlacedGrasp& out, const GraspPlacement& placement) {
   const double d = centreDepth(depth, rect.center.row, rect.center.col);
   if (d <= 0) return false;
   const render::CameraIntrinsics& k = camera.intrinsics();
   const Eigen::Matrix3d r = camera.worldFromOptical().rotation();
-  // Pixel (c, r) has its centre at (c + 0.5, r + 0.5) in the camera's image coordinates.
-  const Eigen::Vector3d surface = camera.deproject(rect.center.col + 0.5, rect.center.row + 0.5, d);
+  const Eigen::Vector3d surface = centrePoint(rect, camera, d);
   // Along the ray, the depths below measured along the optical axis are short by the cosine of
   // the ray's angle to it: under 1 % within 8 degrees of the image centre.
   const Eigen::Vector3d ray = (surface - camera.worldFromOptical().translation()).normalized();

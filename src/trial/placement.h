@@ -103,5 +103,7 @@ float depthAt(const cv::Mat& depth, int row, int col);
 // The depth graspFromRect reads at a rectangle's centre (row, col): the median of the valid
 // depths within 2 pixels; 0 if none.
 double centreDepth(const cv::Mat& depth, double row, double col);
+// The world point `d` m deep (along the optical axis) through the centre of `rect`'s centre pixel.
+Eigen::Vector3d centrePoint(const grasp::GraspRect& rect, const render::Camera& camera, double d);
 
 }  // namespace orangesim::trial
