@@ -186,6 +186,11 @@ void addGenerateCommand(CLI::App* dataset) {
       ->capture_default_str();
   g->add_option("--seed", o.seed, "random seed (the same seed gives the same dataset)")
       ->capture_default_str();
+  g->add_option("--first-object", o.first_object,
+                "number of the first object: a set begun at N holds the objects a set of the "
+                "same seed holds from its Nth on (two sets in one tree then share no name)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   g->add_option("--jobs", o.jobs, "worker processes")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -194,6 +199,11 @@ void addGenerateCommand(CLI::App* dataset) {
   g->add_option("--upright", o.upright,
                 "share of the objects stood upright as made (a random turn about the vertical) "
                 "instead of dropped from a random orientation")
+      ->capture_default_str();
+  g->add_option("--table", o.table,
+                "share of the drops set on a finite table, its edge 1-15 cm beyond the object "
+                "and the floor below it, instead of the plane")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   addCandidateOptions(g, *gen);
   g->add_option("--root", gen->root, "project folder holding robots/ and objects/");

@@ -29,8 +29,19 @@ sim::WorldSettings annotationPhysics() {
 sim::SceneDescription planeScene(const TrialScene& scene, const sim::WorldSettings& physics) {
   sim::SceneDescription d;
   d.physics = physics;
-  d.boxes.push_back(sim::sceneBox("plane", Eigen::Vector3d(2, 2, 0.1),
-                                  Pose(Eigen::Translation3d(0, 0, -0.05)), scene.plane_friction));
+  if (const auto& t = scene.table) {
+    constexpr double kThickness = 0.05;
+    Pose top = Pose::Identity();
+    top.translation() = Eigen::Vector3d(t->center.x(), t->center.y(), -kThickness / 2);
+    top.linear() = Eigen::AngleAxisd(t->yaw, Eigen::Vector3d::UnitZ()).matrix();
+    d.boxes.push_back(sim::sceneBox("table", Eigen::Vector3d(t->size.x(), t->size.y(), kThickness),
+                                    top, scene.plane_friction));
+    d.boxes.push_back(sim::sceneBox("floor", Eigen::Vector3d(10, 10, 0.1),
+                                    Pose(Eigen::Translation3d(0, 0, -t->height - 0.05))));
+  } else {
+    d.boxes.push_back(sim::sceneBox("plane", Eigen::Vector3d(2, 2, 0.1),
+                                    Pose(Eigen::Translation3d(0, 0, -0.05)), scene.plane_friction));
+  }
   d.bodies.push_back(sim::sceneBody("object", scene.object_urdf, scene.object_pose));
   return d;
 }

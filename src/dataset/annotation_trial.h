@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,13 +43,26 @@ struct GraspTrialSettings {
   sim::WorldSettings physics = annotationPhysics();
 };
 
-// The world of one dataset image: a plane (top at z = 0) and one object at rest on it.
+// A finite table under the object (DatasetOptions::table), as the robot's head camera sees one:
+// its top at z = 0 where the plane's is, so that the object rests on it as it settled on the
+// plane, and a floor `height` below, which the camera sees past the table's edges.
+struct TableTop {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  // m, world
+  Eigen::Vector2d size = Eigen::Vector2d(1.2, 0.8);  // m, along the table's own x and y
+  double yaw = 0;                                    // rad, the table's x from world x
+  double height = 0.72;                              // m, from the floor to the top
+};
+
+// The world of one dataset image: a plane (top at z = 0), or a table, and one object at rest on
+// it.
 struct TrialScene {
   std::string object_urdf;
   Pose object_pose = Pose::Identity();  // root link frame, world
-  double plane_friction = 1.0;
+  double plane_friction = 1.0;          // the plane's, or the table top's
+  std::optional<TableTop> table;        // none: the plane
 };
-// The scene's plane (2 x 2 m, top at z = 0) and object, stepped with `physics`.
+// The scene's ground (the 2 x 2 m plane, top at z = 0, or the table, 5 cm thick, and a 10 x 10 m
+// floor) and object, stepped with `physics`.
 sim::SceneDescription planeScene(const TrialScene& scene, const sim::WorldSettings& physics);
 
 struct TrialOutcome {

@@ -61,6 +61,8 @@ json contentOptions(const DatasetOptions& o) {
             {"settle_time", o.settle_time}};
   // Recorded only when used: datasets made before these options existed stay resumable.
   if (o.upright > 0) j["upright"] = o.upright;
+  if (o.table > 0) j["table"] = o.table;
+  if (o.first_object > 0) j["first_object"] = o.first_object;
   if (o.min_tilt_deg > 0) j["min_tilt_deg"] = o.min_tilt_deg;
   if (o.candidates.antipodal_deg > 0) j["antipodal_deg"] = o.candidates.antipodal_deg;
   if (o.scene_views > 1) j["scene_views"] = o.scene_views;
@@ -114,6 +116,10 @@ void checkOptions(const DatasetOptions& o) {
     throw Error("dataset generate: --min-tilt must be within 0 and --max-tilt");
   if (!(o.upright >= 0 && o.upright <= 1))
     throw Error("dataset generate: --upright must be a share within 0 and 1");
+  if (o.first_object < 0 || (o.ycb && o.first_object > 0))
+    throw Error("dataset generate: --first-object must be 0 or more, and 0 for the YCB set");
+  if (!(o.table >= 0 && o.table <= 1))
+    throw Error("dataset generate: --table must be a share within 0 and 1");
   if (!(o.candidates.antipodal_deg >= 0 && o.candidates.antipodal_deg <= 90))
     throw Error("dataset generate: --antipodal must be within 0 (off) and 90 degrees");
 }

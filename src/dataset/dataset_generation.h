@@ -40,7 +40,17 @@ struct DatasetOptions {
   // the vertical) instead of dropped from a random orientation: the robot's table holds objects
   // standing, as the YCB experiment places them.
   double upright = 0;
+  // The share of drops set on a finite table (annotation_trial.h, TableTop) instead of the
+  // plane, with the floor below it: the robot's head camera sees the table's edge beside the
+  // object, and a model trained on the plane alone proposes grasps along it. The near edge lies
+  // 1 to 15 cm beyond the object's footprint (drawTable, generate_image.cc), never where the
+  // trial carries the object.
+  double table = 0;
   std::uint64_t seed = 1;
+  // The number of the first object (its folder 0NNNN_<family>): a set begun at N holds the
+  // objects and drops that a set of the same seed would hold from its Nth object on, so that two
+  // runs side by side in one tree (one on the plane, one on tables, say) have no name twice.
+  int first_object = 0;
   int jobs = 1;         // processes
   bool resume = false;  // skip the images that are done
   int image_size = 1024;

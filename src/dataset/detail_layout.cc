@@ -26,7 +26,11 @@ ObjectFamily familyOf(const DatasetOptions& o, int object) {
 
 ImageSlot slotOf(const DatasetOptions& o, int index) {
   if (o.ycb) return {index % kYcbCount, index / kYcbCount};
-  return {index / o.views, index % o.views};
+  return {o.first_object + index / o.views, index % o.views};
+}
+
+std::uint64_t streamIndexOf(const DatasetOptions& o, int index) {
+  return std::uint64_t(index) + std::uint64_t(o.first_object) * std::uint64_t(o.views);
 }
 
 std::vector<int> sceneImagesOf(const DatasetOptions& o, int index) {
@@ -35,7 +39,8 @@ std::vector<int> sceneImagesOf(const DatasetOptions& o, int index) {
   std::vector<int> out;
   const int first = slot.view / o.scene_views * o.scene_views;
   for (int view = first; view < std::min(views, first + o.scene_views); ++view) {
-    const int i = o.ycb ? view * kYcbCount + slot.object : slot.object * o.views + view;
+    const int i =
+        o.ycb ? view * kYcbCount + slot.object : (slot.object - o.first_object) * o.views + view;
     if (i < o.images) out.push_back(i);
   }
   return out;

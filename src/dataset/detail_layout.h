@@ -23,6 +23,10 @@ struct ImageSlot {
   int view = 0;
 };
 ImageSlot slotOf(const DatasetOptions& o, int index);
+// The image's number in the sequence of every image the seed makes (index + first_object *
+// views): what its random streams are drawn from, so that a set begun at another object
+// (DatasetOptions::first_object) holds the images a longer set would have there.
+std::uint64_t streamIndexOf(const DatasetOptions& o, int index);
 
 // The images of the drop `index` shows (DatasetOptions::scene_views consecutive views of its
 // object), in order: the first renders the candidates and executes them.

@@ -54,12 +54,12 @@ Pose dropObject(const std::string& urdf, const DatasetOptions& o, Rng& rng) {
   start.linear() = rotation;
   double bottom = 0;
   {
-    const auto probe = sim::SceneModel(planeScene({urdf, start, 1.0}, o.trial.physics)).build();
+    const auto probe = sim::SceneModel(planeScene({urdf, start, 1.0, {}}, o.trial.physics)).build();
     bottom = probe->body("object").worldBounds().min().z();
   }
   // An upright object is set down (2 mm): a 3 cm fall topples tall, narrow ones.
   start.translation().z() = (upright ? 0.002 : 0.03) - bottom;
-  const auto world = sim::SceneModel(planeScene({urdf, start, 1.0}, o.trial.physics)).build();
+  const auto world = sim::SceneModel(planeScene({urdf, start, 1.0, {}}, o.trial.physics)).build();
   const sim::Body& object = world->body("object");
   const double dt = world->settings().time_step;
   const int window = std::max(1, int(std::lround(0.1 / dt)));
@@ -78,6 +78,27 @@ Pose dropObject(const std::string& urdf, const DatasetOptions& o, Rng& rng) {
   settled.translation().x() -= box.center().x();
   settled.translation().y() -= box.center().y();
   return settled;
+}
+
+// A table under the object at rest at the origin (DatasetOptions::table). Its near edge faces
+// away from world +x, where the trial carries the object, and lies 1 to 15 cm beyond the circle
+// around the object's footprint; the far edge and the sides leave room for the 10 cm carry.
+TableTop drawTable(const std::string& urdf, const Pose& pose, const DatasetOptions& o, Rng& rng) {
+  const auto probe = sim::SceneModel(planeScene({urdf, pose, 1.0, {}}, o.trial.physics)).build();
+  const Eigen::AlignedBox3d box = probe->body("object").worldBounds();
+  const double radius = 0.5 * box.sizes().head<2>().norm();
+  const double yaw = uniform(rng, kPi / 2, 3 * kPi / 2);  // the near edge's outward normal
+  const double gap = uniform(rng, 0.01, 0.15);
+  const double room = radius + o.trial.carry + 0.03;  // to the far edge and the sides
+  TableTop t;
+  t.yaw = yaw;
+  t.size.x() = std::max(uniform(rng, 0.6, 1.2), radius + gap + room);
+  t.size.y() = std::max(uniform(rng, 0.6, 1.4), 2 * room);
+  const double side = uniform(rng, -1, 1) * (t.size.y() / 2 - room);
+  t.height = uniform(rng, 0.4, 0.9);
+  const Eigen::Vector2d normal(std::cos(yaw), std::sin(yaw)), lateral(-normal.y(), normal.x());
+  t.center = box.center().head<2>() + normal * (radius + gap - t.size.x() / 2) + lateral * side;
+  return t;
 }
 
 render::DepthCamera& cameraFor(const render::CameraIntrinsics& k) {
@@ -148,7 +169,7 @@ void writeViewFiles(const DatasetOptions& o, const View& view, SceneImage& image
   grasp::writeDepthTiff(image.stem + "_perfect_depth.tiff", image.perfect);
   const render::DepthPair pair =
       render::jacquardDepthPair(f.depth, view.camera.intrinsics(), render::DepthNoise{},
-                                o.seed * 1000003u + std::uint64_t(image.index));
+                                o.seed * 1000003u + streamIndexOf(o, image.index));
   grasp::writeDepthTiff(image.stem + "_stereo_depth.tiff",
                         depthMat(pair.stereo, f.width, f.height));
   cv::Mat rgb(f.height, f.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data())), bgr;
@@ -261,19 +282,21 @@ void annotate(const DatasetOptions& o, const std::string& root, std::vector<Scen
 }
 
 // The scene file's JSON of an image: the object, where it settled, and the camera.
-json sceneJson(const ObjectFiles& object, const Pose& object_pose, const View& view,
+json sceneJson(const ObjectFiles& object, const TrialScene& scene, const View& view,
                const DatasetOptions& o) {
-  return {{"object",
-           {{"name", object.name},
-            {"family", object.family},
-            {"urdf", fs::path(object.urdf).filename().string()}}},
-          {"plane_friction", 1.0},
-          {"object_pose", poseJson(object_pose)},
-          {"camera",
-           {{"pose", poseJson(view.camera.worldFromOptical())},
-            {"intrinsics", intrinsicsJson(view.camera.intrinsics())}}},
-          {"trial", trialJson(o.trial)},
-          {"candidate", candidateJson(o.candidates)}};
+  json j = {{"object",
+             {{"name", object.name},
+              {"family", object.family},
+              {"urdf", fs::path(object.urdf).filename().string()}}},
+            {"plane_friction", scene.plane_friction},
+            {"object_pose", poseJson(scene.object_pose)},
+            {"camera",
+             {{"pose", poseJson(view.camera.worldFromOptical())},
+              {"intrinsics", intrinsicsJson(view.camera.intrinsics())}}},
+            {"trial", trialJson(o.trial)},
+            {"candidate", candidateJson(o.candidates)}};
+  if (scene.table) j["table"] = tableJson(*scene.table);
+  return j;
 }
 
 }  // namespace
@@ -288,12 +311,18 @@ std::vector<ImageRecord> generateScene(const DatasetOptions& o, const std::strin
   const auto start = std::chrono::steady_clock::now();
   const std::vector<int> indices = sceneImagesOf(o, index);
   const ObjectFiles object = prepareObject(o, root, slotOf(o, index).object);
-  Rng rng = streamRng(o.seed, 2 * std::uint64_t(index) + 1);
+  Rng rng = streamRng(o.seed, 2 * streamIndexOf(o, index) + 1);
   // The pose as the scene file will give it back (bit for bit), so that a replay from the file
   // builds the very world the annotation's trials ran in.
-  const Pose pose = poseFromJson(json::parse(poseJson(dropObject(object.urdf, o, rng)).dump()));
-  const std::vector<View> views =
-      renderViews(o, TrialScene{object.urdf, pose, 1.0}, int(indices.size()), rng);
+  TrialScene scene{object.urdf,
+                   poseFromJson(json::parse(poseJson(dropObject(object.urdf, o, rng)).dump())),
+                   1.0,
+                   {}};
+  // Drawn only when asked for, so that datasets without tables keep their streams.
+  if (o.table > 0 && uniform(rng, 0, 1) < o.table)
+    scene.table = tableFromJson(
+        json::parse(tableJson(drawTable(object.urdf, scene.object_pose, o, rng)).dump()));
+  const std::vector<View> views = renderViews(o, scene, int(indices.size()), rng);
   std::vector<SceneImage> images(indices.size());
   std::vector<json> scene_json(indices.size());
   for (std::size_t v = 0; v < indices.size(); ++v) {
@@ -304,7 +333,7 @@ std::vector<ImageRecord> generateScene(const DatasetOptions& o, const std::strin
     image.record.name = fmt::format("{}_{}", slotOf(o, image.index).view, object.name);
     image.record.family = object.family;
     writeViewFiles(o, views[v], image);
-    scene_json[v] = sceneJson(object, pose, views[v], o);
+    scene_json[v] = sceneJson(object, scene, views[v], o);
     // Everything below runs on the scene as read back from its file, and each grasp is executed
     // from its rectangle as read back from the grasps file: a replay computes the same numbers.
     image.file =

@@ -72,6 +72,29 @@ json intrinsicsJson(const render::CameraIntrinsics& k) {
           {"cx", k.cx},       {"cy", k.cy},         {"near", k.near}, {"far", k.far}};
 }
 
+json tableJson(const TableTop& t) {
+  return {{"center", {t.center.x(), t.center.y()}},
+          {"size", {t.size.x(), t.size.y()}},
+          {"yaw", t.yaw},
+          {"height", t.height}};
+}
+
+TableTop tableFromJson(const json& j) {
+  const auto pair = [&](const char* key) {
+    const std::vector<double> v = j.at(key).get<std::vector<double>>();
+    if (v.size() != 2) throw Error(std::string("table.") + key + ": needs 2 numbers");
+    return Eigen::Vector2d(v[0], v[1]);
+  };
+  TableTop t;
+  t.center = pair("center");
+  t.size = pair("size");
+  t.yaw = j.at("yaw");
+  t.height = j.at("height");
+  if (!(t.size.minCoeff() > 0) || !(t.height > 0))
+    throw Error("table: its size and height must be positive");
+  return t;
+}
+
 json candidateJson(const CandidateOptions& c) {
   json j = {{"descent", c.placement.descent},
             {"pad_reach", c.placement.pad_reach},
@@ -90,6 +113,7 @@ SceneFile sceneFromJson(const json& j, const std::string& dir) {
   s.scene.object_urdf = (fs::path(dir) / j.at("object").at("urdf").get<std::string>()).string();
   s.scene.object_pose = poseFromJson(j.at("object_pose"));
   s.scene.plane_friction = j.at("plane_friction");
+  if (j.contains("table")) s.scene.table = tableFromJson(j.at("table"));
   s.camera_pose = poseFromJson(j.at("camera").at("pose"));
   const json& k = j.at("camera").at("intrinsics");
   s.intrinsics.width = k.at("width");

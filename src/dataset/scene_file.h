@@ -36,6 +36,9 @@ Pose poseFromJson(const nlohmann::json& j);  // throws Error for wrong sizes
 nlohmann::json trialJson(const GraspTrialSettings& t);
 GraspTrialSettings trialFromJson(const nlohmann::json& j);
 nlohmann::json intrinsicsJson(const render::CameraIntrinsics& k);
+// The table section: center [2], size [2], yaw, height (a scene file without one has the plane).
+nlohmann::json tableJson(const TableTop& t);
+TableTop tableFromJson(const nlohmann::json& j);  // throws Error for wrong sizes or values
 // The candidate section: descent, pad_reach, plane_clearance, margin, max_opening.
 nlohmann::json candidateJson(const CandidateOptions& c);
 

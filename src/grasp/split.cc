@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include <fmt/format.h>
@@ -9,6 +10,8 @@
 #include "core/error.h"
 
 namespace orangesim::grasp {
+
+namespace fs = std::filesystem;
 
 std::vector<int> DatasetSplit::part(const std::string& name) const {
   if (name == "train") return train;
@@ -32,32 +35,40 @@ DatasetSplit splitByObject(const Dataset& dataset, const SplitOptions& options) 
     throw Error(fmt::format("split: train {} and val {} must be fractions that sum to at most 1",
                             options.train, options.val));
   }
-  // Group images by object; a std::map keeps the groups in sorted name order.
-  std::map<std::string, std::vector<int>> groups;
+  // Group images by dataset folder (the folder holding the object folders) and by object; a
+  // std::map keeps both in sorted name order. Each folder is split on its own, so that a tree of
+  // several sets (one made on the plane, one on tables, say) whose object names repeat gives
+  // each part the same share of every set, and no object of one set lands in two parts.
+  std::map<std::string, std::map<std::string, std::vector<int>>> sets;
   for (std::size_t i = 0; i < dataset.size(); ++i) {
     const Sample& s = dataset.samples()[i];
-    groups[s.object.empty() ? s.name : s.object].push_back(int(i));
+    if (s.object.empty())
+      sets[""][s.name].push_back(int(i));
+    else
+      sets[fs::path(s.grasps).parent_path().parent_path().string()][s.object].push_back(int(i));
   }
-  const int n = int(groups.size());
   const double train_fraction = options.val_is_test ? options.train + options.val : options.train;
-  const int n_train = int(std::lround(train_fraction * n));
-  const int n_val = options.val_is_test ? 0 : int(std::lround(options.val * n));
-  const int n_test = n - n_train - n_val;
-  if (n_train < 1 || n_test < 1 || (!options.val_is_test && n_val < 1)) {
-    throw Error(fmt::format(
-        "split: {} objects in {} give {} for training, {} for validation and {} for testing; "
-        "every part needs at least one (use more objects or other fractions)",
-        n, dataset.root(), n_train, options.val_is_test ? n_test : n_val, n_test));
-  }
   DatasetSplit split;
-  split.objects = n;
-  int k = 0;
-  for (const auto& [object, images] : groups) {
-    std::vector<int>& part = k < n_train           ? split.train
-                             : k < n_train + n_val ? split.val
-                                                   : split.test;
-    part.insert(part.end(), images.begin(), images.end());
-    ++k;
+  for (const auto& [set, groups] : sets) {
+    const int n = int(groups.size());
+    const int n_train = int(std::lround(train_fraction * n));
+    const int n_val = options.val_is_test ? 0 : int(std::lround(options.val * n));
+    split.objects += n;
+    int k = 0;
+    for (const auto& [object, images] : groups) {
+      std::vector<int>& part = k < n_train           ? split.train
+                               : k < n_train + n_val ? split.val
+                                                     : split.test;
+      part.insert(part.end(), images.begin(), images.end());
+      ++k;
+    }
+  }
+  if (split.train.empty() || split.test.empty() || (!options.val_is_test && split.val.empty())) {
+    throw Error(fmt::format(
+        "split: {} objects in {} give {} images for training, {} for validation and {} for "
+        "testing; every part needs at least one (use more objects or other fractions)",
+        split.objects, dataset.root(), split.train.size(),
+        options.val_is_test ? split.test.size() : split.val.size(), split.test.size()));
   }
   if (options.val_is_test) split.val = split.test;
   for (auto* p : {&split.train, &split.val, &split.test}) std::sort(p->begin(), p->end());

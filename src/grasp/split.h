@@ -28,8 +28,10 @@ struct DatasetSplit {
 
 // Objects are taken in sorted name order (the usual Jacquard split: the sorted file list, first
 // part train, last part test), the first round(train * n) for training, the next round(val * n)
-// for validation. Cornell has no object folders: each image is its own group. Throws Error for
-// fractions outside [0, 1], fractions that leave a part empty, or too few objects.
+// for validation. A tree holding several sets (folders of object folders) splits each set so on
+// its own, and its parts are the unions. Cornell has no object folders: each image is its own
+// group. Throws Error for fractions outside [0, 1], or fractions or too few objects that leave a
+// part empty.
 DatasetSplit splitByObject(const Dataset& dataset, const SplitOptions& options = {});
 
 }  // namespace orangesim::grasp

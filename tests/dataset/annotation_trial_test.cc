@@ -16,7 +16,7 @@ const std::string kRoot = ORANGESIM_SOURCE_DIR;
 
 // The 5 x 7.5 x 5 cm brick standing on the plane at the origin.
 TrialScene brick() {
-  return {kRoot + "/objects/061_foam_brick/061_foam_brick.urdf", poseAt(0, 0, 0.0005), 1.0};
+  return {kRoot + "/objects/061_foam_brick/061_foam_brick.urdf", poseAt(0, 0, 0.0005), 1.0, {}};
 }
 
 // Down onto (x, y) with the pads' tips (5.5 cm below the tool frame) 4 mm above the plane, closing
@@ -43,6 +43,31 @@ TEST(AnnotationTrial, AGraspAcrossTheBrickCarriesIt) {
   EXPECT_GT(t.steps, 0);
   const TrialOutcome again = trials.run(downAt(0, 0), 2);
   EXPECT_EQ(again.lifted, t.lifted);  // a fresh world each time, the same numbers
+}
+
+// On a table whose edge is 2 cm behind the brick's back face (world -x, where the carry does not
+// go) the same grasp carries it as on the plane; the floor is the table's height below.
+TEST(AnnotationTrial, OnATableTheBrickIsCarriedAwayFromItsEdge) {
+  TrialScene scene = brick();
+  TableTop t;
+  t.size = Eigen::Vector2d(0.6, 0.8);
+  t.center = Eigen::Vector2d(-0.045 + 0.3, 0);  // the edge at -4.5 cm, the brick's face at -2.5
+  t.yaw = 0;
+  t.height = 0.5;
+  scene.table = t;
+  const sim::SceneDescription d = planeScene(scene, sim::WorldSettings{});
+  ASSERT_EQ(d.boxes.size(), 2u);
+  EXPECT_EQ(d.boxes[0].name, "table");
+  EXPECT_EQ(d.boxes[1].name, "floor");
+  EXPECT_NEAR(d.boxes[1].pose.translation().z() + d.boxes[1].size.z() / 2, -0.5, 1e-12);
+  const GraspTrials trials(scene, kRoot, GraspTrialSettings{}, {2});
+  const TrialOutcome on_table = trials.run(downAt(0, 0), 2);
+  // Held up by the table: without it the brick would have fallen to the floor before the
+  // gripper came down.
+  EXPECT_TRUE(on_table.success) << on_table.reason << ": " << on_table.detail;
+  scene.table->center.x() = 2;  // the table away, the floor under the brick
+  EXPECT_EQ(GraspTrials(scene, kRoot, GraspTrialSettings{}, {2}).run(downAt(0, 0), 2).reason,
+            "missed");
 }
 
 TEST(AnnotationTrial, AGraspBesideTheBrickMisses) {

@@ -9,11 +9,14 @@
 #include <fstream>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "dataset/scene_file.h"
 #include "dataset/sgt.h"
 #include "grasp/dataset.h"
+#include "grasp/image_io.h"
 #include "proposers/recorded.h"
+#include "render/camera.h"
 #include "testutil/error_of.h"
 #include "testutil/temp_dir.h"
 
@@ -93,6 +96,30 @@ TEST(DatasetGeneration, TheSameSeedGivesTheSameFilesInOneProcessOrTwo) {
   }
 }
 
+// A set begun at its second object (--first-object 1) holds the images that the longer set holds
+// there, under the same names: two such runs side by side in one tree share no name.
+TEST(DatasetGeneration, ASetBegunAtAnObjectHoldsWhatALongerSetHoldsThere) {
+  testing::TempDir dir;
+  DatasetOptions whole = tiny(dir / "whole"), rest = tiny(dir / "rest");
+  whole.images = 2;
+  rest.images = 1;
+  rest.first_object = 1;
+  generateDataset(whole, kRoot);
+  generateDataset(rest, kRoot);
+  const grasp::Dataset a = grasp::Dataset::open(dir / "whole"),
+                       b = grasp::Dataset::open(dir / "rest");
+  ASSERT_EQ(b.size(), 1u);
+  const int i = a.find(b.samples()[0].name);
+  ASSERT_EQ(i, 1) << b.samples()[0].name;
+  const grasp::Sample &x = a.samples()[std::size_t(i)], &y = b.samples()[0];
+  EXPECT_EQ(x.object, "00001_cylinder");
+  for (auto file : {&grasp::Sample::grasps, &grasp::Sample::depth, &grasp::Sample::stereo_depth,
+                    &grasp::Sample::rgb, &grasp::Sample::mask})
+    EXPECT_EQ(testing::readFile(x.*file), testing::readFile(y.*file)) << x.*file;
+  const nlohmann::json g = nlohmann::json::parse(testing::readFile(dir / "rest/generation.json"));
+  EXPECT_EQ(g.at("first_object"), 1);
+}
+
 TEST(DatasetGeneration, AStoppedRunResumesAndIsNotOverwritten) {
   testing::TempDir dir;
   DatasetOptions o = tiny(dir / "d");
@@ -168,6 +195,64 @@ TEST(DatasetGeneration, UprightObjectsStandAndTheTiltStaysInItsRange) {
               ::testing::HasSubstr("upright"));
 }
 
+// With --table each drop stands on a finite table: the scene file keeps it, the object rests on
+// it with room for the carry, its near edge faces away from the carry, and every pixel of the
+// perfect depth is the object, the table's top or the floor below it.
+TEST(DatasetGeneration, OnATableTheCameraSeesTheTopTheFloorAndTheObject) {
+  testing::TempDir dir;
+  DatasetOptions o = tiny(dir / "t");
+  o.images = 2;
+  o.families = {ObjectFamily::kBox, ObjectFamily::kMug};
+  o.table = 1;
+  o.min_tilt_deg = 40;
+  o.max_tilt_deg = 50;
+  o.candidates.centers = 1;
+  o.jaws = {2};
+  generateDataset(o, kRoot);
+  int floor_pixels = 0, top_pixels = 0;
+  for (const char* stem : {"t/00000_box/0_00000_box", "t/00001_mug/0_00001_mug"}) {
+    const SceneFile sf = readSceneFile(dir / (std::string(stem) + "_scene.json"));
+    ASSERT_TRUE(sf.scene.table) << stem;
+    const TableTop& t = *sf.scene.table;
+    const Eigen::Rotation2Dd yaw(t.yaw);
+    const Eigen::Vector2d normal = yaw * Eigen::Vector2d::UnitX();
+    EXPECT_LE(normal.x(), 1e-12) << stem;  // the carry (+x) never heads for the near edge
+    const Eigen::Vector2d local =
+        yaw.inverse() * (sf.scene.object_pose.translation().head<2>() - t.center);
+    const double to_near_edge = t.size.x() / 2 - local.x();
+    EXPECT_GT(to_near_edge, 0.02) << stem;
+    EXPECT_LT(to_near_edge, 0.35) << stem;
+    EXPECT_GT(t.size.x() / 2 + local.x(), 0.13) << stem;  // room for the 10 cm carry
+    EXPECT_GT(t.size.y() / 2 - std::abs(local.y()), 0.13) << stem;
+    const cv::Mat depth = grasp::readDepth(dir / (std::string(stem) + "_perfect_depth.tiff"));
+    const cv::Mat mask = cv::imread(dir / (std::string(stem) + "_mask.png"), cv::IMREAD_UNCHANGED);
+    const render::Camera camera(sf.intrinsics, sf.camera_pose);
+    for (int r = 0; r < depth.rows; ++r)
+      for (int c = 0; c < depth.cols; ++c) {
+        const float d = depth.at<float>(r, c);
+        if (!(d > 0) || mask.at<std::uint8_t>(r, c)) continue;
+        const Eigen::Vector3d p = camera.deproject(c + 0.5, r + 0.5, d);
+        const Eigen::Vector2d q = yaw.inverse() * (p.head<2>() - t.center);
+        const bool on_top =
+            std::abs(p.z()) < 5e-3 && (q.array().abs() <= t.size.array() / 2 + 2e-3).all();
+        const bool on_floor = std::abs(p.z() + t.height) < 5e-3;
+        const bool on_side = p.z() < 0 && p.z() > -0.05 - 2e-3;  // the top's 5 cm edge
+        EXPECT_TRUE(on_top || on_floor || on_side)
+            << stem << " pixel " << r << ", " << c << " at " << p.transpose();
+        floor_pixels += on_floor;
+        top_pixels += on_top;
+        if (!(on_top || on_floor || on_side)) return;
+      }
+  }
+  EXPECT_GT(top_pixels, 0);
+  EXPECT_GT(floor_pixels, 0);  // the floor is in sight past an edge
+  const nlohmann::json g = nlohmann::json::parse(testing::readFile(dir / "t/generation.json"));
+  EXPECT_EQ(g.at("table"), 1.0);
+  o.table = 0.5;
+  o.resume = true;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }), ::testing::HasSubstr("table"));
+}
+
 // With --log-candidates each image also lists its candidates: the contact angle and the outcome
 // of every executed one, as many lines as candidates that reached a trial.
 TEST(DatasetGeneration, CandidatesAreLoggedWhenAsked) {
@@ -196,6 +281,14 @@ TEST(DatasetGeneration, BadOptionsAreNamed) {
   EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
               ::testing::HasSubstr("--images must be at least 1"));
   o.images = 1;
+  o.first_object = -1;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("--first-object"));
+  o.first_object = 0;
+  o.table = 1.5;
+  EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
+              ::testing::HasSubstr("--table must be a share"));
+  o.table = 0;
   o.max_tilt_deg = 75;
   EXPECT_THAT(testing::errorOf([&] { generateDataset(o, kRoot); }),
               ::testing::HasSubstr("--max-tilt"));

@@ -58,6 +58,17 @@ TEST(SceneFile, AWrittenSceneReadsBack) {
   EXPECT_DOUBLE_EQ(f.camera_pose.translation().z(), 1.0);
 }
 
+// A box's scene file on the plane, seen from 1 m above, with the candidate section `candidate`.
+json boxScene(const json& candidate) {
+  const render::CameraIntrinsics k = render::CameraIntrinsics::fromFieldOfView(64, 64, 0.7, 0.1, 4);
+  return {{"object", {{"name", "00001_box"}, {"family", "box"}, {"urdf", "b.urdf"}}},
+          {"plane_friction", 1.0},
+          {"object_pose", poseJson(poseAt(0, 0, 0.02))},
+          {"camera", {{"pose", poseJson(poseAt(0, 0, 1))}, {"intrinsics", intrinsicsJson(k)}}},
+          {"trial", trialJson(GraspTrialSettings{})},
+          {"candidate", candidate}};
+}
+
 // The protocol's approach is written when it is not Jacquard's optical axis, and a scene file
 // without it (every one made before it existed) means the axis.
 TEST(SceneFile, TheApproachIsKeptAndAnOlderFileMeansTheAxis) {
@@ -66,14 +77,7 @@ TEST(SceneFile, TheApproachIsKeptAndAnOlderFileMeansTheAxis) {
   c.approach = trial::ApproachAxis::kLevel;
   json j = candidateJson(c);
   EXPECT_EQ(j.at("approach"), "level");
-  const render::CameraIntrinsics k = render::CameraIntrinsics::fromFieldOfView(64, 64, 0.7, 0.1, 4);
-  json scene = {
-      {"object", {{"name", "00001_box"}, {"family", "box"}, {"urdf", "b.urdf"}}},
-      {"plane_friction", 1.0},
-      {"object_pose", poseJson(poseAt(0, 0, 0.02))},
-      {"camera", {{"pose", poseJson(poseAt(0, 0, 1))}, {"intrinsics", intrinsicsJson(k)}}},
-      {"trial", trialJson(GraspTrialSettings{})},
-      {"candidate", j}};
+  json scene = boxScene(j);
   EXPECT_EQ(sceneFromJson(scene, "/d").candidates.approach, trial::ApproachAxis::kLevel);
   EXPECT_EQ(sceneFromJson(scene, "/d").candidates.aim().approach, trial::ApproachAxis::kLevel);
   scene["candidate"].erase("approach");
@@ -81,6 +85,29 @@ TEST(SceneFile, TheApproachIsKeptAndAnOlderFileMeansTheAxis) {
   scene["candidate"]["approach"] = "sideways";
   EXPECT_THAT(testing::errorOf([&] { sceneFromJson(scene, "/d"); }),
               HasSubstr("'sideways' is not an approach"));
+}
+
+// A scene on a table keeps the table; a scene file without one (every one made before tables
+// existed) has the plane.
+TEST(SceneFile, TheTableIsKeptAndAnOlderFileHasThePlane) {
+  TableTop t;
+  t.center = Eigen::Vector2d(-0.3, 0.1);
+  t.size = Eigen::Vector2d(0.7, 1.1);
+  t.yaw = 2.5;
+  t.height = 0.6;
+  json scene = boxScene(candidateJson(CandidateOptions{}));
+  EXPECT_FALSE(sceneFromJson(scene, "/d").scene.table);
+  scene["table"] = tableJson(t);
+  const std::optional<TableTop> back = sceneFromJson(scene, "/d").scene.table;
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->center, t.center);
+  EXPECT_EQ(back->size, t.size);
+  EXPECT_EQ(back->yaw, t.yaw);
+  EXPECT_EQ(back->height, t.height);
+  scene["table"]["size"] = {0.7};
+  EXPECT_THAT(testing::errorOf([&] { sceneFromJson(scene, "/d"); }), HasSubstr("table.size"));
+  scene["table"]["size"] = {0.7, -1};
+  EXPECT_THAT(testing::errorOf([&] { sceneFromJson(scene, "/d"); }), HasSubstr("positive"));
 }
 
 TEST(SceneFile, BadFilesAreErrorsNamingThem) {
