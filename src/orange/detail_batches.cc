@@ -1,8 +1,10 @@
 #include "orange/detail_batches.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -70,17 +72,41 @@ Batch makeBatch(ImageCache& cache, grasp::MapBuilder& builder, const ModelCard& 
   return b;
 }
 
+namespace {
+
+// The options a set's generation.json records, or "" for a folder without a readable one.
+std::string generationOptions(const fs::path& dir) {
+  std::ifstream in(dir / "generation.json");
+  if (!in) return "";
+  try {
+    return nlohmann::json::parse(in).dump();
+  } catch (const nlohmann::json::exception&) {
+    return "";
+  }
+}
+
+}  // namespace
+
 std::string datasetDescription(const std::string& folder) {
   const fs::path dir = fs::path(folder).lexically_normal();
   const std::string name =
       (dir.has_filename() ? dir.filename() : dir.parent_path().filename()).string();
-  std::ifstream in(dir / "generation.json");
-  if (!in) return name;
-  try {
-    return name + ", made by `orangesim dataset generate` with " + nlohmann::json::parse(in).dump();
-  } catch (const nlohmann::json::exception&) {
-    return name;
-  }
+  const std::string options = generationOptions(dir);
+  if (!options.empty()) return name + ", made by `orangesim dataset generate` with " + options;
+  // A tree of generated sets (one on the plane and one on tables, say): each by its options, in
+  // name order.
+  std::vector<fs::path> sets;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_directory() && !generationOptions(entry.path()).empty())
+      sets.push_back(entry.path());
+  if (sets.empty()) return name;
+  std::sort(sets.begin(), sets.end());
+  std::string text = name + ", the sets";
+  for (std::size_t i = 0; i < sets.size(); ++i)
+    text += fmt::format("{} {}, made by `orangesim dataset generate` with {}", i == 0 ? "" : ";",
+                        sets[i].filename().string(), generationOptions(sets[i]));
+  return text;
 }
 
 }  // namespace orangesim::orange::internal

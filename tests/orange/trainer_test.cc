@@ -195,6 +195,12 @@ TEST(DatasetDescription, NamesTheFolderAndTheOptionsThatMakeIt) {
   EXPECT_THAT(d, ::testing::HasSubstr("\"seed\":7"));
   EXPECT_THAT(d, ::testing::Not(::testing::HasSubstr(dir.path().string())));
   EXPECT_EQ(internal::datasetDescription(dir / "cornell/"), "cornell");
+  // A tree of two sets: each with its options.
+  testing::writeFile(dir / "both/plane/generation.json", R"({"seed": 1})");
+  testing::writeFile(dir / "both/table/generation.json", R"({"seed": 1, "table": 1.0})");
+  EXPECT_EQ(internal::datasetDescription(dir / "both"),
+            "both, the sets plane, made by `orangesim dataset generate` with {\"seed\":1}; table, "
+            "made by `orangesim dataset generate` with {\"seed\":1,\"table\":1.0}");
 }
 
 }  // namespace
