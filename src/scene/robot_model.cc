@@ -30,6 +30,20 @@ std::vector<std::string> servoedOf() {
   return joints;
 }
 
+// The moving joints of the subtree that hangs from joint `first`, itself included.
+std::vector<std::string> movingJointsBelow(const sim::UrdfFile& urdf, const std::string& first) {
+  std::vector<std::string> out;
+  std::vector<urdf::JointConstSharedPtr> todo{urdf.model->getJoint(first)};
+  while (!todo.empty()) {
+    const urdf::JointConstSharedPtr j = todo.back();
+    todo.pop_back();
+    if (j->type != urdf::Joint::FIXED) out.push_back(j->name);
+    for (const auto& c : urdf.model->getLink(j->child_link_name)->child_joints) todo.push_back(c);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace
 
 std::string RobotModel::urdfPath(const std::string& project_root) {
@@ -41,11 +55,18 @@ RobotModel::RobotModel(const std::string& project_root)
       head_(plan::KinematicChain::fromUrdf(urdf_, robot::kRootLink, robot::kCameraLink)),
       home_(homeOf()),
       servoed_(servoedOf()) {
-  for (Effector e : {Effector::kGripper, Effector::kHand})
+  for (Effector e : {Effector::kGripper, Effector::kHand}) {
     arms_.emplace(e, plan::KinematicChain::fromUrdf(urdf_, robot::kRootLink, tcpLink(e)));
+    // The chain's first joint is the torso's; the arm's own start after it.
+    arm_and_effector_[e] = movingJointsBelow(urdf_, arms_.at(e).joints().at(1).name);
+  }
 }
 
 const plan::KinematicChain& RobotModel::armChain(Effector e) const { return arms_.at(e); }
+
+const std::vector<std::string>& RobotModel::armAndEffectorJoints(Effector e) const {
+  return arm_and_effector_.at(e);
+}
 
 std::pair<double, double> RobotModel::headAt(double torso, const Eigen::Vector3d& target) const {
   const plan::KinematicChain& chain = head_;

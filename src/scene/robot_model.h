@@ -54,6 +54,9 @@ class RobotModel {
   // The joints a position controller holds during a trial: torso lift, head pan and tilt, and
   // both arms' seven joints (the gripper and the hand have their own controllers).
   const std::vector<std::string>& servoedJoints() const { return servoed_; }
+  // The moving joints of the arm that carries `e` and of `e` itself (its seven joints and the
+  // fingers' or phalanges' below them, not the torso's): what a trial of the other arm locks.
+  const std::vector<std::string>& armAndEffectorJoints(Effector e) const;
 
  private:
   sim::UrdfFile urdf_;
@@ -61,6 +64,7 @@ class RobotModel {
   plan::KinematicChain head_;
   std::vector<std::pair<std::string, double>> home_;
   std::vector<std::string> servoed_;
+  std::map<Effector, std::vector<std::string>> arm_and_effector_;
 };
 
 }  // namespace orangesim::scene

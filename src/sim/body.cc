@@ -10,6 +10,8 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 #include "sim/bullet_convert.h"
 #include "sim/detail_joint_rows.h"
@@ -67,15 +69,20 @@ double Body::mass() const {
 }
 
 double Body::jointPosition(const std::string& name) const {
-  return multibody_->getJointPos(joint(name).link);
+  const Joint& j = joint(name);
+  return j.locked ? j.locked_position : multibody_->getJointPos(j.link);
 }
 
 double Body::jointVelocity(const std::string& name) const {
-  return multibody_->getJointVel(joint(name).link);
+  const Joint& j = joint(name);
+  return j.locked ? 0.0 : multibody_->getJointVel(j.link);
 }
 
 void Body::resetJoint(const std::string& name, double position, double velocity) {
   const Joint& j = joint(name);
+  if (j.locked)
+    throw Error(fmt::format("joint '{}' of '{}' is locked at {} and cannot be moved", name, name_,
+                            j.locked_position));
   multibody_->setJointPos(j.link, btScalar(position));
   multibody_->setJointVel(j.link, btScalar(velocity));
   btAlignedObjectArray<btQuaternion> r;

@@ -26,8 +26,8 @@ namespace internal {
 struct BulletStorage;
 class JointVelocityMotor;
 void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
-                    const WorldSettings& settings, btMultiBodyDynamicsWorld& world,
-                    BulletStorage& storage, Body& body);
+                    const std::map<std::string, double>& locked, const WorldSettings& settings,
+                    btMultiBodyDynamicsWorld& world, BulletStorage& storage, Body& body);
 }  // namespace internal
 
 enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
@@ -40,6 +40,10 @@ struct Joint {
   JointType type = JointType::kFixed;
   int link = -1;  // Bullet link index (the child link's)
   double lower = 0, upper = 0, effort = 0, velocity = 0, damping = 0;
+  // Built rigid at locked_position (SceneBody::locked_joints): a fixed joint (type kFixed) that
+  // reads as the moving one it stands for, held there.
+  bool locked = false;
+  double locked_position = 0;
   bool moves() const { return type != JointType::kFixed; }
 };
 
@@ -67,9 +71,10 @@ class Body {
   // Total mass (kg).
   double mass() const;
 
+  // A locked joint reads its locked position and no velocity.
   double jointPosition(const std::string& joint) const;
   double jointVelocity(const std::string& joint) const;
-  // Teleports a joint (before a trial starts; not during one).
+  // Teleports a joint (before a trial starts; not during one); throws Error for a locked one.
   void resetJoint(const std::string& joint, double position, double velocity = 0);
 
   Eigen::Vector3d baseLinearVelocity() const;
@@ -91,7 +96,8 @@ class Body {
 
  private:
   friend class World;
-  friend void internal::buildMultiBody(const UrdfFile&, const Pose&, bool, const WorldSettings&,
+  friend void internal::buildMultiBody(const UrdfFile&, const Pose&, bool,
+                                       const std::map<std::string, double>&, const WorldSettings&,
                                        btMultiBodyDynamicsWorld&, internal::BulletStorage&, Body&);
   std::string name_;
   std::shared_ptr<const UrdfFile> urdf_;

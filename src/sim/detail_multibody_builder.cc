@@ -153,23 +153,44 @@ struct LinkMasses {
   std::vector<double> masses;
 };
 
-// Sets up link i's joint to its parent in `mb`; returns what Body keeps of it. Throws Error for
-// a moving joint without effort or velocity limits.
+// The child's frame in the joint's frame with the joint at `q` (rad or m).
+btTransform jointMotion(const urdf::Joint& j, JointType type, double q) {
+  btTransform motion = btTransform::getIdentity();
+  const btVector3 axis = toBt(j.axis).normalized();
+  if (type == JointType::kPrismatic)
+    motion.setOrigin(axis * btScalar(q));
+  else
+    motion.setRotation(btQuaternion(axis, btScalar(q)));
+  return motion;
+}
+
+// Sets up link i's joint to its parent in `mb`; returns what Body keeps of it. A joint named in
+// `locked` becomes a fixed one with its motion at that position. Throws Error for a moving joint
+// without effort or velocity limits.
 Joint setupJoint(btMultiBody* mb, int i, const urdf::Link& link, int parent, const LinkMasses& lm,
-                 const std::string& path) {
+                 const std::map<std::string, double>& locked, const std::string& path) {
   const std::vector<Pose>& com = lm.com;
   const urdf::Joint& j = *link.parent_joint;
-  const btTransform offset_a = toBt(com[static_cast<std::size_t>(parent + 1)]).inverse() *
-                               toBt(j.parent_to_joint_origin_transform);
+  Joint info;
+  info.type = jointType(j, path);
+  btTransform joint_origin = toBt(j.parent_to_joint_origin_transform);
+  if (const auto lock = locked.find(j.name); lock != locked.end()) {
+    if (info.type == JointType::kFixed)
+      throw fileError(path, 0, "joint '" + j.name + "' is fixed already and cannot be locked");
+    joint_origin = joint_origin * jointMotion(j, info.type, lock->second);
+    info.type = JointType::kFixed;
+    info.locked = true;
+    info.locked_position = lock->second;
+  }
+  const btTransform offset_a =
+      toBt(com[static_cast<std::size_t>(parent + 1)]).inverse() * joint_origin;
   const btTransform offset_b = toBt(com[static_cast<std::size_t>(i)]).inverse();
   const btQuaternion parent_to_this = offset_b.getRotation() * offset_a.inverse().getRotation();
   const btVector3 axis = quatRotate(offset_b.getRotation(), toBt(j.axis));
   const btScalar m = btScalar(lm.masses[static_cast<std::size_t>(i)]);
   const btVector3 inertia = toBt(lm.moments[static_cast<std::size_t>(i)]);
-  Joint info;
   info.name = j.name;
   info.child_link = link.name;
-  info.type = jointType(j, path);
   info.link = i - 1;
   switch (info.type) {
     case JointType::kFixed:
@@ -257,8 +278,8 @@ btMultiBody* newMultiBody(int n, const LinkMasses& lm, bool fixed_base, const Po
 }  // namespace
 
 void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
-                    const WorldSettings& s, btMultiBodyDynamicsWorld& world, BulletStorage& storage,
-                    Body& body) {
+                    const std::map<std::string, double>& locked, const WorldSettings& s,
+                    btMultiBodyDynamicsWorld& world, BulletStorage& storage, Body& body) {
   std::vector<urdf::LinkConstSharedPtr> order;
   depthFirst(urdf.model->getRoot(), order);
   const int n = static_cast<int>(order.size()) - 1;
@@ -281,10 +302,13 @@ void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base
   for (int i = 1; i <= n; ++i) {
     const urdf::Link& link = *order[static_cast<std::size_t>(i)];
     const int parent = body.link_index_.at(link.parent_joint->parent_link_name);
-    const Joint info = setupJoint(mb, i, link, parent, lm, urdf.path);
+    const Joint info = setupJoint(mb, i, link, parent, lm, locked, urdf.path);
     body.joint_index_[info.name] = body.joints_.size();
     body.joints_.push_back(info);
   }
+  for (const auto& [name, q] : locked)
+    if (!body.joint_index_.count(name))
+      throw fileError(urdf.path, 0, "no joint '" + name + "' to lock");
   mb->finalizeMultiDof();
 
   for (int i = 0; i <= n; ++i)

@@ -2,7 +2,9 @@
 // the Body index that World hands out. Used by World only.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sim/body.h"
@@ -25,10 +27,12 @@ struct BulletStorage {
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
 };
 
-// Builds `urdf` into `world` with the root link frame at `base_pose`; fills `body`.
+// Builds `urdf` into `world` with the root link frame at `base_pose`; fills `body`. The joints
+// named in `locked` are built rigid at the position given (Joint::locked); throws Error naming
+// one that is not a moving joint of the URDF.
 void buildMultiBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
-                    const WorldSettings& settings, btMultiBodyDynamicsWorld& world,
-                    BulletStorage& storage, Body& body);
+                    const std::map<std::string, double>& locked, const WorldSettings& settings,
+                    btMultiBodyDynamicsWorld& world, BulletStorage& storage, Body& body);
 
 // Inertial frame of a link (COM, principal axes) in its link frame, and the principal moments.
 // Throws Error naming the link when the tensor is not positive.

@@ -38,14 +38,20 @@ SceneBody sceneBody(const std::string& name, const std::string& urdf, const Pose
 }
 
 Body& addSceneBody(World& world, const SceneBody& d, const UrdfFile& urdf) {
-  Body& body = world.addBody(urdf, d.pose, d.fixed_base, d.name);
+  std::map<std::string, double> locked;
+  for (const std::string& joint : d.locked_joints) {
+    const auto q = d.joints.find(joint);
+    locked[joint] = q == d.joints.end() ? 0.0 : q->second;
+  }
+  Body& body = world.addBody(urdf, d.pose, d.fixed_base, d.name, locked);
   if (d.lateral_friction >= 0) {
     for (int link = -1; link < int(body.linkNames().size()) - 1; ++link)
       body.setLateralFriction(link, d.lateral_friction);
   }
   for (const auto& [link, c] : d.contacts)
     body.setFriction(link.empty() ? -1 : body.linkIndex(link), c.lateral, c.rolling, c.spinning);
-  for (const auto& [joint, q] : d.joints) body.resetJoint(joint, q);
+  for (const auto& [joint, q] : d.joints)
+    if (!locked.count(joint)) body.resetJoint(joint, q);
   return body;
 }
 

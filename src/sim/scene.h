@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct SceneBody {
   bool fixed_base = false;
   double lateral_friction = -1;          // overrides every link's when >= 0
   std::map<std::string, double> joints;  // initial joint positions (rad or m)
+  // Joints built rigid at their position in `joints` (0 where none is given): a part that holds
+  // still through a scene (the idle arm of a trial) then costs the solver nothing. They read as
+  // joints (Joint::locked) but cannot be moved or controlled.
+  std::set<std::string> locked_joints;
   // Overrides of the URDF's <contact> coefficients by link name ("" = root), applied after
   // lateral_friction; a negative coefficient keeps the URDF's.
   std::map<std::string, LinkContact> contacts;

@@ -109,15 +109,15 @@ void World::addStaticBox(const std::string& name, const Eigen::Vector3d& size, c
 }
 
 Body& World::addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
-                     const std::string& name) {
+                     const std::string& name, const std::map<std::string, double>& locked) {
   for (const auto& b : bodies_) {
     if (b->name() == name) throw Error("a body named '" + name + "' is already in the world");
   }
   auto body = std::make_unique<Body>();
   body->name_ = name;
   body->urdf_ = std::make_shared<const UrdfFile>(urdf);
-  internal::buildMultiBody(urdf, base_pose, fixed_base, settings_, impl_->world, impl_->storage,
-                           *body);
+  internal::buildMultiBody(urdf, base_pose, fixed_base, locked, settings_, impl_->world,
+                           impl_->storage, *body);
   for (std::size_t i = 0; i < body->colliders_.size(); ++i) {
     impl_->owners[body->colliders_[i]] = {name, body->link_names_[i]};
   }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -65,10 +66,11 @@ class World {
   };
   const std::vector<StaticBox>& staticBoxes() const { return static_boxes_; }
 
-  // Builds a multibody from a checked URDF with its root link frame at `base_pose`. Names must
-  // be unique in the world; throws Error naming the URDF and the link or joint at fault.
+  // Builds a multibody from a checked URDF with its root link frame at `base_pose`, the joints
+  // named in `locked` rigid at the positions given (Joint::locked). Names must be unique in the
+  // world; throws Error naming the URDF and the link or joint at fault.
   Body& addBody(const UrdfFile& urdf, const Pose& base_pose, bool fixed_base,
-                const std::string& name);
+                const std::string& name, const std::map<std::string, double>& locked = {});
   Body& body(const std::string& name);
   const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
 

@@ -65,15 +65,25 @@ struct RobotTrials::Stages {
   sim::Body& object;
   RobotTrialRecord& record;
 
+  // The servoed joints that move in this trial's world: the idle arm's are locked (run()).
+  std::vector<std::string> servoed() const {
+    std::vector<std::string> joints;
+    for (const std::string& j : model.servoedJoints())
+      if (robot.joint(j).moves()) joints.push_back(j);
+    return joints;
+  }
+  bool gripperMoves() const { return robot.joint(scene::kLeftFingerJoint).moves(); }
+
   // The head turns to the object, and everything holds still while it settles.
   void settle() {
     const double torso = robot.jointPosition(names::kTorsoJoint);
     const auto [pan, tilt] = model.headAt(torso, object.worldBounds().center());
     robot.resetJoint(names::kHeadPanJoint, pan);
     robot.resetJoint(names::kHeadTiltJoint, tilt);
-    sim::JointPositionController servos(world, robot, model.servoedJoints());
-    sim::ParallelGripperController gripper(world, robot, scene::kLeftFingerJoint,
-                                           scene::kRightFingerJoint);
+    sim::JointPositionController servos(world, robot, servoed());
+    std::optional<sim::ParallelGripperController> gripper;
+    if (gripperMoves())
+      gripper.emplace(world, robot, scene::kLeftFingerJoint, scene::kRightFingerJoint);
     world.stepFor(sc.settle_time);
   }
 
@@ -181,14 +191,15 @@ struct RobotTrials::Stages {
   void execute(const ArmMotion& m, const BinCandidate& c) {
     const Effector arm = sc.arm;
     const plan::KinematicChain& chain = model.armChain(arm);
-    sim::JointPositionController servos(world, robot, model.servoedJoints());
+    sim::JointPositionController servos(world, robot, servoed());
     std::optional<sim::ParallelGripperController> gripper;
     const double per_finger = std::clamp(c.opening / 2, 0.0, scene::kGripperStroke);
     if (arm == Effector::kGripper)
       gripper.emplace(world, robot, scene::kLeftFingerJoint, scene::kRightFingerJoint);
-    // Under the left arm's trials the hand stays open: its springs hold its fingers open.
-    sim::UnderactuatedHandController hand(
-        world, robot, sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
+    // Under the left arm's trials the hand stays open (locked, or its springs hold it open).
+    std::optional<sim::UnderactuatedHandController> hand;
+    if (arm == Effector::kHand || sc.other_arm)
+      hand.emplace(world, robot, sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
     // The gripper travels closed (as the planner saw it) and opens at the pre-grasp.
     followTrajectory(world, servos, chain, plan::timePath(chain, m.to_pregrasp, sc.speed_fraction),
                      1.0);
@@ -203,7 +214,7 @@ struct RobotTrials::Stages {
     g.counts = [arm](const std::string& link) { return scene::isEffectorLink(arm, link); };
     g.close = [&] {
       if (gripper) gripper->close();
-      if (arm == Effector::kHand) hand.close();
+      if (hand && arm == Effector::kHand) hand->close();
     };
     g.close_time = sc.close_time;
     g.after_close = [&](const Closing& closing) { return afterClose(closing); };
@@ -269,6 +280,12 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
   record.object_yaw = draw.yaw;
   sim::SceneDescription d =
       scene::robotAtTable(*robot_, sc.table_height, robot_->homePosture(), sc.physics);
+  // The idle arm and its effector hold still through the trial: built rigid at the home posture
+  // (fingers and phalanges open), they cost the solver nothing. Unless the other arm's grasps are
+  // checked too, whose planning moves it.
+  if (!sc.other_arm)
+    for (const std::string& j : robot_->armAndEffectorJoints(otherArm(sc.arm)))
+      d.bodies.front().locked_joints.insert(j);
   d.bodies.push_back(scene::objectOnTable(scene::objectUrdfPath(root_, sc.object_id), draw.xy.x(),
                                           draw.xy.y(), draw.yaw, sc.table_height,
                                           sc.object_friction));

@@ -77,5 +77,57 @@ TEST(SceneModel, ABadUrdfIsAnErrorNamingIt) {
   EXPECT_THAT(testing::errorOf([&] { SceneModel m(d); }), ::testing::HasSubstr("ghost.urdf"));
 }
 
+// A locked joint is built rigid where it was set: its links lie where the moving joint at that
+// position puts them and stay there under gravity, it reads its position, and it cannot be moved
+// or servoed; the multibody has that many degrees of freedom fewer.
+TEST(SceneModel, ALockedJointIsRigidWhereItWasSet) {
+  const std::string hand = kRoot + "/robots/hand/hand.urdf";
+  SceneDescription moving;
+  Pose base = poseAt(0, 0, 0.5);
+  base.rotate(Eigen::AngleAxisd(1.5, Eigen::Vector3d::UnitX()));  // the joints' axes near level
+  moving.bodies.push_back(sceneBody("hand", hand, base, true));
+  moving.bodies.back().joints = {{"hand_index_1_joint", 0.6}, {"hand_index_2_joint", -0.3}};
+  SceneDescription locked = moving;
+  locked.bodies.back().locked_joints = {"hand_index_1_joint", "hand_index_2_joint",
+                                        "hand_index_3_joint"};
+  const auto a = SceneModel(moving).build(), b = SceneModel(locked).build();
+  Body &free = a->body("hand"), &rigid = b->body("hand");
+  EXPECT_EQ(rigid.multibody()->getNumDofs(), free.multibody()->getNumDofs() - 3);
+  for (const char* link : {"hand_index_1_link", "hand_index_2_link", "hand_index_3_link"})
+    EXPECT_TRUE(rigid.linkPose(link).isApprox(free.linkPose(link), 1e-6)) << link;  // floats
+  const Pose tip = rigid.linkPose("hand_index_3_link");
+  const Pose free_tip = free.linkPose("hand_index_3_link");
+  a->stepFor(0.5);
+  b->stepFor(0.5);
+  EXPECT_TRUE(rigid.linkPose("hand_index_3_link").isApprox(tip, 1e-6));
+  // Where the joints move, the finger falls under gravity.
+  EXPECT_GT((free.linkPose("hand_index_3_link").translation() - free_tip.translation()).norm(),
+            1e-3);
+  EXPECT_TRUE(rigid.joint("hand_index_1_joint").locked);
+  EXPECT_FALSE(rigid.joint("hand_index_1_joint").moves());
+  EXPECT_DOUBLE_EQ(rigid.jointPosition("hand_index_1_joint"), 0.6);
+  EXPECT_DOUBLE_EQ(rigid.jointPosition("hand_index_3_joint"), 0.0);  // none given: at 0
+  EXPECT_DOUBLE_EQ(rigid.jointVelocity("hand_index_2_joint"), 0.0);
+  EXPECT_THAT(testing::errorOf([&] { rigid.resetJoint("hand_index_1_joint", 0); }),
+              ::testing::HasSubstr("is locked at 0.6"));
+  // A prismatic one too: the gripper's finger, 2 cm open.
+  SceneDescription fingers;
+  fingers.bodies.push_back(
+      sceneBody("gripper", kRoot + "/robots/gripper/gripper.urdf", poseAt(0, 0, 0.5), true));
+  fingers.bodies.back().joints = {{"gripper_left_finger_joint", 0.02}};
+  const auto c = SceneModel(fingers).build();
+  fingers.bodies.back().locked_joints = {"gripper_left_finger_joint"};
+  const auto e = SceneModel(fingers).build();
+  EXPECT_TRUE(e->body("gripper")
+                  .linkPose("gripper_left_finger_link")
+                  .isApprox(c->body("gripper").linkPose("gripper_left_finger_link"), 1e-6));
+  locked.bodies.back().locked_joints = {"hand_thumb_9_joint"};
+  EXPECT_THAT(testing::errorOf([&] { SceneModel(locked).build(); }),
+              ::testing::HasSubstr("no joint 'hand_thumb_9_joint' to lock"));
+  locked.bodies.back().locked_joints = {"hand_mount_joint"};
+  EXPECT_THAT(testing::errorOf([&] { SceneModel(locked).build(); }),
+              ::testing::HasSubstr("fixed already"));
+}
+
 }  // namespace
 }  // namespace orangesim::sim
