@@ -1,7 +1,7 @@
 # The paper's robot experiment: the five YCB objects, five trials each, for the left arm (parallel
 # gripper) and the right arm (underactuated hand). Each trial places the object in front of the
 # robot with a random yaw and up to 3 cm of position noise; the head camera looks at it, the
-# shipped ORANGE model (models/default) proposes the best grasps of each orientation bin, the arm
+# shipped ORANGE model (models/robot_table, below) proposes the best grasps of each orientation bin, the arm
 # plans torso and arm to the best feasible one, grasps, lifts it 0.2 m and must hold it for 10 s.
 # Run: build/orangesim run experiments/ycb_per_arm.yaml --jobs 2   (results/ycb_per_arm/)
 name: ycb_per_arm
@@ -20,7 +20,12 @@ placement:
   noise: 0.03            # m, uniform in +-noise along x and y
   yaw: random            # rad, or random (uniform over a full turn)
 table: {height: 0.72}
-approach: {along: ray, speed: 0.05}
+# The model trained on the simulator's robot-like views with tables in them (models/robot_table,
+# its card says how it was made), and the gripper's approach level as those views were annotated:
+# chosen on seeds 1-3, where the gripper held 20.3 of 25 on average against 14.7 for the first
+# shipped model (models/default) along the ray (docs/RESULTS.md, session 5).
+model: ../models/robot_table
+approach: {along: level, speed: 0.05}
 # The hand wraps the object from the side at half its height (the free hand's hold); along the ray
 # its palm came down on the top, and it held 1 of 25.
 # Objects too low to wrap level at half their height (the pear, the mug, the brick) are wrapped

@@ -11,6 +11,7 @@ ArmGraspSettings defaultGraspSettings(scene::Effector e) {
     // The dataset's protocol (the pads 2 cm past the surface, 5.5 cm of pad beyond the TCP), the
     // pads kept 1.2 cm above the table: beyond the planner's 1 cm margin.
     s.placement.plane_clearance = 0.012;
+    s.placement.pad_width = 0.05;  // the fingers' width (robots/tiago_dual)
   } else {
     s.pregrasp = 0.10;
     s.min_pregrasp = 0.08;

@@ -71,15 +71,19 @@ Pose tcpPose(const Eigen::Vector3d& approach, const Eigen::Vector3d& closing,
   return p;
 }
 
-// `tcp` moved back along `approach` (when it points down) so that the pads' lowest tip (10 mm
-// pads outside the opening) stays `plane_clearance` above the floor.
+// `tcp` moved back along `approach` (when it points down) so that the pads' lowest tip corner
+// (10 mm pads outside the opening, pad_width across) stays `plane_clearance` above the floor.
 Eigen::Vector3d tipsAboveFloor(Eigen::Vector3d tcp, const Eigen::Vector3d& approach,
                                const Eigen::Vector3d& closing, double opening,
                                const PlacementOptions& o, const GraspPlacement& placement) {
+  const Eigen::Vector3d across = approach.cross(closing);
   double lowest = 1e300;
   for (double side : {-1.0, 1.0})
-    lowest = std::min(lowest,
-                      (tcp + o.pad_reach * approach + side * (opening / 2 + 0.01) * closing).z());
+    for (double edge : {-0.5, 0.5})
+      lowest =
+          std::min(lowest, (tcp + o.pad_reach * approach + side * (opening / 2 + 0.01) * closing +
+                            edge * o.pad_width * across)
+                               .z());
   const double clearance = placement.floor_z + o.plane_clearance;
   if (lowest < clearance && approach.z() < -1e-6)
     tcp -= approach * ((clearance - lowest) / -approach.z());

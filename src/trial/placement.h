@@ -23,6 +23,11 @@ struct PlacementOptions {
   double descent = 0.02;           // m: the TCP goes this far beyond the surface at the centre
   double pad_reach = 0.055;        // m: the pads reach this far beyond the TCP along the approach
   double plane_clearance = 0.003;  // m: the pads' tips stay this far above the floor
+  // m: the pads' extent across the closing plane (along approach x closing). A tilted approach
+  // turns it towards the floor: the robot gripper's 5 cm fingers, 45 degrees down, reach 1.8 cm
+  // below their tips' centre line. 0: thin pads (the dataset protocol's, which keeps its
+  // placements as they were).
+  double pad_width = 0;
 };
 
 enum class ApproachAxis {

@@ -3,6 +3,8 @@
 // approach its own way.
 #include "scenario/experiment_file.h"
 
+#include <filesystem>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -130,14 +132,17 @@ TEST(ExperimentFile, EachArmMayApproachItsOwnWay) {
     EXPECT_EQ(grasp.at(Effector::kHand).aim.approach, ApproachAxis::kSurfaceNormal);
     EXPECT_DOUBLE_EQ(grasp.at(Effector::kHand).palm_shift, 0.02);
   }
-  // The YCB experiment's hand wraps from the side, the gripper along the ray.
+  // The YCB experiment's hand wraps from the side, the gripper closes level; its model is the
+  // one trained on robot-like views with tables.
   const RobotExperiment ycb = loadRobotExperiment(
       std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ycb_per_arm.yaml", ORANGESIM_SOURCE_DIR);
   EXPECT_EQ(ycb.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.approach,
             ApproachAxis::kSide);
   EXPECT_GT(ycb.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.low_pitch, 0.0);
   EXPECT_EQ(ycb.scenarios.at(Effector::kGripper).grasp.at(Effector::kGripper).aim.approach,
-            ApproachAxis::kRay);
+            ApproachAxis::kLevel);
+  EXPECT_EQ(std::filesystem::path(ycb.model).lexically_normal(),
+            std::filesystem::path(ORANGESIM_SOURCE_DIR) / "models/robot_table");
 }
 
 }  // namespace

@@ -268,6 +268,24 @@ TEST(GraspFromRect, TheFloorKeepsThePadsAboveItAndNoDepthIsNoGrasp) {
   const Eigen::Vector3d tip = g.tcp.translation() + o.pad_reach * g.tcp.rotation().col(0);
   EXPECT_GE(tip.z(), o.plane_clearance - 1e-6);
   EXPECT_LT(tip.z(), o.plane_clearance + 0.01);
+  // Wide pads, the approach tilted 45 degrees down: their lowest corner, not the middle of their
+  // tips, stays above the floor (the robot gripper's 5 cm fingers pressed into the table and
+  // could not close).
+  o.pad_width = 0.05;
+  for (ApproachAxis a : {ApproachAxis::kRay, ApproachAxis::kLevel}) {
+    ASSERT_TRUE(graspFromRect(rectAt(s, {0.5, 0.0, 0.03}), s.depth, s.camera, o, g, {0.0, a}));
+    const Eigen::Matrix3d r = g.tcp.rotation();
+    const Eigen::Vector3d across = r.col(0).cross(r.col(1));
+    ASSERT_GT(std::abs(across.z()), 0.5);  // the pads' width turned towards the floor
+    double lowest = 1e9;
+    for (double side : {-1.0, 1.0})
+      for (double edge : {-0.025, 0.025})
+        lowest = std::min(lowest, (g.tcp.translation() + o.pad_reach * r.col(0) +
+                                   side * (g.opening / 2 + 0.01) * r.col(1) + edge * across)
+                                      .z());
+    EXPECT_GE(lowest, o.plane_clearance - 1e-6) << toString(a);
+    EXPECT_LT(lowest, o.plane_clearance + 0.01) << toString(a);
+  }
   cv::Mat empty = cv::Mat::zeros(s.depth.size(), CV_32F);
   EXPECT_FALSE(graspFromRect(rectAt(s, {0.5, 0.0, 0.1}), empty, s.camera, o, g,
                              {0.0, ApproachAxis::kSurfaceNormal}));
