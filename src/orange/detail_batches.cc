@@ -1,8 +1,8 @@
 #include "orange/detail_batches.h"
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -95,17 +95,18 @@ std::string datasetDescription(const std::string& folder) {
   if (!options.empty()) return name + ", made by `orangesim dataset generate` with " + options;
   // A tree of generated sets (one on the plane and one on tables, say): each by its options, in
   // name order.
-  std::vector<fs::path> sets;
+  std::map<std::string, std::string> sets;  // folder name -> its options
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.is_directory() && !generationOptions(entry.path()).empty())
-      sets.push_back(entry.path());
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!entry.is_directory()) continue;
+    std::string set_options = generationOptions(entry.path());
+    if (!set_options.empty()) sets[entry.path().filename().string()] = std::move(set_options);
+  }
   if (sets.empty()) return name;
-  std::sort(sets.begin(), sets.end());
   std::string text = name + ", the sets";
-  for (std::size_t i = 0; i < sets.size(); ++i)
-    text += fmt::format("{} {}, made by `orangesim dataset generate` with {}", i == 0 ? "" : ";",
-                        sets[i].filename().string(), generationOptions(sets[i]));
+  for (const auto& [set, set_options] : sets)
+    text += fmt::format("{} {}, made by `orangesim dataset generate` with {}",
+                        set == sets.begin()->first ? "" : ";", set, set_options);
   return text;
 }
 

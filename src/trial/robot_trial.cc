@@ -72,7 +72,10 @@ struct RobotTrials::Stages {
       if (robot.joint(j).moves()) joints.push_back(j);
     return joints;
   }
-  bool gripperMoves() const { return robot.joint(scene::kLeftFingerJoint).moves(); }
+  // Whether the arm carrying `e`, and so `e` itself, moves: run() locks them together.
+  bool moves(Effector e) const {
+    return robot.joint(model.armAndEffectorJoints(e).front()).moves();
+  }
 
   // The head turns to the object, and everything holds still while it settles.
   void settle() {
@@ -82,7 +85,7 @@ struct RobotTrials::Stages {
     robot.resetJoint(names::kHeadTiltJoint, tilt);
     sim::JointPositionController servos(world, robot, servoed());
     std::optional<sim::ParallelGripperController> gripper;
-    if (gripperMoves())
+    if (moves(Effector::kGripper))
       gripper.emplace(world, robot, scene::kLeftFingerJoint, scene::kRightFingerJoint);
     world.stepFor(sc.settle_time);
   }
@@ -198,7 +201,7 @@ struct RobotTrials::Stages {
       gripper.emplace(world, robot, scene::kLeftFingerJoint, scene::kRightFingerJoint);
     // Under the left arm's trials the hand stays open (locked, or its springs hold it open).
     std::optional<sim::UnderactuatedHandController> hand;
-    if (arm == Effector::kHand || sc.other_arm)
+    if (moves(Effector::kHand))
       hand.emplace(world, robot, sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
     // The gripper travels closed (as the planner saw it) and opens at the pre-grasp.
     followTrajectory(world, servos, chain, plan::timePath(chain, m.to_pregrasp, sc.speed_fraction),
