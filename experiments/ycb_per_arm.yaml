@@ -27,13 +27,15 @@ table: {height: 0.72}
 model: ../models/robot_table
 approach: {along: level, speed: 0.05}
 # The hand wraps the object from the side at half its height (the free hand's hold); along the ray
-# its palm came down on the top, and it held 1 of 25.
-# Objects too low to wrap level at half their height (the pear, the mug, the brick) are wrapped
-# pitched 46 degrees down, the TCP down to 4 cm over the table. The wrap is moved sideways to the
-# middle of what the head camera sees at its height (side_centring; chosen on seeds 1-3, where
-# the hand held 11.7 of 25 on average against 9.7 through the proposal's own centre; on seeds
-# 4-6, 9.7 against 9.3).
-grasp: {right: {approach: side, low_pitch: 0.8, low_clearance: 0.04, side_centring: true}}
+# its palm came down on the top, and it held 1 of 25. The wrap is moved sideways to the middle of
+# what the head camera sees at its height (side_centring).
+# Objects too low to wrap level at half their height (the pear, the mug, the brick: the highest
+# point seen within 5 cm under 12 cm) it takes from above instead, the palm over the middle of the
+# top it sees (low_from_above with side_centring), and each grasp point lies 1.5 cm from the
+# palm's middle towards the thumb's edge (thumb_shift). Chosen on seeds 1-3, where the hand held
+# 15.3 of 25 on average against 10.0 with those objects wrapped pitched 46 degrees down, and 14.0
+# without the thumb's shift (docs/RESULTS.md, "The hand from above").
+grasp: {right: {approach: side, side_centring: true, low_from_above: true, thumb_shift: 0.015}}
 motion: {close_time: 1.5, lift: 0.2, lift_speed: 0.05}
 planning: {planner: rrtconnect, time_limit: 1.0, margin: 0.01}
 # The model offers each arm more than the paper's best grasp of each bin: each bin's five highest

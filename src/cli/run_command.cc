@@ -25,7 +25,7 @@ struct RunArgs {
   std::string root = defaultProjectRoot();
   int trials = -1, jobs = 1;
   long long seed = -1;
-  bool resume = false, no_images = false;
+  bool resume = false, no_images = false, trace = false;
 };
 
 // ORANGE's best grasps of each bin (as many as the experiment's proposals ask), with the model's
@@ -49,6 +49,7 @@ void runRunCommand(const RunArgs& a) {
   o.resume = a.resume;
   o.jobs = a.jobs;
   o.images = !a.no_images;
+  o.trace = a.trace;
   log().info("run {}: model {}", e.name, model);
   const experiment::RobotRunSummary s =
       experiment::runRobotExperiment(e, a.root, o, [&] { return modelProposer(model, e); });
@@ -80,6 +81,9 @@ void addRunCommand(CLI::App& app) {
   sub->add_option("--model", args->model, "model folder (default: the file's, else models/default)")
       ->check(CLI::ExistingDirectory);
   sub->add_flag("--no-images", args->no_images, "do not write the per-trial images");
+  sub->add_flag("--trace", args->trace,
+                "log each trial's execution by phase: the object in the tool frame, what touches "
+                "it and how hard");
   sub->add_option("--root", args->root, "project folder holding robots/ and objects/")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();

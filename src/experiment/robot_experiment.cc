@@ -82,6 +82,8 @@ void writeImages(const std::string& stem, const trial::TrialImages& images) {
   if (!images.grasps.empty()) grasp::writeImage(stem + "_grasps.png", images.grasps);
   if (!images.head_depth.empty()) grasp::writeDepthTiff(stem + "_depth.tiff", images.head_depth);
   if (!images.final_frame.empty()) grasp::writeImage(stem + "_final.png", images.final_frame);
+  for (const auto& [phase, picture] : images.phases)
+    grasp::writeImage(stem + "_" + phase + ".png", picture);
 }
 
 }  // namespace
@@ -130,6 +132,7 @@ RobotRunSummary runRobotExperiment(const scenario::RobotExperiment& e, const std
     const TrialSlot& s = slots[std::size_t(index)];
     trial::RobotTrialScenario sc = e.scenarios.at(s.arm);
     sc.object_id = s.object;
+    sc.trace = o.trace;
     trial::TrialImages images;
     const trial::RobotTrialRecord r = runner->run(sc, seed, s.trial, o.images ? &images : nullptr);
     if (o.images) writeImages(o.out + "/images/" + trialName(s.object, s.arm, s.trial), images);

@@ -25,6 +25,7 @@ struct RobotRunOptions {
   int jobs = 1;          // worker processes
   bool images = true;    // images/<trial>_grasps.png and _final.png
   bool progress = true;  // a line per trial on the log
+  bool trace = false;    // each trial's execution phase by phase on the log (RobotTrialScenario)
 };
 
 struct RobotRunSummary {

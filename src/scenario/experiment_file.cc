@@ -29,7 +29,8 @@ ApproachAxis parseApproachAxis(const Config& c, const std::string& key) {
 ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
   c.allowOnly({"pregrasp", "min_pregrasp", "descent", "pad_reach", "clearance", "approach",
                "opening_margin", "side_clearance", "side_height", "side_centring", "low_pitch",
-               "low_clearance", "palm_shift", "min_centre_height"});
+               "low_clearance", "low_from_above", "palm_shift", "thumb_shift",
+               "min_centre_height"});
   g.pregrasp = c.number("pregrasp", g.pregrasp);
   g.min_pregrasp = c.number("min_pregrasp", g.min_pregrasp);
   g.placement.descent = c.number("descent", g.placement.descent);
@@ -44,7 +45,9 @@ ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
     throw Error(c.where("side_height") + ": must be a fraction of the height, 0 to 1");
   g.aim.low_pitch = c.number("low_pitch", g.aim.low_pitch);
   g.aim.low_clearance = c.number("low_clearance", g.aim.low_clearance);
+  g.aim.low_from_above = c.flag("low_from_above", g.aim.low_from_above);
   g.palm_shift = c.number("palm_shift", g.palm_shift);
+  g.thumb_shift = c.number("thumb_shift", g.thumb_shift);
   g.min_centre_height = c.number("min_centre_height", g.min_centre_height);
   if (!(g.min_centre_height >= 0 && g.min_centre_height < 1))
     throw Error(c.where("min_centre_height") + ": must be 0 (off) or a height in metres");

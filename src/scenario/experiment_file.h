@@ -37,11 +37,12 @@ struct RobotExperiment {
 // "random")}, table {height}, object_friction, settle_time, approach {along: ray, axis, normal
 // or side; speed}, grasp {left|right: {pregrasp, min_pregrasp, descent, pad_reach, clearance,
 // approach, opening_margin, side_clearance, side_height, side_centring, low_pitch, low_clearance,
-// palm_shift, min_centre_height}}, motion {close_time, lift, lift_speed, speed_fraction}, planning
-// {planner, time_limit, resolution, simplify, margin, other_arm}, physics (both arms; the right
-// arm's step is 1 ms unless given), hand, judge, proposals {per_bin, min_distance, border (network
-// pixels)}, camera {noise (on unless false), baseline, disparity_sigma, disparity_step, edge_jump,
-// edge_width, dropout}, and paper {trials, left:
+// low_from_above, palm_shift, thumb_shift, min_centre_height}}, motion {close_time, lift,
+// lift_speed, speed_fraction}, planning {planner, time_limit, resolution, simplify, margin,
+// other_arm}, physics (both arms; the right arm's step is 1 ms unless given), hand, judge,
+// proposals {per_bin, min_distance, border (network pixels)}, camera {noise (on unless false),
+// baseline, disparity_sigma, disparity_step, edge_jump, edge_width, dropout}, and paper {trials,
+// left:
 // [...], right: [...]} (successes per object, in the objects' order). Throws Error naming file,
 // line and key.
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root);

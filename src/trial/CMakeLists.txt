@@ -1,4 +1,4 @@
 orangesim_library(trial
-  SOURCES arm_grasp.cc arm_motion.cc execution.cc feasibility.cc hold.cc judge.cc perception.cc
+  SOURCES arm_grasp.cc arm_motion.cc detail_depth_probes.cc execution.cc feasibility.cc hold.cc judge.cc perception.cc
           pictures.cc placement.cc robot_hold.cc robot_trial.cc
   PUBLIC orangesim::scene orangesim::plan orangesim::render orangesim::grasp)

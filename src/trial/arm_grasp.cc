@@ -47,7 +47,8 @@ std::optional<PlacedGrasp> placeForArm(const grasp::GraspRect& rect, const cv::M
   return std::nullopt;
 }
 
-Pose effectorPose(scene::Effector e, const Pose& gripper_tcp, double palm_shift) {
+Pose effectorPose(scene::Effector e, const Pose& gripper_tcp, double palm_shift,
+                  double thumb_shift) {
   if (e == scene::Effector::kGripper) return gripper_tcp;
   const Eigen::Matrix3d g = gripper_tcp.rotation();
   Eigen::Matrix3d r;
@@ -56,7 +57,9 @@ Pose effectorPose(scene::Effector e, const Pose& gripper_tcp, double palm_shift)
   r.col(2) = r.col(0).cross(r.col(1));
   Pose p = Pose::Identity();
   p.linear() = r;
-  p.translation() = gripper_tcp.translation() + palm_shift * r.col(0);
+  // The frame moves towards +z so that the grasp point, fixed in the world, lies nearer the
+  // thumb's edge (-z) of the palm.
+  p.translation() = gripper_tcp.translation() + palm_shift * r.col(0) + thumb_shift * r.col(2);
   return p;
 }
 

@@ -30,6 +30,10 @@ struct ArmGraspSettings {
   // object sits deeper in the hand, towards the thumb: with the object centred on the frame the
   // fingertips alone reached it, 1.5 cm deeper the hand on the arm held the chips can.
   double palm_shift = 0;
+  // m the grasp point lies from the middle of the hand's palm towards its thumb's edge (along the
+  // fingers' row, the grasp frame's -z): the thumb stands 3.8 cm from the middle, so an object
+  // narrower than the palm, centred on the frame, is met by the fingers and missed by the thumb.
+  double thumb_shift = 0;
   // m: a rectangle whose centre the depth shows less than this above the table top is centred on
   // the table, not on the object, and is not placed (0: any centre). The robot knows its table's
   // height as it knows the floor the pads must clear.
@@ -46,8 +50,10 @@ std::optional<PlacedGrasp> placeForArm(const grasp::GraspRect& rect, const cv::M
 // The arm's TCP pose that executes a grasp given in the gripper's convention (x approach, y
 // closing). The hand's grasp frame has the approach along y (out of the palm) and squeezes along
 // x (fingers against the thumb), so its x takes the closing direction, moved by `palm_shift`
-// along it.
-Pose effectorPose(scene::Effector e, const Pose& gripper_tcp, double palm_shift);
+// along it, and by `thumb_shift` along +z, which puts the grasp point that much nearer the
+// thumb's edge of the palm (-z).
+Pose effectorPose(scene::Effector e, const Pose& gripper_tcp, double palm_shift,
+                  double thumb_shift = 0);
 
 // The same grasp turned half a turn about its approach: the gripper's fingers swap sides, the
 // hand's thumb goes to the other side. Either may be the one the arm reaches.

@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "core/log.h"
 
 namespace orangesim::trial {
 namespace {
@@ -49,6 +54,43 @@ Execution executeGrasp(sim::World& world, const sim::Body& object, const GraspSe
   e.lifted = true;
   e.verdict = s.judge();
   return e;
+}
+
+void tracePhase(const sim::World& world, const sim::Body& object, const std::string& phase,
+                const Eigen::Vector3d& start, const std::optional<Pose>& tcp,
+                const std::string& label) {
+  struct Touch {
+    double force = 0;
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();  // sum of the contact points (world)
+    int points = 0;
+  };
+  std::map<std::string, Touch> touches;  // per touching link, in the order of their names
+  for (const sim::ContactPoint& c : world.contacts(object.name())) {
+    Touch& t = touches[c.body_b + "/" + c.link_b];
+    t.force += c.normal_force;
+    t.at += c.position;
+    ++t.points;
+  }
+  std::string touching;
+  for (const auto& [link, t] : touches) {
+    touching += fmt::format("{}{} {:.1f} N", touching.empty() ? "" : ", ", link, t.force);
+    if (tcp) {
+      const Eigen::Vector3d q = tcp->inverse() * Eigen::Vector3d(t.at / t.points);
+      touching += fmt::format(" at ({:+.3f}, {:+.3f}, {:+.3f})", q.x(), q.y(), q.z());
+    }
+  }
+  const Eigen::Vector3d now = object.linkPose(-1).translation();
+  const Eigen::Vector3d d = now - start;
+  std::string in_tool;
+  if (tcp) {
+    const Eigen::Vector3d q = tcp->inverse() * now;
+    in_tool = fmt::format("; in the tool frame ({:+.3f}, {:+.3f}, {:+.3f}) m", q.x(), q.y(), q.z());
+  }
+  log().info(
+      "{}t = {:6.3f} s  after {:<9} object moved ({:+.3f}, {:+.3f}, {:+.3f}) m{}; "
+      "touching{}: {}",
+      label.empty() ? "" : label + ": ", world.time(), phase, d.x(), d.y(), d.z(), in_tool,
+      tcp ? " (where, in the tool frame)" : "", touching.empty() ? "nothing" : touching);
 }
 
 HoldRecord executeAndHold(sim::World& world, const sim::Body& object, GraspSequence sequence,

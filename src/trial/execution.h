@@ -67,6 +67,14 @@ struct HoldWatch {
   std::function<double()> commanded_force;
 };
 
+// One line on the log for a phase of a grasp (hold --trace, run --trace): how far the object has
+// moved from `start`, where it lies in the tool frame `tcp` (when given), and what touches it,
+// with the normal force on each link (N, the last step's). `label` begins the line (a trial's
+// name).
+void tracePhase(const sim::World& world, const sim::Body& object, const std::string& phase,
+                const Eigen::Vector3d& start, const std::optional<Pose>& tcp = std::nullopt,
+                const std::string& label = "");
+
 // Runs `sequence` with `watch` as its judge (the sequence's own judge is replaced). The record
 // is the judge's; a grasp that ended before the lift has the sequence's reason and detail.
 HoldRecord executeAndHold(sim::World& world, const sim::Body& object, GraspSequence sequence,

@@ -131,10 +131,11 @@ ArmFeasibility checkFeasibility(const scene::RobotModel& robot, scene::Effector 
     if (scene::isEffectorLink(arm, link)) effector_links.push_back(link);
   // The pre-grasp distance ROBOT.md gives, then its minimum: a steep approach from high up puts
   // the full distance out of the arm's reach.
+  const Pose sides[2] = {grasp_tcp, flipped(grasp_tcp)};
   for (double distance : {gs.pregrasp, gs.min_pregrasp}) {
     for (int side = 0; side < 2 && !f.feasible; ++side) {
       Attempt at;
-      at.tcp = effectorPose(arm, side == 0 ? grasp_tcp : flipped(grasp_tcp), gs.palm_shift);
+      at.tcp = effectorPose(arm, sides[side], gs.palm_shift, gs.thumb_shift);
       at.pre = shifted(at.tcp, -distance * (at.tcp.rotation() * scene::approachAxis(arm)));
       at.lifted = shifted(at.tcp, Eigen::Vector3d(0, 0, reach.lift));
       PregraspCheck check(chain, checker, effector_links, at, reach);

@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "core/log.h"
 #include "scene/free_effector.h"
 #include "sim/gripper_controller.h"
 #include "sim/world.h"
@@ -15,21 +14,6 @@ namespace orangesim::trial {
 namespace {
 
 using scene::Effector;
-
-// One line per phase for --trace: where the object is and what touches it.
-void tracePhase(bool on, const std::string& phase, const sim::World& world, const sim::Body& object,
-                const Pose& start) {
-  if (!on) return;
-  std::string touching;
-  for (const auto& c : world.contacts("object")) {
-    const std::string other = c.body_b + "/" + c.link_b;
-    if (touching.find(other) == std::string::npos)
-      touching += (touching.empty() ? "" : ", ") + other;
-  }
-  const Eigen::Vector3d d = object.linkPose(-1).translation() - start.translation();
-  log().info("t = {:6.3f} s  after {:<8} object moved ({:+.3f}, {:+.3f}, {:+.3f}) m; touching: {}",
-             world.time(), phase, d.x(), d.y(), d.z(), touching.empty() ? "nothing" : touching);
-}
 
 Pose pregraspPose(const HoldScenario& sc, const scene::EffectorModel& em) {
   return shifted(sc.grasp, -sc.pregrasp * (sc.grasp.rotation() * em.approach_axis));
@@ -63,10 +47,13 @@ HoldRecord holdOnce(const HoldScenario& sc, const scene::EffectorModel& em,
                      sim::fixedTransform(scene.urdf("effector"), em.mount_link, em.tcp_link));
   const Fingers fingers = openFingers(sc, world, effector);
   world.stepFor(0.5);  // the object settles on the table
-  const Pose object_start = object.linkPose(-1);
-  tracePhase(sc.trace, "settle", world, object, object_start);
+  const Eigen::Vector3d object_start = object.linkPose(-1).translation();
+  auto trace = [&](const char* phase) {
+    if (sc.trace) tracePhase(world, object, phase, object_start, effector.linkPose(em.tcp_link));
+  };
+  trace("settle");
   scene::straightLine(world, mount, pregraspPose(sc, em), sc.grasp, sc.approach_speed);
-  tracePhase(sc.trace, "approach", world, object, object_start);
+  trace("approach");
 
   GraspSequence g;
   g.effector_body = "effector";
@@ -76,7 +63,7 @@ HoldRecord holdOnce(const HoldScenario& sc, const scene::EffectorModel& em,
   };
   g.close_time = sc.close_time;
   g.after_close = [&](const Closing& c) -> std::optional<Verdict> {
-    tracePhase(sc.trace, "close", world, object, object_start);
+    trace("close");
     if (c.touching) return std::nullopt;
     return Verdict{false, c.pushed > 0.02 ? "squeezed out" : "missed",
                    fmt::format("no contact after closing; the object moved {:.1f} mm while closing",
@@ -85,7 +72,7 @@ HoldRecord holdOnce(const HoldScenario& sc, const scene::EffectorModel& em,
   g.lift = [&] {
     scene::straightLine(world, mount, sc.grasp, shifted(sc.grasp, Eigen::Vector3d(0, 0, sc.lift)),
                         sc.lift_speed);
-    tracePhase(sc.trace, "lift", world, object, object_start);
+    trace("lift");
   };
   const HoldWatch watch{sc.judge, sc.table_height, "effector",
                         [&] { return effector.linkPose(em.tcp_link); },

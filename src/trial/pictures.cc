@@ -29,13 +29,27 @@ std::unique_ptr<render::DepthCamera> makeSideCamera() {
       render::CameraIntrinsics::fromFieldOfView(480, 360, degreesToRadians(50), 0.1, 6.0));
 }
 
-cv::Mat sideView(render::DepthCamera& camera, const sim::World& world) {
-  const Eigen::Vector3d target(0.45, 0.0, 0.9);
-  const render::Frame f =
-      camera.capture(world, render::lookAt(target + Eigen::Vector3d(1.1, 0.9, 0.5), target));
+namespace {
+
+cv::Mat colourFrom(render::DepthCamera& camera, const sim::World& world, const Eigen::Vector3d& eye,
+                   const Eigen::Vector3d& target) {
+  const render::Frame f = camera.capture(world, render::lookAt(eye, target));
   cv::Mat rgb(f.height, f.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data())), bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   return bgr;
+}
+
+}  // namespace
+
+cv::Mat sideView(render::DepthCamera& camera, const sim::World& world) {
+  const Eigen::Vector3d target(0.45, 0.0, 0.9);
+  return colourFrom(camera, world, target + Eigen::Vector3d(1.1, 0.9, 0.5), target);
+}
+
+cv::Mat closeUp(render::DepthCamera& camera, const sim::World& world, const Eigen::Vector3d& target,
+                double side) {
+  const Eigen::Vector3d from = Eigen::Vector3d(0.3, side, 0.35).normalized();
+  return colourFrom(camera, world, target + 0.45 * from, target);
 }
 
 }  // namespace orangesim::trial

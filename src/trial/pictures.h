@@ -28,5 +28,9 @@ cv::Mat drawGraspsOnDepth(const cv::Mat& head_depth, const std::vector<DrawnGras
 std::unique_ptr<render::DepthCamera> makeSideCamera();
 // BGR: what the side camera sees of `world` now.
 cv::Mat sideView(render::DepthCamera& camera, const sim::World& world);
+// The scene 0.45 m from `target` (world, m), seen from outside the arm's side of it, a little
+// from above and from beyond (`side` +1: the left arm's, world +y; -1: the right's).
+cv::Mat closeUp(render::DepthCamera& camera, const sim::World& world, const Eigen::Vector3d& target,
+                double side);
 
 }  // namespace orangesim::trial

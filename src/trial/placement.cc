@@ -7,7 +7,13 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "trial/detail_depth_probes.h"
+
 namespace orangesim::trial {
+
+using internal::highestNear;
+using internal::highestSeen;
+using internal::topMiddle;
 
 Eigen::Vector2d openingDirection(double angle) {
   return Eigen::Vector2d(std::cos(angle), -std::sin(angle));
@@ -115,33 +121,6 @@ Eigen::Vector3d surfaceNormal(const cv::Mat& depth, const render::Camera& camera
   Eigen::Vector3d n = eig.eigenvectors().col(0);  // the smallest spread
   if (n.dot(camera.worldFromOptical().translation() - mean) < 0) n = -n;
   return n;
-}
-
-// The highest point the depth image shows within `radius` m (horizontally) of `point`, or
-// `lowest` when it shows none higher. The pixels searched lie around where `point` projects.
-double highestSeen(const cv::Mat& depth, const render::Camera& camera, const Eigen::Vector3d& point,
-                   double radius, double lowest) {
-  const Eigen::Vector3d uv = camera.project(point);
-  if (uv.z() <= 0) return lowest;
-  // Twice the span at the point's depth: what stands nearer the camera looks larger.
-  const int reach = std::max(2, int(std::ceil(2 * radius * camera.intrinsics().fx / uv.z())));
-  const int r0 = int(std::floor(uv.y())), c0 = int(std::floor(uv.x()));
-  double top = lowest;
-  for (int r = r0 - reach; r <= r0 + reach; ++r)
-    for (int c = c0 - reach; c <= c0 + reach; ++c) {
-      const float z = depthAt(depth, r, c);
-      if (!(z > 0) || !std::isfinite(z)) continue;
-      const Eigen::Vector3d p = camera.deproject(c + 0.5, r + 0.5, z);
-      if ((p - point).head<2>().norm() <= radius) top = std::max(top, p.z());
-    }
-  return top;
-}
-
-// The highest point the depth image shows within `radius` m (horizontally) of `surface`: the top
-// of the object there, wherever on it the grasp centre fell.
-double highestNear(const cv::Mat& depth, const render::Camera& camera,
-                   const Eigen::Vector3d& surface, double radius) {
-  return highestSeen(depth, camera, surface, radius, surface.z());
 }
 
 // The level segment the rectangle spans through `surface`: its ends where their rays meet the
@@ -280,8 +259,9 @@ Eigen::Vector3d centredStart(const Eigen::Vector3d& start, const Eigen::Vector3d
 }
 
 // kSide: from the surface point seen at the centre, a level line at side_height of the object's
-// height there (pitched down for low objects), marched towards the object in 2 mm steps until it
-// passes behind the surface the depth image shows: the object's front at that height.
+// height there (pitched down for low objects, or from above), marched towards the object in 2 mm
+// steps until it passes behind the surface the depth image shows: the object's front at that
+// height.
 bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render::Camera& camera,
                const PlacementOptions& o, const GraspPlacement& placement,
                const Eigen::Vector3d& surface, const Eigen::Vector3d& ray, PlacedGrasp& out) {
@@ -294,8 +274,12 @@ bool sideGrasp(const grasp::GraspRect& rect, const cv::Mat& depth, const render:
   // table, so the TCP may come lower.
   const double wanted = placement.side_height * (surface.z() - placement.floor_z);
   double clearance = placement.side_clearance;
-  const bool low = placement.low_pitch > 0 &&
+  const bool low = (placement.low_pitch > 0 || placement.low_from_above) &&
                    highestNear(depth, camera, surface, 0.05) - placement.floor_z < 2 * clearance;
+  if (low && placement.low_from_above)
+    return verticalGrasp(
+        rect, depth, camera, o, placement,
+        placement.side_centring ? topMiddle(depth, camera, surface, 0.05, 0.01) : surface, out);
   if (low) {
     approach = std::cos(placement.low_pitch) * approach -
                std::sin(placement.low_pitch) * Eigen::Vector3d::UnitZ();

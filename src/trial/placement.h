@@ -81,6 +81,10 @@ struct GraspPlacement {
   // low_clearance above the floor.
   double low_pitch = 0;
   double low_clearance = 0.04;
+  // kSide on an object too low to be wrapped level: come straight down over it instead, as
+  // kVertical places a grasp (the rectangle's angle gives the closing), the palm on its top.
+  // Takes the place of low_pitch.
+  bool low_from_above = false;
 };
 
 // A grasp in the world, in the gripper's convention.

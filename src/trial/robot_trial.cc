@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <optional>
 
 #include <fmt/format.h>
@@ -54,6 +55,22 @@ TrialDraw drawTrial(const RobotTrialScenario& sc, std::uint64_t seed, int trial)
   return d;
 }
 
+// The robot at its table with the trial's object on it. The idle arm and its effector hold still
+// through the trial: built rigid at the home posture (fingers and phalanges open), they cost the
+// solver nothing. Unless the other arm's grasps are checked too, whose planning moves it.
+sim::SceneDescription trialScene(const scene::RobotModel& robot, const std::string& root,
+                                 const RobotTrialScenario& sc, const TrialDraw& draw) {
+  sim::SceneDescription d =
+      scene::robotAtTable(robot, sc.table_height, robot.homePosture(), sc.physics);
+  if (!sc.other_arm)
+    for (const std::string& j : robot.armAndEffectorJoints(otherArm(sc.arm)))
+      d.bodies.front().locked_joints.insert(j);
+  d.bodies.push_back(scene::objectOnTable(scene::objectUrdfPath(root, sc.object_id), draw.xy.x(),
+                                          draw.xy.y(), draw.yaw, sc.table_height,
+                                          sc.object_friction));
+  return d;
+}
+
 }  // namespace
 
 // One trial's stages, on the trial's own world.
@@ -64,6 +81,8 @@ struct RobotTrials::Stages {
   sim::Body& robot;
   sim::Body& object;
   RobotTrialRecord& record;
+  // With sc.trace: called after each phase of the execution (a picture of it).
+  std::function<void(const std::string& phase)> on_phase;
 
   // The servoed joints that move in this trial's world: the idle arm's are locked (run()).
   std::vector<std::string> servoed() const {
@@ -190,6 +209,14 @@ struct RobotTrials::Stages {
     return std::nullopt;
   }
 
+  // With sc.trace, a line on the log for a phase of the execution, and its picture.
+  void trace(const char* phase) const {
+    if (!sc.trace) return;
+    tracePhase(world, object, phase, record.object_position, robot.linkPose(scene::tcpLink(sc.arm)),
+               fmt::format("{} {} trial {}", sc.object_id, scene::armName(sc.arm), record.trial));
+    if (on_phase) on_phase(phase);
+  }
+
   // The plan to the pre-grasp, the approach, then the execution sequence: close, lift, hold.
   void execute(const ArmMotion& m, const BinCandidate& c) {
     const Effector arm = sc.arm;
@@ -210,8 +237,10 @@ struct RobotTrials::Stages {
       gripper->open(per_finger);
       world.stepFor(per_finger / 0.05 + 0.1);  // the fingers' 0.05 m/s
     }
+    trace("pregrasp");
     followTrajectory(world, servos, chain,
                      plan::evenlyTimed(m.approach, m.approach_length / sc.approach_speed), 0.5);
+    trace("approach");
     GraspSequence g;
     g.effector_body = names::kBody;
     g.counts = [arm](const std::string& link) { return scene::isEffectorLink(arm, link); };
@@ -220,10 +249,14 @@ struct RobotTrials::Stages {
       if (hand && arm == Effector::kHand) hand->close();
     };
     g.close_time = sc.close_time;
-    g.after_close = [&](const Closing& closing) { return afterClose(closing); };
+    g.after_close = [&](const Closing& closing) {
+      trace("close");
+      return afterClose(closing);
+    };
     g.lift = [&] {
       followTrajectory(world, servos, chain, plan::evenlyTimed(m.lift, sc.lift / sc.lift_speed),
                        1.0);
+      trace("lift");
     };
     g.judge = [&] {
       HoldJudge judge(sc.judge, sc.table_height, scene::kObjectBody, names::kBody);
@@ -231,6 +264,7 @@ struct RobotTrials::Stages {
       record.hold = watchHold(
           judge, world, object, [&] { return robot.linkPose(tip); },
           [&] { return gripper ? gripper->gripForce() : 0.0; });
+      trace("hold");
       const std::string& r = record.hold.reason;
       return Verdict{record.hold.held,
                      r == "held"      ? "held"
@@ -244,6 +278,17 @@ struct RobotTrials::Stages {
     record.detail = e.verdict.detail;
   }
 };
+
+std::function<void(const std::string&)> RobotTrials::phasePictures(const RobotTrialScenario& sc,
+                                                                   const sim::World& world,
+                                                                   const RobotTrialRecord& record,
+                                                                   TrialImages& images) {
+  const double side = sc.arm == Effector::kGripper ? 1.0 : -1.0;
+  return [this, &world, &record, &images, side](const std::string& phase) {
+    const Eigen::Vector3d above = record.object_position + Eigen::Vector3d(0, 0, 0.05);
+    images.phases.emplace_back(phase, closeUp(*side_, world, above, side));
+  };
+}
 
 void RobotTrials::drawPictures(const RobotTrialRecord& record, const sim::World& world,
                                TrialImages& images) {
@@ -281,21 +326,12 @@ RobotTrialRecord RobotTrials::run(const RobotTrialScenario& sc, std::uint64_t se
   record.trial = trial;
   const TrialDraw draw = drawTrial(sc, seed, trial);
   record.object_yaw = draw.yaw;
-  sim::SceneDescription d =
-      scene::robotAtTable(*robot_, sc.table_height, robot_->homePosture(), sc.physics);
-  // The idle arm and its effector hold still through the trial: built rigid at the home posture
-  // (fingers and phalanges open), they cost the solver nothing. Unless the other arm's grasps are
-  // checked too, whose planning moves it.
-  if (!sc.other_arm)
-    for (const std::string& j : robot_->armAndEffectorJoints(otherArm(sc.arm)))
-      d.bodies.front().locked_joints.insert(j);
-  d.bodies.push_back(scene::objectOnTable(scene::objectUrdfPath(root_, sc.object_id), draw.xy.x(),
-                                          draw.xy.y(), draw.yaw, sc.table_height,
-                                          sc.object_friction));
-  const std::unique_ptr<sim::World> world = sim::SceneModel(d).build();
+  const std::unique_ptr<sim::World> world =
+      sim::SceneModel(trialScene(*robot_, root_, sc, draw)).build();
   try {
-    Stages s{*robot_, sc, *world, world->body(names::kBody), world->body(scene::kObjectBody),
-             record};
+    Stages s{*robot_, sc,     *world, world->body(names::kBody), world->body(scene::kObjectBody),
+             record,  nullptr};
+    if (images && sc.trace) s.on_phase = phasePictures(sc, *world, record, *images);
     s.settle();
     record.object_position = s.object.linkPose(-1).translation();
     record.settle_seconds = secondsSince(wall_start);

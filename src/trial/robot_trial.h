@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -61,6 +62,9 @@ struct RobotTrialScenario {
   // a third of the main job's planning time).
   bool other_arm = false;
   plan::CollisionOptions collision;
+  // Log each phase of the execution (pre-grasp, approach, close, lift, the hold's end): where
+  // the object is against the tool frame and what touches it, with forces (run --trace).
+  bool trace = false;
   sim::WorldSettings physics;
   sim::HandSettings hand;
   JudgeSettings judge;
@@ -106,6 +110,9 @@ struct TrialImages {
   cv::Mat head_depth;   // CV_32F metres
   cv::Mat grasps;       // BGR: the head depth with each bin's grasp drawn (the executed thick)
   cv::Mat final_frame;  // BGR: the scene from the side when the trial ended
+  // With RobotTrialScenario::trace: a close-up of the object after each phase of the execution
+  // (pregrasp, approach, close, lift), BGR, in that order.
+  std::vector<std::pair<std::string, cv::Mat>> phases;
 };
 
 // Runs robot trials in one process: the robot model (shared, immutable), the proposer and the
@@ -131,6 +138,11 @@ class RobotTrials {
  private:
   struct Stages;
   void drawPictures(const RobotTrialRecord& record, const sim::World& world, TrialImages& images);
+  // With trace: a close-up of the object after each phase, into images.phases.
+  std::function<void(const std::string&)> phasePictures(const RobotTrialScenario& sc,
+                                                        const sim::World& world,
+                                                        const RobotTrialRecord& record,
+                                                        TrialImages& images);
   std::shared_ptr<const scene::RobotModel> robot_;
   std::string root_;
   std::unique_ptr<GraspProposer> proposer_;

@@ -124,21 +124,30 @@ TEST(ExperimentFile, EachArmMayApproachItsOwnWay) {
   testing::TempDir dir;
   const std::string path = dir / "e.yaml";
   std::ofstream(path) << "objects: [016_pear]\napproach: {along: axis}\n"
-                         "grasp: {right: {approach: normal, palm_shift: 0.02}}\n";
+                         "grasp: {right: {approach: normal, palm_shift: 0.02, thumb_shift: 0.01, "
+                         "low_from_above: true}}\n";
   const RobotExperiment e = loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
   for (Effector arm : {Effector::kGripper, Effector::kHand}) {
     const auto& grasp = e.scenarios.at(arm).grasp;
     EXPECT_EQ(grasp.at(Effector::kGripper).aim.approach, ApproachAxis::kOpticalAxis);
     EXPECT_EQ(grasp.at(Effector::kHand).aim.approach, ApproachAxis::kSurfaceNormal);
     EXPECT_DOUBLE_EQ(grasp.at(Effector::kHand).palm_shift, 0.02);
+    EXPECT_DOUBLE_EQ(grasp.at(Effector::kHand).thumb_shift, 0.01);
+    EXPECT_TRUE(grasp.at(Effector::kHand).aim.low_from_above);
+    EXPECT_FALSE(grasp.at(Effector::kGripper).aim.low_from_above);
   }
-  // The YCB experiment's hand wraps from the side, the gripper closes level; its model is the
-  // one trained on robot-like views with tables.
+  // The YCB experiment's hand wraps from the side and takes low objects from above, the grasp
+  // point towards its thumb; the gripper closes level; its model is the one trained on
+  // robot-like views with tables.
   const RobotExperiment ycb = loadRobotExperiment(
       std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ycb_per_arm.yaml", ORANGESIM_SOURCE_DIR);
   EXPECT_EQ(ycb.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.approach,
             ApproachAxis::kSide);
-  EXPECT_GT(ycb.scenarios.at(Effector::kHand).grasp.at(Effector::kHand).aim.low_pitch, 0.0);
+  const trial::ArmGraspSettings& ycb_hand =
+      ycb.scenarios.at(Effector::kHand).grasp.at(Effector::kHand);
+  EXPECT_TRUE(ycb_hand.aim.low_from_above);
+  EXPECT_TRUE(ycb_hand.aim.side_centring);
+  EXPECT_GT(ycb_hand.thumb_shift, 0.0);
   EXPECT_EQ(ycb.scenarios.at(Effector::kGripper).grasp.at(Effector::kGripper).aim.approach,
             ApproachAxis::kLevel);
   EXPECT_EQ(std::filesystem::path(ycb.model).lexically_normal(),

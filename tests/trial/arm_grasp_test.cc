@@ -55,6 +55,22 @@ TEST(ArmGrasp, TheHandsFrameSwapsApproachAndClosingAndStaysRightHanded) {
   EXPECT_TRUE(f.rotation().col(1).isApprox(-g.rotation().col(1)));  // the fingers swapped
 }
 
+// thumb_shift puts the grasp point nearer the thumb's edge of the palm (the hand frame's -z): the
+// frame moves along +z, the gripper's pose (no thumb) does not move.
+TEST(ArmGrasp, TheThumbsShiftPutsTheGraspPointNearerTheThumb) {
+  Pose g = poseAt(0.5, -0.2, 0.8);
+  g.rotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0, 1, 1).normalized()));
+  EXPECT_TRUE(effectorPose(Effector::kGripper, g, 0, 0.015).isApprox(g));
+  const Pose centred = effectorPose(Effector::kHand, g, 0.0);
+  const Pose shifted = effectorPose(Effector::kHand, g, 0.0, 0.015);
+  EXPECT_TRUE(shifted.rotation().isApprox(centred.rotation()));
+  // The grasp point (g's position, fixed in the world) in each hand frame.
+  const Eigen::Vector3d in_centred = centred.inverse() * g.translation();
+  const Eigen::Vector3d in_shifted = shifted.inverse() * g.translation();
+  EXPECT_LT(in_centred.norm(), 1e-12);
+  EXPECT_TRUE(in_shifted.isApprox(Eigen::Vector3d(0, 0, -0.015), 1e-9)) << in_shifted.transpose();
+}
+
 TEST(ArmGrasp, APlacedGraspComesDownOntoTheBlock) {
   const TopView v;
   std::string why;

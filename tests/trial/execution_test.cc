@@ -2,11 +2,17 @@
 // touches, let the caller end the grasp after closing, else lift and judge, in that order.
 #include "trial/execution.h"
 
+#include <memory>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
 
+#include "core/log.h"
 #include "sim/scene.h"
 
 namespace orangesim::trial {
@@ -35,6 +41,32 @@ GraspSequence logged(std::vector<std::string>& log) {
     return Verdict{true, "held", ""};
   };
   return g;
+}
+
+// What a traced phase says: how far the object moved, where it lies in the tool frame, and what
+// touches it how hard (the resting can: its weight on the table) and where.
+TEST(Execution, ATracedPhaseSaysWhatTouchesTheObjectHowHardAndWhere) {
+  const auto world = canOnTable();
+  const sim::Body& can = world->body("object");
+  const Eigen::Vector3d start = can.linkPose(-1).translation() - Eigen::Vector3d(0.01, 0, 0);
+  std::ostringstream out;
+  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(out);
+  log().sinks().push_back(sink);
+  tracePhase(*world, can, "settle", start, poseAt(0, 0, 0.5), "can trial 0");
+  log().sinks().pop_back();
+  const std::string line = out.str();
+  EXPECT_THAT(line, ::testing::HasSubstr("can trial 0: t ="));
+  EXPECT_THAT(line, ::testing::HasSubstr("after settle"));
+  EXPECT_THAT(line, ::testing::HasSubstr("object moved (+0.010, +0.000, +0.000) m"));
+  EXPECT_THAT(line, ::testing::HasSubstr("0.000, -0.500) m; touching"));  // the tool 0.5 m up
+  // 0.205 kg on the table: 2.0 N, at the table top, half a metre under the tool frame.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(line, m,
+                                std::regex(R"(table/ ([0-9.]+) N at \(([-+0-9.]+), )"
+                                           R"(([-+0-9.]+), ([-+0-9.]+)\))")))
+      << line;
+  EXPECT_NEAR(std::stod(m[1]), 0.205 * 9.81, 0.2);
+  EXPECT_NEAR(std::stod(m[4]), -0.5, 0.002);
 }
 
 TEST(Execution, ClosesLiftsAndJudgesInOrder) {

@@ -162,6 +162,37 @@ TEST(GraspFromRect, TheSideApproachPitchesDownOnlyForLowObjects) {
       << g.tcp.translation().transpose();
 }
 
+// A low object may be taken from above instead (low_from_above): straight down, the closing
+// level, the TCP `descent` below its top; with side_centring over the middle of the top the
+// camera sees within 5 cm of where the rectangle's centre fell (here 1 cm behind the top's front
+// edge: the top within 5 cm of it spans x 0.5-0.56, whose middle is 0.53). A tall object is
+// still wrapped level from the side.
+TEST(GraspFromRect, ALowObjectMayBeTakenFromAboveOverTheMiddleOfItsTop) {
+  const Scene s = boxScene();
+  PlacementOptions o;
+  PlacedGrasp g;
+  GraspPlacement side{0.0, ApproachAxis::kSide};
+  side.low_from_above = true;
+  side.side_clearance = 0.03;  // the 0.2 m box is more than twice that: level
+  const Eigen::Vector3d near_front(0.51, 0.0, 0.2);
+  ASSERT_TRUE(graspFromRect(rectAt(s, near_front), s.depth, s.camera, o, g, side));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), {1, 0, 0}), 1.0);
+
+  side.side_clearance = 0.15;  // now it is low: from above, through the rectangle's centre
+  ASSERT_TRUE(graspFromRect(rectAt(s, near_front), s.depth, s.camera, o, g, side));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), {0, 0, -1}), 1.0);
+  EXPECT_NEAR(g.tcp.rotation().col(1).z(), 0.0, 1e-9);
+  EXPECT_NEAR(g.tcp.translation().x(), 0.51, 0.003);
+  EXPECT_NEAR(g.tcp.translation().z(), 0.2 - o.descent, 0.002);
+
+  side.side_centring = true;  // over the middle of the top it sees there
+  ASSERT_TRUE(graspFromRect(rectAt(s, near_front), s.depth, s.camera, o, g, side));
+  EXPECT_LT(degreesBetween(g.tcp.rotation().col(0), {0, 0, -1}), 1.0);
+  EXPECT_NEAR(g.tcp.translation().x(), 0.53, 0.003) << g.tcp.translation().transpose();
+  EXPECT_NEAR(g.tcp.translation().y(), 0.0, 0.003);
+  EXPECT_NEAR(g.tcp.translation().z(), 0.2 - o.descent, 0.002);
+}
+
 // Straight down whatever the camera, the closing level: across the top from 45 degrees above, the
 // opening and the TCP are those of the same grasp seen from straight above, where it is the
 // optical-axis grasp.
