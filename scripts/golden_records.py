@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes the records that tests/cli/golden_records_test.cc holds the program to: the robot
-experiment's trials on seed 1 (experiments/ycb_per_arm.yaml, the shipped model) and the scripted
+experiment's trials on seed 1 (experiments/ycb_per_arm.yaml, the shipped model), one file per class
+of CPU (AVX-512 or AVX2, which round the network's floats each their own way), and the scripted
 holds of experiments/hold/, each with its timing fields removed.
 
 Rerun it only when a change is meant to change what the simulator does, and say so in the
@@ -48,6 +49,14 @@ def holds(binary):
     write_lines(os.path.join(OUT, "holds.jsonl"), records)
 
 
+def cpu_vector_class():
+    """"avx512" or "avx2", as orange::cpuVectorClass() tells them apart: the robot's records run
+    a network, whose floats round one way on each."""
+    with open("/proc/cpuinfo", encoding="utf-8") as f:
+        flags = next((line.split(":", 1)[1].split() for line in f if line.startswith("flags")), [])
+    return "avx512" if "avx512f" in flags else "avx2"
+
+
 def robot(binary, jobs):
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([binary, "run", os.path.join(ROOT, "experiments", "ycb_per_arm.yaml"),
@@ -57,7 +66,7 @@ def robot(binary, jobs):
             records = [json.loads(line) for line in f if line.strip()]
     # Workers finish in any order; the test sorts the same way.
     records.sort(key=lambda r: (r["arm"], r["object"], r["trial"]))
-    write_lines(os.path.join(OUT, "ycb_per_arm_seed1.jsonl"), records)
+    write_lines(os.path.join(OUT, f"ycb_per_arm_seed1.{cpu_vector_class()}.jsonl"), records)
 
 
 def main():

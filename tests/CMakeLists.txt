@@ -112,7 +112,7 @@ orangesim_test(layout_test
 # The holds and the robot experiment held to their records (about 3 minutes on two cores).
 orangesim_test(golden_test
   SOURCES cli/golden_records_test.cc
-  LIBS orangesim::core nlohmann_json::nlohmann_json
+  LIBS orangesim::core orangesim::orange nlohmann_json::nlohmann_json
   LABEL slow)
 add_dependencies(golden_test orangesim)
 

@@ -14,4 +14,11 @@ std::string toString(Precision precision) {
   return precision == Precision::kBFloat16 ? "bf16" : "fp32";
 }
 
+bool cpuRunsBf16() {
+  return __builtin_cpu_supports("avx512bf16") || __builtin_cpu_supports("amx-bf16") ||
+         (__builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl"));
+}
+
+std::string cpuVectorClass() { return __builtin_cpu_supports("avx512f") ? "avx512" : "avx2"; }
+
 }  // namespace orangesim::orange

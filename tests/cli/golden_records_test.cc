@@ -2,7 +2,8 @@
 // on seed 1 (experiments/ycb_per_arm.yaml, the shipped model) give exactly the records in
 // testdata/ (scripts/golden_records.py wrote them), timing fields aside. A change that is meant
 // to change what the simulator does reruns that script and says so; any other change must leave
-// these tests passing. The records are this machine's: another CPU may round differently.
+// these tests passing. The robot's records are per class of CPU (AVX-512 or AVX2), which rounds
+// the network's floats its own way.
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "orange/precision.h"
 #include "testutil/temp_dir.h"
 
 namespace {
@@ -84,7 +86,16 @@ TEST(GoldenRecords, TheScriptedHoldsGiveTheirRecords) {
   expectSameRecords(got, golden("holds.jsonl"));
 }
 
+// The robot's records run a network, whose floats round one way on AVX-512 and another on AVX2
+// (the scripted holds, physics alone, are the same on both): one file per class of CPU.
+std::string robotRecords() {
+  return "ycb_per_arm_seed1." + orangesim::orange::cpuVectorClass() + ".jsonl";
+}
+
 TEST(GoldenRecords, TheRobotExperimentOnSeedOneGivesItsRecords) {
+  if (!fs::exists(kRoot + "/tests/cli/testdata/" + robotRecords()))
+    GTEST_SKIP() << "no robot records for this class of CPU (" << robotRecords()
+                 << "): scripts/golden_records.py --only robot writes them";
   orangesim::testing::TempDir dir;
   const std::string out = dir / "ycb";
   int status = 0;
@@ -100,7 +111,7 @@ TEST(GoldenRecords, TheRobotExperimentOnSeedOneGivesItsRecords) {
                            j.at("trial").get<int>());
   };
   std::sort(got.begin(), got.end(), [&](const json& a, const json& b) { return key(a) < key(b); });
-  expectSameRecords(got, golden("ycb_per_arm_seed1.jsonl"));
+  expectSameRecords(got, golden(robotRecords()));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <map>
 
+#include "orange/precision.h"
 #include "testutil/error_of.h"
 
 namespace orangesim::orange {
@@ -96,6 +97,7 @@ TEST(Networks, SubpixelTransposedConvIsTheTransposedConvolution) {
 // Channels-last training computes what NCHW does, in value and gradient; bf16 autocast gives
 // float maps close to FP32's and float gradients of the float weights.
 TEST(Networks, ChannelsLastAndBf16ComputeTheSameNetwork) {
+  if (!cpuRunsBf16()) GTEST_SKIP() << "this CPU has no AVX-512: bf16 is not checked on it";
   for (Backbone b : {Backbone::kGgCnn2, Backbone::kUNet}) {
     SCOPED_TRACE(toString(b));
     const NetworkSpec spec{b, Heads::kOrange, 3, 8};

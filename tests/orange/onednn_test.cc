@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "orange/detail_model.h"
+#include "orange/precision.h"
 #include "orange/predictor.h"
 #include "testutil/error_of.h"
 
@@ -43,8 +44,10 @@ void expectPlanMatches(const NetworkSpec& spec, int size) {
   const double scale = reference.quality.abs().max().item<double>();
   internal::OneDnnPlan fp32(*net, spec, size, false);
   EXPECT_LT(maxDifference(fp32.forward(x), reference), 1e-4 * std::max(1.0, scale));
-  internal::OneDnnPlan bf16(*net, spec, size, true);
-  EXPECT_LT(maxDifference(bf16.forward(x), reference), 0.03 * std::max(1.0, scale));
+  if (cpuRunsBf16()) {  // an AVX2-only CPU has no bf16 convolution in oneDNN
+    internal::OneDnnPlan bf16(*net, spec, size, true);
+    EXPECT_LT(maxDifference(bf16.forward(x), reference), 0.03 * std::max(1.0, scale));
+  }
   EXPECT_THAT(testing::errorOf([&] {
                 fp32.forward(torch::zeros({1, 1, size / 2, size / 2}));
               }),

@@ -14,6 +14,7 @@
 #include "grasp/synthetic_dataset.h"
 #include "orange/detail_model.h"
 #include "orange/evaluate.h"
+#include "orange/precision.h"
 #include "testutil/error_of.h"
 #include "testutil/temp_dir.h"
 
@@ -88,7 +89,8 @@ TEST_F(TrainerTest, LogsEveryEpochAndKeepsTheBestModel) {
   EXPECT_EQ(e.accuracy.images, 5);
   EXPECT_EQ(e.images.size(), 5u);
   // In bf16 the same grasps come out, give or take a pixel of the 32 px maps (4 image pixels).
-  eval.precision = Precision::kBFloat16;
+  // (An AVX2-only CPU has no bf16 convolution in oneDNN: there it stays fp32.)
+  if (cpuRunsBf16()) eval.precision = Precision::kBFloat16;
   const ModelEvaluation e16 = evaluateModel(best, d, grasp::splitByObject(d).test, eval);
   for (std::size_t i = 0; i < 5; ++i) {
     ASSERT_EQ(e.images[i].best.has_value(), e16.images[i].best.has_value());
