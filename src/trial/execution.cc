@@ -71,26 +71,24 @@ void tracePhase(const sim::World& world, const sim::Body& object, const std::str
     t.at += c.position;
     ++t.points;
   }
+  // One inverse for every point put in the tool frame; the same three-figure form for each.
+  const std::optional<Pose> tool_from_world =
+      tcp ? std::optional<Pose>(tcp->inverse()) : std::nullopt;
+  auto triple = [](const Eigen::Vector3d& v) {
+    return fmt::format("({:+.3f}, {:+.3f}, {:+.3f})", v.x(), v.y(), v.z());
+  };
   std::string touching;
   for (const auto& [link, t] : touches) {
     touching += fmt::format("{}{} {:.1f} N", touching.empty() ? "" : ", ", link, t.force);
-    if (tcp) {
-      const Eigen::Vector3d q = tcp->inverse() * Eigen::Vector3d(t.at / t.points);
-      touching += fmt::format(" at ({:+.3f}, {:+.3f}, {:+.3f})", q.x(), q.y(), q.z());
-    }
+    if (tool_from_world)
+      touching += " at " + triple(*tool_from_world * Eigen::Vector3d(t.at / t.points));
   }
   const Eigen::Vector3d now = object.linkPose(-1).translation();
-  const Eigen::Vector3d d = now - start;
-  std::string in_tool;
-  if (tcp) {
-    const Eigen::Vector3d q = tcp->inverse() * now;
-    in_tool = fmt::format("; in the tool frame ({:+.3f}, {:+.3f}, {:+.3f}) m", q.x(), q.y(), q.z());
-  }
-  log().info(
-      "{}t = {:6.3f} s  after {:<9} object moved ({:+.3f}, {:+.3f}, {:+.3f}) m{}; "
-      "touching{}: {}",
-      label.empty() ? "" : label + ": ", world.time(), phase, d.x(), d.y(), d.z(), in_tool,
-      tcp ? " (where, in the tool frame)" : "", touching.empty() ? "nothing" : touching);
+  const std::string in_tool =
+      tool_from_world ? "; in the tool frame " + triple(*tool_from_world * now) + " m" : "";
+  log().info("{}t = {:6.3f} s  after {:<9} object moved {} m{}; touching{}: {}",
+             label.empty() ? "" : label + ": ", world.time(), phase, triple(now - start), in_tool,
+             tcp ? " (where, in the tool frame)" : "", touching.empty() ? "nothing" : touching);
 }
 
 HoldRecord executeAndHold(sim::World& world, const sim::Body& object, GraspSequence sequence,
