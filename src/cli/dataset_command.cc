@@ -35,6 +35,7 @@ struct GenerateArgs {
   dataset::DatasetOptions o;
   std::string objects = "all";
   std::string approach = "axis";
+  std::string centres = "graspable";
   double trial_rate = 1 / o.trial.physics.time_step;
   std::vector<double> distance{o.min_distance, o.max_distance};
   std::string root = defaultProjectRoot();
@@ -48,6 +49,8 @@ void runGenerate(GenerateArgs& a) {
     a.o.families = dataset::parseObjectFamilies(a.objects);
   }
   a.o.candidates.approach = *trial::approachAxisNamed(a.approach);  // checked by the option
+  a.o.candidates.centres =
+      a.centres == "mask" ? dataset::CentreSampling::kMask : dataset::CentreSampling::kGraspable;
   a.o.trial.physics.time_step = 1 / a.trial_rate;
   a.o.min_distance = a.distance.at(0);
   a.o.max_distance = a.distance.at(1);
@@ -119,8 +122,8 @@ void addCameraOptions(CLI::App* g, GenerateArgs& gen) {
       ->capture_default_str();
 }
 
-// generate's options on the candidates and their trials: how many, the pre-check, the approach,
-// the jaws.
+// generate's options on the candidates: how many, where, their opening, the pre-check, the
+// approach, the jaws.
 void addCandidateOptions(CLI::App* g, GenerateArgs& gen) {
   dataset::DatasetOptions& o = gen.o;
   g->add_option("--centers", o.candidates.centers, "grasp centres drawn per image")
@@ -128,6 +131,21 @@ void addCandidateOptions(CLI::App* g, GenerateArgs& gen) {
       ->capture_default_str();
   g->add_option("--angles", o.candidates.angles, "grasp angles per centre")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  g->add_option("--margin", o.candidates.margin,
+                "m of opening beyond the material seen on each side of a candidate, as far as "
+                "the stroke and the space seen beside the material (a finger's room) allow")
+      ->check(CLI::Range(0.0, 0.04))
+      ->capture_default_str();
+  g->add_option("--min-margin", o.candidates.min_margin,
+                "m of opening beyond the material on each side at least (the stroke cuts "
+                "--margin down to it for wide material)")
+      ->check(CLI::Range(0.0, 0.04))
+      ->capture_default_str();
+  g->add_option("--centres", gen.centres,
+                "where candidates' centres are drawn: graspable (where some closing line spans "
+                "material the stroke can hold) or mask (anywhere on the object)")
+      ->check(CLI::IsMember({"graspable", "mask"}))
       ->capture_default_str();
   g->add_option("--antipodal", o.candidates.antipodal_deg,
                 "pre-check: keep candidates whose contacts' edge normals lie within this many "
@@ -148,9 +166,26 @@ void addCandidateOptions(CLI::App* g, GenerateArgs& gen) {
       ->delimiter(',')
       ->check(CLI::IsMember({1, 2, 3, 4, 6}))
       ->capture_default_str();
+}
+
+// generate's options on the trials' physics and motion.
+void addTrialOptions(CLI::App* g, GenerateArgs& gen) {
+  dataset::DatasetOptions& o = gen.o;
   g->add_option("--trial-rate", gen.trial_rate,
                 "physics steps per second in the trials and the drop (the robot's holds take 240)")
       ->check(CLI::Range(60.0, 2000.0))
+      ->capture_default_str();
+  g->add_option("--trial-speed", o.trial.speed,
+                "m/s of the gripper while it lifts, carries and puts the object down")
+      ->check(CLI::Range(0.05, 2.0))
+      ->capture_default_str();
+  g->add_option("--approach-speed", o.trial.approach_speed,
+                "m/s of the gripper's approach from the pre-grasp")
+      ->check(CLI::Range(0.05, 2.0))
+      ->capture_default_str();
+  g->add_option("--pregrasp", o.trial.pregrasp,
+                "m back along the approach where the gripper starts")
+      ->check(CLI::Range(0.01, 0.3))
       ->capture_default_str();
   g->add_option("--trial-iterations", o.trial.physics.solver_iterations,
                 "solver iterations per physics step at most, in the trials and the drop (the "
@@ -206,6 +241,7 @@ void addGenerateCommand(CLI::App* dataset) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   addCandidateOptions(g, *gen);
+  addTrialOptions(g, *gen);
   g->add_option("--root", gen->root, "project folder holding robots/ and objects/");
   g->add_flag("--no-progress", gen->no_progress, "no progress bar");
   g->callback([gen] { runGenerate(*gen); });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -50,6 +51,7 @@ struct GraspTrials::Jaw {
   scene::EffectorModel effector;
   std::unique_ptr<sim::SceneModel> scene;
   Pose mount_to_tcp = Pose::Identity();
+  std::unique_ptr<sim::World> probe;  // the pre-check's world, never stepped
 };
 
 GraspTrials::GraspTrials(const TrialScene& scene, const std::string& root,
@@ -64,6 +66,7 @@ GraspTrials::GraspTrials(const TrialScene& scene, const std::string& root,
     j->scene = std::make_unique<sim::SceneModel>(d);
     j->mount_to_tcp = sim::fixedTransform(j->scene->urdf("effector"), j->effector.mount_link,
                                           j->effector.tcp_link);
+    j->probe = j->scene->build();
     jaws_[jaw] = std::move(j);
   }
 }
@@ -116,6 +119,35 @@ void placeGripper(sim::Body& effector, const Pose& mount_to_tcp, const Pose& pre
 }
 
 }  // namespace
+
+GraspTrials::Reach GraspTrials::reach(const trial::PlacedGrasp& g, int jaw_cm) const {
+  const auto it = jaws_.find(jaw_cm);
+  if (it == jaws_.end())
+    throw Error(fmt::format("grasp pre-check: no gripper with {} cm jaws was prepared", jaw_cm));
+  Jaw& jaw = *it->second;
+  sim::World& world = *jaw.probe;
+  sim::Body& effector = world.body("effector");
+  constexpr double kNear = 0.003, kApproachStep = 0.005, kFingerStep = 0.002;
+  const double per_finger = std::clamp(g.opening / 2, 0.0, scene::kGripperStroke);
+  const Eigen::Vector3d back =
+      -settings_.pregrasp * (g.tcp.rotation() * jaw.effector.approach_axis);
+  auto distance = [&](const Pose& tcp, double finger) {
+    placeGripper(effector, jaw.mount_to_tcp, tcp, finger);
+    return world.nearestDistance("effector", "object", kNear);
+  };
+  Reach r;
+  r.approach_clearance = std::numeric_limits<double>::infinity();
+  const int approach_steps = int(std::ceil(settings_.pregrasp / kApproachStep));
+  for (int k = 0; k <= approach_steps; ++k)
+    if (const auto d =
+            distance(shifted(g.tcp, back * (1.0 - double(k) / approach_steps)), per_finger))
+      r.approach_clearance = std::min(r.approach_clearance, *d);
+  r.touchable = std::isfinite(r.approach_clearance);
+  const int finger_steps = int(std::ceil(per_finger / kFingerStep));
+  for (int k = 1; k <= finger_steps && !r.touchable; ++k)
+    r.touchable = distance(g.tcp, per_finger * (1.0 - double(k) / finger_steps)).has_value();
+  return r;
+}
 
 TrialOutcome GraspTrials::run(const trial::PlacedGrasp& g, int jaw_cm) const {
   const auto it = jaws_.find(jaw_cm);

@@ -89,6 +89,22 @@ class GraspTrials {
   // for a jaw not given to the constructor.
   TrialOutcome run(const trial::PlacedGrasp& grasp, int jaw_cm) const;
 
+  // What a geometric pre-check can know of a trial of `grasp` before it runs, nothing stepped:
+  // the gripper is put, its fingers open, at the poses of its approach (every 5 mm, down to the
+  // grasp) and then at the grasp with its fingers at every 2 mm of their closing, in a world
+  // kept for these queries (so calls must not overlap). The candidate log records it; on the
+  // robot-like views neither number separates the successes (docs/RESULTS.md, "A pre-check").
+  struct Reach {
+    // Whether any part of it comes within 3 mm of the object. Where none does, the object stays
+    // at rest untouched and the fingers close on nothing: the trial ends "missed" for certain.
+    bool touchable = false;
+    // The least distance (m) between the open gripper and the object along the approach,
+    // negative where they overlap: how deep the pads come down into what they should pass.
+    // +infinity beyond 3 mm.
+    double approach_clearance = 0;
+  };
+  Reach reach(const trial::PlacedGrasp& grasp, int jaw_cm) const;
+
   const GraspTrialSettings& settings() const { return settings_; }
 
  private:

@@ -30,60 +30,134 @@ double edgeAngle(const Eigen::Vector2d& contact, const Eigen::Vector2d& outward,
   return radiansToDegrees(std::acos(std::clamp(normal.dot(outward), -1.0, 1.0)));
 }
 
+// Material the pads must enclose around a centre whose depth is `centre_depth`: on the object and
+// nearer the camera than the TCP goes (the descent beyond the centre's surface).
+class Material {
+ public:
+  Material(const cv::Mat& depth, const cv::Mat& mask, double centre_depth, double descent)
+      : depth_(depth), mask_(mask), limit_(centre_depth + descent) {}
+  bool operator()(const Eigen::Vector2d& q) const {
+    const int c = int(std::floor(q.x())), r = int(std::floor(q.y()));
+    if (r < 0 || c < 0 || r >= mask_.rows || c >= mask_.cols || !mask_.at<std::uint8_t>(r, c))
+      return false;
+    const float z = depth_.at<float>(r, c);
+    return z > 0 && z < limit_;
+  }
+
+ private:
+  const cv::Mat& depth_;
+  const cv::Mat& mask_;
+  double limit_;
+};
+
+// How far (px) the material runs from `centre` along `dir` and against it, searched in half
+// pixels up to `reach` each way; unbounded where it runs on past that.
+struct Extent {
+  double ahead = 0, behind = 0;
+  bool bounded = false;
+};
+Extent extentAlong(const Eigen::Vector2d& centre, const Eigen::Vector2d& dir, double reach,
+                   const Material& material) {
+  Extent e;
+  for (int s = 0; s < 2; ++s) {
+    const double sign = s == 0 ? 1.0 : -1.0;
+    double t = 0;
+    while (t < reach && material(centre + sign * t * dir)) t += 0.5;
+    if (t >= reach) return e;
+    (s == 0 ? e.ahead : e.behind) = t;
+  }
+  e.bounded = true;
+  return e;
+}
+
+// How far (px) the line from `from` along `dir` runs clear of material, up to `limit`.
+double clearRun(const Eigen::Vector2d& from, const Eigen::Vector2d& dir, double limit,
+                const Material& material) {
+  double t = 0;
+  while (t < limit && !material(from + t * dir)) t += 0.5;
+  return t;
+}
+
+// Whether the stroke can hold material `width_m` wide with the least margin on each side.
+bool fitsStroke(double width_m, const CandidateOptions& o) {
+  return width_m >= o.min_width && width_m + 2 * o.min_margin <= o.placement.max_opening;
+}
+
 }  // namespace
+
+std::vector<cv::Point> graspableCentres(const cv::Mat& depth, const cv::Mat& mask,
+                                        const render::Camera& camera, const CandidateOptions& o) {
+  constexpr int kStride = 2, kAngles = 8;
+  std::vector<Eigen::Vector2d> dirs;
+  for (int j = 0; j < kAngles; ++j) dirs.push_back(openingDirection(-kPi / 2 + kPi * j / kAngles));
+  const double fx = camera.intrinsics().fx;
+  std::vector<cv::Point> out;
+  for (int r = 0; r < mask.rows; r += kStride)
+    for (int c = 0; c < mask.cols; c += kStride) {
+      if (!mask.at<std::uint8_t>(r, c)) continue;
+      const double d = depthAt(depth, r, c);
+      if (!(d > 0)) continue;
+      const double px_per_m = fx / d;
+      const Material material(depth, mask, d, o.placement.descent);
+      const Eigen::Vector2d centre(c + 0.5, r + 0.5);
+      for (const Eigen::Vector2d& dir : dirs) {
+        const Extent e = extentAlong(centre, dir, o.placement.max_opening * px_per_m, material);
+        if (e.bounded && fitsStroke((e.ahead + e.behind) / px_per_m, o)) {
+          out.emplace_back(c, r);
+          break;
+        }
+      }
+    }
+  return out;
+}
 
 std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mask,
                                         const render::Camera& camera, const CandidateOptions& o,
                                         Rng& rng) {
-  std::vector<cv::Point> on_object;
-  cv::findNonZero(mask, on_object);
+  std::vector<cv::Point> centres;
+  if (o.centres == CentreSampling::kGraspable)
+    centres = graspableCentres(depth, mask, camera, o);
+  else
+    cv::findNonZero(mask, centres);
   std::vector<Candidate> out;
-  if (on_object.empty()) return out;
+  if (centres.empty()) return out;
   const double fx = camera.intrinsics().fx;
   for (int k = 0; k < o.centers; ++k) {
-    const cv::Point p = on_object[std::size_t(uniformInt(rng, 0, int(on_object.size()) - 1))];
+    const cv::Point p = centres[std::size_t(uniformInt(rng, 0, int(centres.size()) - 1))];
     const double offset = uniform(rng, 0, 1);
     const double d = depthAt(depth, p.y, p.x);
     if (!(d > 0)) continue;
     const double px_per_m = fx / d;
-    // Material the pads must enclose: on the object and above the TCP's depth.
-    auto occupied = [&](const Eigen::Vector2d& q) {
-      const int c = int(std::floor(q.x())), r = int(std::floor(q.y()));
-      if (r < 0 || c < 0 || r >= mask.rows || c >= mask.cols || !mask.at<std::uint8_t>(r, c))
-        return false;
-      const float z = depth.at<float>(r, c);
-      return z > 0 && z < d + o.placement.descent;
-    };
+    const Material material(depth, mask, d, o.placement.descent);
     const double reach = o.placement.max_opening * px_per_m;
     const Eigen::Vector2d centre(p.x + 0.5, p.y + 0.5);
     for (int j = 0; j < o.angles; ++j) {
       const double angle = grasp::wrapAngle(-kPi / 2 + kPi * (j + offset) / o.angles);
       const Eigen::Vector2d dir = openingDirection(angle);
-      double extent[2] = {0, 0};
-      bool bounded = true;
-      for (int s = 0; s < 2 && bounded; ++s) {
-        const double sign = s == 0 ? 1.0 : -1.0;
-        double t = 0;
-        while (t < reach && occupied(centre + sign * t * dir)) t += 0.5;
-        bounded = t < reach;
-        extent[s] = t;
-      }
-      if (!bounded) continue;
-      const double width = (extent[0] + extent[1]) / px_per_m;
-      const double opening = width + 2 * o.margin;
-      if (width < o.min_width || opening > o.placement.max_opening) continue;
+      const Extent e = extentAlong(centre, dir, reach, material);
+      if (!e.bounded) continue;
+      const double width = (e.ahead + e.behind) / px_per_m;
+      if (!fitsStroke(width, o)) continue;
       const double radius = std::max(2.0, 0.004 * px_per_m);
       const double contact_angle =
-          std::max(edgeAngle(centre + extent[0] * dir, dir, radius, occupied),
-                   edgeAngle(centre - extent[1] * dir, -dir, radius, occupied));
+          std::max(edgeAngle(centre + e.ahead * dir, dir, radius, material),
+                   edgeAngle(centre - e.behind * dir, -dir, radius, material));
       if (o.antipodal_deg > 0 && contact_angle > o.antipodal_deg) continue;
+      // The margin, as far as the stroke goes and as the space seen beside the material leaves
+      // room for a finger on each side (a mug's rim: the far wall inside it), at least the least.
+      const double finger = o.finger_thickness * px_per_m;
+      const double wanted = o.margin * px_per_m + finger;
+      const double room = std::min(clearRun(centre + e.ahead * dir, dir, wanted, material),
+                                   clearRun(centre - e.behind * dir, -dir, wanted, material)) -
+                          finger;
+      const double margin = std::max(o.min_margin, std::min(o.margin, room / px_per_m));
       // Centred on the material along the closing line.
-      const Eigen::Vector2d mid = centre + dir * (extent[0] - extent[1]) / 2;
+      const Eigen::Vector2d mid = centre + dir * (e.ahead - e.behind) / 2;
       Candidate c;
       c.contact_angle_deg = contact_angle;
       c.rect.center = {mid.y() - 0.5, mid.x() - 0.5};
       c.rect.angle = angle;
-      c.rect.opening = opening * px_per_m;
+      c.rect.opening = std::min(width + 2 * margin, o.placement.max_opening) * px_per_m;
       c.depth = d;
       if (!trial::graspFromRect(c.rect, depth, camera, o.placement, c.grasp, o.aim())) continue;
       out.push_back(c);

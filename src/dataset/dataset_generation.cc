@@ -33,6 +33,9 @@ using namespace internal;
 // camera, candidates, trial), so that --resume does not mix two generators in one folder.
 // 2: objects named "<number>_<family>"; a YCB object's family is its id.
 // 3: a scene view's carried grasps are executed again from its own rectangle.
+// Options that came later are recorded only when they differ from what came before (below), so
+// a set made before resumes as it was made: centres drawn only where a grasp can be centred
+// ("centres": "graspable") are the default now, centres anywhere on the mask what came before.
 constexpr int kGeneratorVersion = 3;
 
 // Everything that decides an image's content (not how many images, nor how many processes).
@@ -67,6 +70,11 @@ json contentOptions(const DatasetOptions& o) {
   if (o.candidates.antipodal_deg > 0) j["antipodal_deg"] = o.candidates.antipodal_deg;
   if (o.scene_views > 1) j["scene_views"] = o.scene_views;
   if (c.approach != trial::ApproachAxis::kOpticalAxis) j["approach"] = toString(c.approach);
+  if (c.centres == CentreSampling::kGraspable) j["centres"] = "graspable";
+  if (c.min_margin != c.margin) {
+    j["min_margin"] = c.min_margin;
+    j["finger_thickness"] = c.finger_thickness;
+  }
   return j;
 }
 

@@ -222,6 +222,29 @@ void annotateFurther(const grasp::GraspRect& rect, const trial::PlacedGrasp& exe
   }
 }
 
+// A line of <stem>_candidates.jsonl: the candidate, what a geometric pre-check could know of it
+// (docs/RESULTS.md, "A wider opening": nothing that separates the successes) and its first jaw's
+// outcome.
+std::string candidateLogLine(const Candidate& c, const grasp::GraspRect& rect,
+                             const trial::PlacedGrasp& g, const TrialOutcome& t,
+                             const GraspTrials& trials, int jaw) {
+  const GraspTrials::Reach reach = trials.reach(g, jaw);
+  return json{{"angle_rad", rect.angle},
+              {"opening_m", g.opening},
+              {"contact_angle_deg", c.contact_angle_deg},
+              {"touchable", reach.touchable},
+              {"approach_clearance_m", std::isfinite(reach.approach_clearance)
+                                           ? json(reach.approach_clearance)
+                                           : json(nullptr)},
+              {"success", t.success},
+              {"reason", t.reason},
+              {"detail", t.detail},
+              {"steps", t.steps},
+              {"solver_iterations", t.solver_iterations}}
+             .dump() +
+         "\n";
+}
+
 // Candidates over the first view, each executed; a success is tried with the other jaws too, and
 // annotated in the drop's other views. The lines are every one executed and successful.
 void annotate(const DatasetOptions& o, const std::string& root, std::vector<SceneImage>& images,
@@ -255,17 +278,7 @@ void annotate(const DatasetOptions& o, const std::string& root, std::vector<Scen
     for (std::size_t j = 0; j < o.jaws.size(); ++j) {
       const TrialOutcome t = trials.run(g, o.jaws[j]);
       ++r.trials;
-      if (j == 0 && o.log_candidates)
-        log += json{{"angle_rad", rect.angle},
-                    {"opening_m", g.opening},
-                    {"contact_angle_deg", c.contact_angle_deg},
-                    {"success", t.success},
-                    {"reason", t.reason},
-                    {"detail", t.detail},
-                    {"steps", t.steps},
-                    {"solver_iterations", t.solver_iterations}}
-                   .dump() +
-               "\n";
+      if (j == 0 && o.log_candidates) log += candidateLogLine(c, rect, g, t, trials, o.jaws[0]);
       if (!t.success) {
         if (j == 0) break;
         continue;

@@ -103,6 +103,7 @@ json candidateJson(const CandidateOptions& c) {
             {"max_opening", c.placement.max_opening}};
   // Written when not Jacquard's optical axis: older scene files, without it, mean that.
   if (c.approach != trial::ApproachAxis::kOpticalAxis) j["approach"] = toString(c.approach);
+  if (c.centres == CentreSampling::kGraspable) j["centres"] = "graspable";
   return j;
 }
 

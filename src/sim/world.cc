@@ -215,6 +215,44 @@ std::optional<RayHit> World::firstHit(const Eigen::Vector3d& from,
   return RayHit{owner->second.first, owner->second.second, toEigen(hit.m_hitPointWorld)};
 }
 
+namespace {
+
+// Keeps the least distance of the closest points Bullet reports for one pair.
+struct NearestCallback : btCollisionWorld::ContactResultCallback {
+  std::optional<double> nearest;
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
+    const double d = cp.getDistance();
+    if (!nearest || d < *nearest) nearest = d;
+    return 0;
+  }
+};
+
+}  // namespace
+
+std::optional<double> World::nearestDistance(const std::string& a, const std::string& b,
+                                             double within) const {
+  std::vector<btCollisionObject*> of_a, of_b;
+  for (const auto& [object, owner] : impl_->owners) {
+    auto* o = const_cast<btCollisionObject*>(object);
+    // A link without geometry carries a tiny sphere that collides with nothing (Body::worldBounds).
+    const btBroadphaseProxy* proxy = o->getBroadphaseHandle();
+    if (proxy && proxy->m_collisionFilterMask == 0) continue;
+    if (owner.first == a) of_a.push_back(o);
+    if (owner.first == b) of_b.push_back(o);
+  }
+  std::optional<double> nearest;
+  for (btCollisionObject* x : of_a)
+    for (btCollisionObject* y : of_b) {
+      NearestCallback found;
+      found.m_closestDistanceThreshold = btScalar(within);
+      impl_->world.contactPairTest(x, y, found);
+      if (found.nearest && (!nearest || *found.nearest < *nearest)) nearest = found.nearest;
+    }
+  if (nearest && *nearest > within) return std::nullopt;
+  return nearest;
+}
+
 std::vector<ContactPoint> World::contacts(const std::string& body_a,
                                           const std::string& body_b) const {
   std::vector<ContactPoint> out;

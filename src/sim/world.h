@@ -89,6 +89,13 @@ class World {
   std::vector<ContactPoint> contacts(const std::string& body_a = "",
                                      const std::string& body_b = "") const;
 
+  // The least distance (m, negative where they overlap) between a collider of body `a` and one
+  // of body `b` as the bodies stand now, also after Body::resetJoint without a step; nullopt
+  // where none comes within `within` m. A query of Bullet's narrow phase: nothing moves, no
+  // contact is made.
+  std::optional<double> nearestDistance(const std::string& a, const std::string& b,
+                                        double within) const;
+
   // The first collider the segment from `from` to `to` (world, m) meets, as of the last step;
   // nullopt where it meets none.
   std::optional<RayHit> firstHit(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;

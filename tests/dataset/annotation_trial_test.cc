@@ -1,6 +1,6 @@
 // Jacquard's simulated grasp trial with the free gripper: a grasp across the foam brick from above
-// carries it to the new place; one beside it misses; the same grasp twice gives the same outcome;
-// a jaw that was not prepared is an error.
+// carries it to the new place; one beside it misses, and the pre-check says it cannot touch it;
+// the same grasp twice gives the same outcome; a jaw that was not prepared is an error.
 #include "dataset/annotation_trial.h"
 
 #include <gmock/gmock.h>
@@ -76,6 +76,27 @@ TEST(AnnotationTrial, AGraspBesideTheBrickMisses) {
   EXPECT_FALSE(t.success);
   EXPECT_EQ(t.reason, "missed");
   EXPECT_THAT(t.detail, ::testing::HasSubstr("no finger touches"));
+}
+
+// The pre-check: the gripper that comes down across the brick touches it; one 30 cm beside it
+// touches nothing (and the trial says "missed"). A finger whose outer face passes 2 mm beside the
+// brick's face all the way down, closing away from it, is within the 3 mm margin; 4 mm is not.
+TEST(AnnotationTrial, ThePreCheckSaysWhetherTheGripperCanTouchTheObject) {
+  const GraspTrials trials(brick(), kRoot, GraspTrialSettings{}, {2});
+  EXPECT_TRUE(trials.reach(downAt(0, 0), 2).touchable);
+  EXPECT_FALSE(trials.reach(downAt(0.3, 0.3), 2).touchable);
+  EXPECT_EQ(trials.run(downAt(0.3, 0.3), 2).reason, "missed");
+  // The brick's faces at x = +-2.5 cm. With a 1 cm opening the -x finger (1 cm thick) spans
+  // x = tcp - 1.5 cm to tcp - 0.5 cm.
+  auto beside = [](double gap) {
+    trial::PlacedGrasp g = downAt(0.025 + gap + 0.015, 0);
+    g.opening = 0.01;
+    return g;
+  };
+  EXPECT_TRUE(trials.reach(beside(0.002), 2).touchable);
+  EXPECT_FALSE(trials.reach(beside(0.004), 2).touchable);
+  EXPECT_THAT(testing::errorOf([&] { trials.reach(downAt(0, 0), 4); }),
+              ::testing::HasSubstr("4 cm"));
 }
 
 TEST(AnnotationTrial, AJawNotPreparedIsAnError) {

@@ -1,6 +1,6 @@
-// Candidate grasps over a rendered image: centres on the object's mask, openings that span the
-// material and fit the stroke, each placed in the world; the same draw for the same stream, and
-// none without an object.
+// Candidate grasps over a rendered image: centres where a grasp can be centred, openings that span
+// the material with a margin the stroke cuts down, each placed in the world; the same draw for
+// the same stream, and none without an object.
 #include "dataset/candidates.h"
 
 #include <cmath>
@@ -70,6 +70,96 @@ TEST(Candidates, ThePreCheckKeepsAntipodalContactsOnly) {
     const double a = std::abs(std::remainder(c.rect.angle, kPi / 2));
     EXPECT_LT(a, degreesToRadians(12)) << c.rect.angle;
   }
+}
+
+// Beside the block, a slab 11.5 cm (50 px) square: wider than the 9 cm stroke whichever way it is
+// closed across, except near its sides and corners, where a slanted line through a pixel can cut
+// a chord of at most 7 cm (the stroke less 1 cm each side, 30.4 px). Centres are drawn where some
+// closing line spans material the stroke can hold: on the block, and on the slab only within
+// 12 px of its sides (at 12 px from two sides the corner's chord is 34 px); drawn anywhere on the
+// mask, most land where no line fits and give nothing.
+TEST(Candidates, CentresAreDrawnWhereTheStrokeCanSpanTheMaterial) {
+  TopView v;
+  const cv::Rect slab(20, 20, 50, 50), block(90, 90, 20, 20);
+  v.depth(slab).setTo(0.9f);
+  v.mask(slab).setTo(255);
+  const CandidateOptions o;
+  const std::vector<cv::Point> centres = graspableCentres(v.depth, v.mask, v.camera, o);
+  int on_block = 0;
+  for (const cv::Point& p : centres) {
+    on_block += block.contains(p);
+    if (block.contains(p)) continue;
+    EXPECT_TRUE(slab.contains(p)) << p;
+    EXPECT_FALSE(cv::Rect(32, 32, 26, 26).contains(p)) << p;
+  }
+  EXPECT_EQ(on_block, 100);  // every second row and column of the 20 x 20 block
+  CandidateOptions anywhere = o;
+  anywhere.centres = CentreSampling::kMask;
+  Rng a = streamRng(4, 0), b = streamRng(4, 0);
+  const std::vector<Candidate> graspable = sampleCandidates(v.depth, v.mask, v.camera, o, a);
+  const std::vector<Candidate> mask = sampleCandidates(v.depth, v.mask, v.camera, anywhere, b);
+  EXPECT_GT(graspable.size(), mask.size());
+}
+
+// A candidate across the middle of TopView's block, square to its sides: its chord is 4.6 cm.
+bool squareAcrossTheMiddle(const Candidate& k) {
+  return std::abs(k.rect.center.col - 99.5) < 3 && std::abs(k.rect.center.row - 99.5) < 3 &&
+         std::abs(std::remainder(k.rect.angle, kPi / 2)) < 0.2;
+}
+
+// The margin: the opening is the material plus `margin` on each side as far as the stroke goes,
+// and material the stroke cannot hold with `min_margin` on each side is no candidate.
+TEST(Candidates, TheStrokeCutsTheMarginDownToTheLeastOne) {
+  const TopView v;
+  const double fx = v.camera.intrinsics().fx;
+  CandidateOptions wide;
+  wide.margin = 0.03;
+  wide.min_margin = 0.01;
+  Rng rng = streamRng(4, 0);
+  const std::vector<Candidate> c = sampleCandidates(v.depth, v.mask, v.camera, wide, rng);
+  ASSERT_FALSE(c.empty());
+  // Every chord is at least min_width, 3 mm, and gets its 3 cm each side up to the stroke; one
+  // square across the block's middle spans its 4.6 cm, and with 3 cm each side fills the stroke.
+  int square = 0;
+  for (const Candidate& k : c) {
+    const double opening = k.rect.opening * k.depth / fx;
+    EXPECT_GE(opening, wide.min_width + 2 * wide.margin - 1e-9);
+    EXPECT_LE(opening, wide.placement.max_opening + 1e-9);
+    if (!squareAcrossTheMiddle(k)) continue;
+    ++square;
+    EXPECT_NEAR(opening, wide.placement.max_opening, 1e-9);
+  }
+  EXPECT_GT(square, 0);
+  // With 3 cm each side at least, the 4.6 cm across the middle no longer fits the stroke: only
+  // chords across the block's corners, 3 cm at most, remain.
+  CandidateOptions strict = wide;
+  strict.min_margin = 0.03;
+  Rng again = streamRng(4, 0);
+  const std::vector<Candidate> corners = sampleCandidates(v.depth, v.mask, v.camera, strict, again);
+  EXPECT_LT(corners.size(), c.size());
+  for (const Candidate& k : corners) EXPECT_FALSE(squareAcrossTheMiddle(k));
+}
+
+// A second block 2.07 cm (9 px) beside the first along the rows: closing across the first towards
+// it, the margin is the gap less a finger's 1 cm, not the 3 cm asked for.
+TEST(Candidates, TheMarginLeavesAFingerRoomBesideTheMaterial) {
+  TopView v;
+  v.depth(cv::Rect(119, 90, 20, 20)).setTo(0.9f);
+  v.mask(cv::Rect(119, 90, 20, 20)).setTo(255);
+  const double fx = v.camera.intrinsics().fx, px_per_m = fx / 0.9;
+  CandidateOptions o;
+  o.margin = 0.03;
+  o.min_margin = 0.005;
+  o.angles = 12;
+  Rng rng = streamRng(5, 0);
+  int across = 0;
+  for (const Candidate& c : sampleCandidates(v.depth, v.mask, v.camera, o, rng)) {
+    if (c.rect.center.col > 110 || std::abs(c.rect.angle) > 0.15) continue;
+    ++across;
+    const double width = 20 / px_per_m, gap = 9 / px_per_m;
+    EXPECT_NEAR(c.rect.opening / px_per_m, width + 2 * (gap - o.finger_thickness), 0.005);
+  }
+  EXPECT_GT(across, 0);
 }
 
 TEST(Candidates, NoObjectNoCandidates) {

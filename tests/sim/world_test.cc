@@ -197,6 +197,24 @@ TEST(World, BlowUpIsASimulationErrorNamingTheBody) {
   }
 }
 
+// Two 10 cm boxes whose faces are 2 cm apart, then overlapping by 1 cm, nothing stepped: the
+// query gives the gap, negative for the overlap, and nothing beyond its reach.
+TEST(World, NearestDistanceBetweenBodiesAsTheyStand) {
+  World world;
+  world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), poseAt(0, 0, 1), true, "a");
+  world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), poseAt(0.12, 0, 1), true, "b");
+  world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), poseAt(0.09, 0, 2), true, "c");
+  world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), poseAt(0, 0, 2), true, "d");
+  const auto gap = world.nearestDistance("a", "b", 0.05);
+  ASSERT_TRUE(gap.has_value());
+  EXPECT_NEAR(*gap, 0.02, 0.003);  // the shapes' 1 mm collision margins aside
+  EXPECT_FALSE(world.nearestDistance("a", "b", 0.01).has_value());
+  const auto overlap = world.nearestDistance("c", "d", 0.01);
+  ASSERT_TRUE(overlap.has_value());
+  EXPECT_NEAR(*overlap, -0.01, 0.003);
+  EXPECT_FALSE(world.nearestDistance("a", "c", 0.5).has_value());  // 0.9 m apart
+}
+
 TEST(World, UnknownNamesAreErrors) {
   World world;
   Body& b = world.addBody(boxUrdf(0.1, 0.1, 0.1, 0.5), poseAt(0, 0, 1), false, "b");
