@@ -47,6 +47,11 @@ proposals: {per_bin: 5, min_distance: 10, border: 8}
 # disparity noise and steps, holes at depth edges), as the paper's robot looked through one; each
 # trial draws its own errors. noise: false gives the renderer's perfect depth.
 camera: {noise: true}
+# At most 25 solver iterations a step instead of 50 (PHYSICS.md's default): on seeds 1-3 the
+# gripper held 20.3 and the hand 15.0 of 25 on average (19.3 and 15.3 at 50), and the main job
+# took 144-163 s instead of 197-226 s on this project's 2-core machine (docs/RESULTS.md,
+# "A wider opening": the hand's trials are most of it).
+physics: {solver_iterations: 25}
 judge: {hold_time: 10.0}
 # The paper's successes per object (same order as objects), of 5 trials each.
 paper:

@@ -34,6 +34,11 @@ TEST(ExperimentFile, TheExperimentFileReadsAsThePapersExperiment) {
   // The hand's light phalanges step at 1 kHz; the gripper at 240 Hz.
   EXPECT_NEAR(e.scenarios.at(Effector::kHand).physics.time_step, 1e-3, 1e-12);
   EXPECT_NEAR(e.scenarios.at(Effector::kGripper).physics.time_step, 1.0 / 240, 1e-12);
+  // Both at most 25 solver iterations a step (docs/RESULTS.md, session 7), the rest PHYSICS.md's.
+  for (const auto& [arm, s] : e.scenarios) {
+    EXPECT_EQ(s.physics.solver_iterations, 25);
+    EXPECT_EQ(s.physics.solver_residual, sim::WorldSettings{}.solver_residual);
+  }
   EXPECT_TRUE(e.scenarios.at(Effector::kGripper).random_yaw);
 }
 
