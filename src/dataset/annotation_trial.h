@@ -93,7 +93,7 @@ class GraspTrials {
   // the gripper is put, its fingers open, at the poses of its approach (every 5 mm, down to the
   // grasp) and then at the grasp with its fingers at every 2 mm of their closing, in a world
   // kept for these queries (so calls must not overlap). The candidate log records it; on the
-  // robot-like views neither number separates the successes (docs/RESULTS.md, "A pre-check").
+  // robot-like views neither number separates the successes (docs/RESULTS.md, "A wider opening").
   struct Reach {
     // Whether any part of it comes within 3 mm of the object. Where none does, the object stays
     // at rest untouched and the fingers close on nothing: the trial ends "missed" for certain.
