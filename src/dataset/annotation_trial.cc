@@ -51,7 +51,9 @@ struct GraspTrials::Jaw {
   scene::EffectorModel effector;
   std::unique_ptr<sim::SceneModel> scene;
   Pose mount_to_tcp = Pose::Identity();
-  std::unique_ptr<sim::World> probe;  // the pre-check's world, never stepped
+  // The pre-check's world, never stepped: built on the first GraspTrials::reach, which only the
+  // candidate log asks for.
+  std::unique_ptr<sim::World> probe;
 };
 
 GraspTrials::GraspTrials(const TrialScene& scene, const std::string& root,
@@ -66,7 +68,6 @@ GraspTrials::GraspTrials(const TrialScene& scene, const std::string& root,
     j->scene = std::make_unique<sim::SceneModel>(d);
     j->mount_to_tcp = sim::fixedTransform(j->scene->urdf("effector"), j->effector.mount_link,
                                           j->effector.tcp_link);
-    j->probe = j->scene->build();
     jaws_[jaw] = std::move(j);
   }
 }
@@ -120,11 +121,16 @@ void placeGripper(sim::Body& effector, const Pose& mount_to_tcp, const Pose& pre
 
 }  // namespace
 
-GraspTrials::Reach GraspTrials::reach(const trial::PlacedGrasp& g, int jaw_cm) const {
+GraspTrials::Jaw& GraspTrials::jaw(int jaw_cm, const char* what) const {
   const auto it = jaws_.find(jaw_cm);
   if (it == jaws_.end())
-    throw Error(fmt::format("grasp pre-check: no gripper with {} cm jaws was prepared", jaw_cm));
-  Jaw& jaw = *it->second;
+    throw Error(fmt::format("{}: no gripper with {} cm jaws was prepared", what, jaw_cm));
+  return *it->second;
+}
+
+GraspTrials::Reach GraspTrials::reach(const trial::PlacedGrasp& g, int jaw_cm) const {
+  Jaw& jaw = this->jaw(jaw_cm, "grasp pre-check");
+  if (!jaw.probe) jaw.probe = jaw.scene->build();
   sim::World& world = *jaw.probe;
   sim::Body& effector = world.body("effector");
   constexpr double kNear = 0.003, kApproachStep = 0.005, kFingerStep = 0.002;
@@ -150,10 +156,7 @@ GraspTrials::Reach GraspTrials::reach(const trial::PlacedGrasp& g, int jaw_cm) c
 }
 
 TrialOutcome GraspTrials::run(const trial::PlacedGrasp& g, int jaw_cm) const {
-  const auto it = jaws_.find(jaw_cm);
-  if (it == jaws_.end())
-    throw Error(fmt::format("grasp trial: no gripper with {} cm jaws was prepared", jaw_cm));
-  const Jaw& jaw = *it->second;
+  const Jaw& jaw = this->jaw(jaw_cm, "grasp trial");
   const GraspTrialSettings& s = settings_;
   const std::unique_ptr<sim::World> world = jaw.scene->build();
   TrialOutcome out;

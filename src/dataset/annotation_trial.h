@@ -109,6 +109,8 @@ class GraspTrials {
 
  private:
   struct Jaw;
+  // The prepared gripper with `jaw_cm` jaws; throws Error naming `what` asked for another.
+  Jaw& jaw(int jaw_cm, const char* what) const;
   GraspTrialSettings settings_;
   TrialScene scene_;
   std::map<int, std::unique_ptr<Jaw>> jaws_;

@@ -56,26 +56,23 @@ struct Extent {
   double ahead = 0, behind = 0;
   bool bounded = false;
 };
+// How far (px) the line from `from` along `dir` runs on material (or, `on` false, clear of it),
+// searched in half pixels up to `limit`.
+double runAlong(const Eigen::Vector2d& from, const Eigen::Vector2d& dir, double limit,
+                const Material& material, bool on) {
+  double t = 0;
+  while (t < limit && material(from + t * dir) == on) t += 0.5;
+  return t;
+}
+
 Extent extentAlong(const Eigen::Vector2d& centre, const Eigen::Vector2d& dir, double reach,
                    const Material& material) {
   Extent e;
-  for (int s = 0; s < 2; ++s) {
-    const double sign = s == 0 ? 1.0 : -1.0;
-    double t = 0;
-    while (t < reach && material(centre + sign * t * dir)) t += 0.5;
-    if (t >= reach) return e;
-    (s == 0 ? e.ahead : e.behind) = t;
-  }
-  e.bounded = true;
+  e.ahead = runAlong(centre, dir, reach, material, true);
+  if (e.ahead >= reach) return e;
+  e.behind = runAlong(centre, -dir, reach, material, true);
+  e.bounded = e.behind < reach;
   return e;
-}
-
-// How far (px) the line from `from` along `dir` runs clear of material, up to `limit`.
-double clearRun(const Eigen::Vector2d& from, const Eigen::Vector2d& dir, double limit,
-                const Material& material) {
-  double t = 0;
-  while (t < limit && !material(from + t * dir)) t += 0.5;
-  return t;
 }
 
 // Whether the stroke can hold material `width_m` wide with the least margin on each side.
@@ -147,9 +144,10 @@ std::vector<Candidate> sampleCandidates(const cv::Mat& depth, const cv::Mat& mas
       // room for a finger on each side (a mug's rim: the far wall inside it), at least the least.
       const double finger = o.finger_thickness * px_per_m;
       const double wanted = o.margin * px_per_m + finger;
-      const double room = std::min(clearRun(centre + e.ahead * dir, dir, wanted, material),
-                                   clearRun(centre - e.behind * dir, -dir, wanted, material)) -
-                          finger;
+      const double room =
+          std::min(runAlong(centre + e.ahead * dir, dir, wanted, material, false),
+                   runAlong(centre - e.behind * dir, -dir, wanted, material, false)) -
+          finger;
       const double margin = std::max(o.min_margin, std::min(o.margin, room / px_per_m));
       // Centred on the material along the closing line.
       const Eigen::Vector2d mid = centre + dir * (e.ahead - e.behind) / 2;
