@@ -50,8 +50,13 @@ camera: {noise: true}
 # At most 25 solver iterations a step instead of 50 (PHYSICS.md's default): on seeds 1-3 the
 # gripper held 20.3 and the hand 15.0 of 25 on average (19.3 and 15.3 at 50), and the main job
 # took 144-163 s instead of 197-226 s on this project's 2-core machine (docs/RESULTS.md,
-# "A wider opening": the hand's trials are most of it).
-physics: {solver_iterations: 25}
+# "A wider opening": the hand's trials are most of it). The hand's solver rows keep their
+# responses M^-1 J^T while no joint has moved 1 mrad (or 1 mm) since they were made, instead of
+# 0.01 mrad: its arm moves about 0.1 mrad a step, so they were made again at nearly every step,
+# a third of its physics. Chosen on seeds 1-3 (docs/RESULTS.md, "The main job under 2 minutes").
+physics:
+  solver_iterations: 25
+  right: {response_reuse_tolerance: 1.0e-3}
 judge: {hold_time: 10.0}
 # The paper's successes per object (same order as objects), of 5 trials each.
 paper:

@@ -1,5 +1,7 @@
 #include "core/config.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "core/error.h"
@@ -140,17 +142,18 @@ Eigen::Vector3d Config::vector3(const std::string& key, const Eigen::Vector3d& f
 }
 
 void Config::allowOnly(std::initializer_list<const char*> allowed) const {
+  allowOnly(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void Config::allowOnly(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
-    bool ok = false;
-    for (const char* a : allowed) ok |= key == a;
-    if (!ok) {
-      std::string list;
-      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      throw Error(origin_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": unknown key '" +
-                  prefix_ + key + "' (known: " + list + ")");
-    }
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw Error(origin_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": unknown key '" +
+                prefix_ + key + "' (known: " + list + ")");
   }
 }
 

@@ -39,6 +39,7 @@ class Config {
 
   // Throws Error naming the first key not in `allowed`.
   void allowOnly(std::initializer_list<const char*> allowed) const;
+  void allowOnly(const std::vector<std::string>& allowed) const;
 
   const std::string& origin() const { return origin_; }
   // "origin:line: key 'prefix.key'" for messages about a value.

@@ -12,7 +12,9 @@ namespace orangesim {
 
 struct WorkerPool {
   int jobs = 1;
-  // Which worker takes an item (taken modulo jobs); by default items are dealt round robin.
+  // Which worker takes an item (taken modulo jobs). By default each worker takes the next item
+  // in order as soon as it has sent its last one back, so that a few long items at the end do
+  // not leave one worker busy while the others wait: put the longest first.
   std::function<int(int item)> worker_of;
   // Runs once in each worker before its first item (a model loaded after the fork, say).
   std::function<void()> init;

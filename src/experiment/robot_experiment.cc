@@ -1,5 +1,6 @@
 #include "experiment/robot_experiment.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,28 @@ std::string trialName(const std::string& object, Effector arm, int trial) {
   return fmt::format("{}_{}_{}", object, scene::armName(arm), trial);
 }
 
+namespace {
+
+// Every trial of the experiment into `slots`; returns the indices of those not `done`, in the
+// order to run them. The workers take the next trial as they come free, so the longest go first:
+// the hand's (1 kHz, 7-9 s of a core where the gripper's take 2-3 s), and the gripper's fill in
+// at the end.
+std::vector<int> trialsToRun(const scenario::RobotExperiment& e, int trials,
+                             const std::set<std::string>& done, std::vector<TrialSlot>& slots) {
+  std::vector<int> todo;
+  for (Effector arm : e.arms)
+    for (const std::string& object : e.objects)
+      for (int k = 0; k < trials; ++k) {
+        if (!done.count(trialName(object, arm, k))) todo.push_back(int(slots.size()));
+        slots.push_back({object, arm, k});
+      }
+  std::stable_partition(todo.begin(), todo.end(),
+                        [&](int i) { return slots[std::size_t(i)].arm == Effector::kHand; });
+  return todo;
+}
+
+}  // namespace
+
 RobotRunSummary runRobotExperiment(const scenario::RobotExperiment& e, const std::string& root,
                                    const RobotRunOptions& o, const ProposerFactory& make_proposer) {
   const auto start = std::chrono::steady_clock::now();
@@ -106,13 +129,7 @@ RobotRunSummary runRobotExperiment(const scenario::RobotExperiment& e, const std
   const std::set<std::string> done = trialsDone(trials_path, seed, o.resume, summary);
 
   std::vector<TrialSlot> slots;
-  std::vector<int> todo;
-  for (Effector arm : e.arms)
-    for (const std::string& object : e.objects)
-      for (int k = 0; k < trials; ++k) {
-        if (!done.count(trialName(object, arm, k))) todo.push_back(int(slots.size()));
-        slots.push_back({object, arm, k});
-      }
+  const std::vector<int> todo = trialsToRun(e, trials, done, slots);
   summary.jobs = std::max(1, std::min(o.jobs, int(todo.size())));
   log().info("run {}: {} trials to run into {} ({} done before), {} process{}", e.name, todo.size(),
              o.out, summary.resumed, summary.jobs, summary.jobs > 1 ? "es" : "");

@@ -139,13 +139,15 @@ void readMotionAndPlanning(const Config& c, RobotTrialScenario& base) {
   if (!(base.speed_fraction > 0 && base.speed_fraction <= 1))
     throw Error(motion.where("speed_fraction") + ": must be in (0, 1]");
   const Config planning = c.section("planning");
-  planning.allowOnly({"planner", "time_limit", "resolution", "simplify", "margin", "other_arm"});
+  planning.allowOnly(
+      {"planner", "time_limit", "resolution", "simplify", "margin", "other_arm", "check_all"});
   base.planning.planner = planning.text("planner", base.planning.planner);
   base.planning.time_limit = planning.number("time_limit", base.planning.time_limit);
   base.planning.resolution = planning.number("resolution", base.planning.resolution);
   base.planning.simplify = planning.flag("simplify", base.planning.simplify);
   base.collision.margin = planning.number("margin", base.collision.margin);
   base.other_arm = planning.flag("other_arm", base.other_arm);
+  base.check_all = planning.flag("check_all", base.check_all);
   if (!(base.planning.time_limit > 0) || !(base.planning.resolution > 0))
     throw Error(c.where("planning") + ": time_limit and resolution must be positive");
 }
@@ -226,7 +228,10 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
     // The hand's 10-20 g phalanges need a finer step than the gripper (PHYSICS.md).
     sim::WorldSettings physics;
     if (arm == Effector::kHand) physics.time_step = 1.0 / 1000;
-    s.physics = readPhysics(c.section("physics"), physics);
+    // Both arms' settings, then those under the arm's own name.
+    const Config both = c.section("physics");
+    physics = readPhysics(both, physics, {"left", "right"});
+    s.physics = readPhysics(both.section(scene::armName(arm)), physics);
     e.scenarios[arm] = s;
   }
   readProposals(c, e);

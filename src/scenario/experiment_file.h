@@ -39,11 +39,11 @@ struct RobotExperiment {
 // approach, opening_margin, side_clearance, side_height, side_centring, low_pitch, low_clearance,
 // low_from_above, palm_shift, thumb_shift, min_centre_height}}, motion {close_time, lift,
 // lift_speed, speed_fraction}, planning {planner, time_limit, resolution, simplify, margin,
-// other_arm}, physics (both arms; the right arm's step is 1 ms unless given), hand, judge,
-// proposals {per_bin, min_distance, border (network pixels)}, camera {noise (on unless false),
-// baseline, disparity_sigma, disparity_step, edge_jump, edge_width, dropout}, and paper {trials,
-// left:
-// [...], right: [...]} (successes per object, in the objects' order). Throws Error naming file,
+// other_arm, check_all}, physics (both arms, then under left: or right: one arm's own; the right
+// arm's step is 1 ms unless given), hand, judge, proposals {per_bin, min_distance, border
+// (network pixels)}, camera {noise (on unless false), baseline, disparity_sigma, disparity_step,
+// edge_jump, edge_width, dropout}, and paper {trials, left: [...], right: [...]} (successes per
+// object, in the objects' order). Throws Error naming file,
 // line and key.
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root);
 

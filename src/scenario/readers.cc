@@ -9,29 +9,32 @@ namespace orangesim::scenario {
 using internal::fraction;
 using internal::nonNegative;
 
-sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s) {
-  c.allowOnly({"time_step",
-               "substeps",
-               "solver_iterations",
-               "solver_residual",
-               "contact_erp",
-               "friction_erp",
-               "global_cfm",
-               "linear_slop",
-               "warm_start",
-               "articulated_warm_start",
-               "friction_warm_start",
-               "torsional_warm_start",
-               "split_impulse",
-               "friction_anchors",
-               "multipoint_iterations",
-               "collision_margin",
-               "damping_rest_speed",
-               "response_reuse_tolerance",
-               "max_linear_speed",
-               "max_angular_speed",
-               "max_penetration",
-               "gravity"});
+sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s,
+                               const std::vector<std::string>& sections) {
+  std::vector<std::string> keys{"time_step",
+                                "substeps",
+                                "solver_iterations",
+                                "solver_residual",
+                                "contact_erp",
+                                "friction_erp",
+                                "global_cfm",
+                                "linear_slop",
+                                "warm_start",
+                                "articulated_warm_start",
+                                "friction_warm_start",
+                                "torsional_warm_start",
+                                "split_impulse",
+                                "friction_anchors",
+                                "multipoint_iterations",
+                                "collision_margin",
+                                "damping_rest_speed",
+                                "response_reuse_tolerance",
+                                "max_linear_speed",
+                                "max_angular_speed",
+                                "max_penetration",
+                                "gravity"};
+  keys.insert(keys.end(), sections.begin(), sections.end());
+  c.allowOnly(keys);
   s.gravity = c.vector3("gravity", s.gravity);
   s.time_step = c.number("time_step", s.time_step);
   s.substeps = c.integer("substeps", s.substeps);

@@ -18,8 +18,10 @@ namespace orangesim::scenario {
 
 // physics: {time_step, substeps, solver_iterations, contact_erp, friction_erp, global_cfm,
 // linear_slop, warm_start, split_impulse, friction_anchors, multipoint_iterations,
-// collision_margin, max_linear_speed, max_angular_speed, max_penetration, ...}
-sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings defaults = {});
+// collision_margin, max_linear_speed, max_angular_speed, max_penetration, ...}. `sections`:
+// keys the caller reads itself (an experiment's per-arm physics).
+sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings defaults = {},
+                               const std::vector<std::string>& sections = {});
 
 // judge: {hold_time, margin, slip_tolerance, contact_grace}
 trial::JudgeSettings readJudge(const Config& c);

@@ -159,6 +159,7 @@ struct RobotTrials::Stages {
           c.tcp = placed->tcp;
           c.opening = placed->opening;
         }
+        if (chosen && !sc.check_all) continue;
         ArmMotion m;
         const bool wanted = arm == sc.arm && !chosen;
         c.arms[arm] = checkFeasibility(model, arm, placed->tcp, gs, reach, checker, home[arm],

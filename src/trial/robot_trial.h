@@ -61,6 +61,11 @@ struct RobotTrialScenario {
   // reads. Off, the trial checks only its own arm (IK and planning for the hand's side grasps cost
   // a third of the main job's planning time).
   bool other_arm = false;
+  // Also judge the feasibility of the candidates ranked below the one chosen (BinCandidate::arms
+  // is empty for them otherwise): a record of what else the arms could have done, which nothing
+  // in the trial reads. Off, the checks stop at the first feasible grasp (the gripper's checks
+  // of the rest were half of its trials' time).
+  bool check_all = false;
   plan::CollisionOptions collision;
   // Log each phase of the execution (pre-grasp, approach, close, lift, the hold's end): where
   // the object is against the tool frame and what touches it, with forces (run --trace).

@@ -401,9 +401,12 @@ TEST(Cli, RunOneObjectPerArmWritesTrialsAndResumes) {
   EXPECT_EQ(trials, 2);
   // The gripper holds the pear: it did in each of the YCB experiment's five trials and in this
   // file's seeds 1 to 3.
-  const std::string jsonl = readFile(out + "/trials.jsonl");
-  const std::string left = jsonl.substr(0, jsonl.find('\n'));
-  EXPECT_THAT(left, HasSubstr("\"arm\":\"left\""));
+  // The gripper's line, wherever it is (the hand's trial, the longer one, runs first).
+  std::istringstream jsonl(readFile(out + "/trials.jsonl"));
+  std::string left;
+  for (std::string line; std::getline(jsonl, line);)
+    if (line.find("\"arm\":\"left\"") != std::string::npos) left = line;
+  ASSERT_FALSE(left.empty());
   EXPECT_THAT(left, HasSubstr("\"reason\":\"held\""));
   EXPECT_TRUE(std::filesystem::exists(out + "/summary.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/images/016_pear_left_0_grasps.png"));

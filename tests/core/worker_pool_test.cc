@@ -51,6 +51,22 @@ TEST(WorkerPool, AWorkerItemsGoToTheWorkerItIsAssigned) {
   EXPECT_NE(pid_of[1], pid_of[11]);
 }
 
+TEST(WorkerPool, AFreeWorkerTakesTheNextItemWhileAnotherIsBusy) {
+  WorkerPool pool;
+  pool.jobs = 2;
+  std::map<int, std::string> pid_of;
+  runInWorkers(
+      pool, {0, 1, 2, 3, 4, 5},
+      [](int item) {
+        if (item == 0) usleep(500 * 1000);  // a long item first: the others go to the free worker
+        return std::to_string(getpid());
+      },
+      [&](int item, const std::string& line) { pid_of[item] = line; });
+  ASSERT_EQ(pid_of.size(), 6u);
+  for (int item = 2; item < 6; ++item) EXPECT_EQ(pid_of[item], pid_of[1]) << item;
+  EXPECT_NE(pid_of[0], pid_of[1]);
+}
+
 TEST(WorkerPool, AFailureIsReportedAfterTheFinishedItemsAreHandled) {
   WorkerPool pool;
   pool.jobs = 2;
@@ -67,8 +83,8 @@ TEST(WorkerPool, AFailureIsReportedAfterTheFinishedItemsAreHandled) {
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("item three is broken"));
   }
-  // Round robin: worker 1 has 1, 3, 5 and stops at 3; worker 0 finishes 0, 2, 4.
-  EXPECT_EQ(handled, (std::set<int>{0, 1, 2, 4}));
+  // The worker that failed on 3 takes nothing more; the other one does the rest.
+  EXPECT_EQ(handled, (std::set<int>{0, 1, 2, 4, 5}));
 }
 
 TEST(WorkerPool, InitRunsInEachWorkerBeforeItsItems) {

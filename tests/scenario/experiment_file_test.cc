@@ -38,7 +38,12 @@ TEST(ExperimentFile, TheExperimentFileReadsAsThePapersExperiment) {
   for (const auto& [arm, s] : e.scenarios) {
     EXPECT_EQ(s.physics.solver_iterations, 25);
     EXPECT_EQ(s.physics.solver_residual, sim::WorldSettings{}.solver_residual);
+    EXPECT_FALSE(s.check_all);
   }
+  // The hand's rows keep their responses for 1 mrad, the gripper's for PHYSICS.md's 0.01.
+  EXPECT_DOUBLE_EQ(e.scenarios.at(Effector::kHand).physics.response_reuse_tolerance, 1e-3);
+  EXPECT_DOUBLE_EQ(e.scenarios.at(Effector::kGripper).physics.response_reuse_tolerance,
+                   sim::WorldSettings{}.response_reuse_tolerance);
   EXPECT_TRUE(e.scenarios.at(Effector::kGripper).random_yaw);
 }
 
@@ -109,6 +114,34 @@ TEST(ExperimentFile, BadExperimentFilesNameTheirMistake) {
               ::testing::ThrowsMessage<Error>(HasSubstr("side_height")));
   EXPECT_THAT([&] { load("objects: [016_pear]\nplanning: {other_arm: 3}\n"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("other_arm")));
+}
+
+// physics for both arms, then under an arm's name its own; the hand's step stays 1 ms unless
+// given.
+TEST(ExperimentFile, EachArmMayHaveItsOwnPhysics) {
+  testing::TempDir dir;
+  auto load = [&](const std::string& text) {
+    const std::string path = dir / "e.yaml";
+    std::ofstream(path) << "objects: [016_pear]\n" << text;
+    return loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
+  };
+  const RobotExperiment e = load(
+      "physics: {solver_iterations: 20, left: {solver_iterations: 30}, right: "
+      "{response_reuse_tolerance: 0.002}}\nplanning: {check_all: true}\n");
+  const sim::WorldSettings& left = e.scenarios.at(Effector::kGripper).physics;
+  const sim::WorldSettings& right = e.scenarios.at(Effector::kHand).physics;
+  EXPECT_EQ(left.solver_iterations, 30);
+  EXPECT_EQ(right.solver_iterations, 20);
+  EXPECT_DOUBLE_EQ(right.response_reuse_tolerance, 0.002);
+  EXPECT_DOUBLE_EQ(left.response_reuse_tolerance, sim::WorldSettings{}.response_reuse_tolerance);
+  EXPECT_NEAR(right.time_step, 1e-3, 1e-12);
+  EXPECT_TRUE(e.scenarios.at(Effector::kHand).check_all);
+  EXPECT_THAT([&] { load("physics: {right: {solver_iteration: 3}}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("physics.right.solver_iteration")));
+  EXPECT_THAT([&] { load("physics: {middle: {solver_iterations: 3}}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("middle")));
+  EXPECT_THAT([&] { load("physics: {left: {solver_iterations: 0}}\n"); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("physics.left.solver_iterations")));
 }
 
 // toward_arm puts the object on the executing arm's side: +y for the left arm, -y for the right.
