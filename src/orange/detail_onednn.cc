@@ -95,12 +95,21 @@ struct OneDnnPlan::Impl {
     const memory::dim extent = dilation * (k - 1) + 1;
     const memory::dims dst{d[0], out, d[2] + pad + pad_after - extent + 1,
                            d[3] + pad + pad_after - extent + 1};
-    const dnnl::convolution_forward::desc desc(
-        dnnl::prop_kind::forward_inference, dnnl::algorithm::convolution_direct,
-        {d, type, Tag::any}, {{out, w.size(1), k, k}, type, Tag::any},
-        {{out}, memory::data_type::f32, Tag::x}, {dst, type, dst_tag}, {1, 1},
-        {dilation - 1, dilation - 1}, {pad, pad}, {pad_after, pad_after});
-    const dnnl::convolution_forward::primitive_desc pd(desc, reluAttr(relu), engine);
+    auto described = [&](Tag tag) {
+      const dnnl::convolution_forward::desc desc(
+          dnnl::prop_kind::forward_inference, dnnl::algorithm::convolution_direct,
+          {d, type, Tag::any}, {{out, w.size(1), k, k}, type, Tag::any},
+          {{out}, memory::data_type::f32, Tag::x}, {dst, type, tag}, {1, 1},
+          {dilation - 1, dilation - 1}, {pad, pad}, {pad_after, pad_after});
+      return dnnl::convolution_forward::primitive_desc(desc, reluAttr(relu), engine);
+    };
+    dnnl::convolution_forward::primitive_desc pd = described(dst_tag);
+    // An output layout that this CPU's kernels cannot write falls to oneDNN's reference code
+    // (NHWC phases on AVX2: 40 times slower than the whole network's bound): the kernel writes
+    // its own layout then, and a reorder makes the one asked for.
+    const bool reorder_after =
+        dst_tag != Tag::any && std::string(pd.impl_info_str()).rfind("ref", 0) == 0;
+    if (reorder_after) pd = described(Tag::any);
     const memory src = inLayout(current, pd.src_desc());
     const memory weights = packed(w, {out, w.size(1), k, k}, Tag::oihw, pd.weights_desc());
     memory dst_memory(pd.dst_desc(), engine);
@@ -108,7 +117,7 @@ struct OneDnnPlan::Impl {
                                         {DNNL_ARG_WEIGHTS, weights},
                                         {DNNL_ARG_BIAS, bias(b)},
                                         {DNNL_ARG_DST, dst_memory}});
-    current = dst_memory;
+    current = reorder_after ? inLayout(dst_memory, {dst, type, dst_tag}) : dst_memory;
   }
 
   // A transposed convolution of stride 2 (weight [in, out, k, k] in torch's layout, bias [out]),
