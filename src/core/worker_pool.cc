@@ -187,6 +187,24 @@ class ItemDealer {
   std::vector<int> requests_;
 };
 
+// SIGPIPE ignored while it lives, so that a write to a worker that died gives EPIPE instead of
+// killing this process; restored after, and in each worker.
+class SigpipeIgnored {
+ public:
+  SigpipeIgnored() {
+    struct sigaction ignore = {};
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &ignore, &before_);
+  }
+  ~SigpipeIgnored() { restore(); }
+  SigpipeIgnored(const SigpipeIgnored&) = delete;
+  SigpipeIgnored& operator=(const SigpipeIgnored&) = delete;
+  void restore() const { sigaction(SIGPIPE, &before_, nullptr); }
+
+ private:
+  struct sigaction before_ = {};
+};
+
 }  // namespace
 
 void runInWorkers(const WorkerPool& pool, const std::vector<int>& items,
@@ -206,10 +224,7 @@ void runInWorkers(const WorkerPool& pool, const std::vector<int>& items,
   // interleave with another worker's. Dealt items come through a second pipe each.
   std::vector<int> reads, requests;
   std::vector<pid_t> pids;
-  struct sigaction ignore {
-  }, before{};
-  ignore.sa_handler = SIG_IGN;
-  sigaction(SIGPIPE, &ignore, &before);
+  const SigpipeIgnored sigpipe_ignored;
   for (int w = 0; w < jobs; ++w) {
     int fds[2], asks[2] = {-1, -1};
     if (pipe(fds) != 0 || (dealt && pipe(asks) != 0))
@@ -217,7 +232,7 @@ void runInWorkers(const WorkerPool& pool, const std::vector<int>& items,
     const pid_t pid = fork();
     if (pid < 0) throw Error("cannot start a worker process");
     if (pid == 0) {
-      sigaction(SIGPIPE, &before, nullptr);
+      sigpipe_ignored.restore();
       close(fds[0]);
       if (dealt) close(asks[1]);
       for (int r : reads) close(r);
@@ -240,7 +255,6 @@ void runInWorkers(const WorkerPool& pool, const std::vector<int>& items,
     }
     failure = LineCollector(reads, on_line, sent).run();
   }
-  sigaction(SIGPIPE, &before, nullptr);
   for (pid_t pid : pids) {
     int status = 0;
     waitpid(pid, &status, 0);

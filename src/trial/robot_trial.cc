@@ -143,6 +143,7 @@ struct RobotTrials::Stages {
       c.sees = seenAt(view, g.rect);
       // The executing arm's placement is the candidate's record; the other arm's feasibility is
       // judged on its own placement.
+      const bool below_chosen = chosen.has_value();
       std::vector<Effector> arms{sc.arm};
       if (sc.other_arm) arms.push_back(otherArm(sc.arm));
       for (Effector arm : arms) {
@@ -159,7 +160,7 @@ struct RobotTrials::Stages {
           c.tcp = placed->tcp;
           c.opening = placed->opening;
         }
-        if (chosen && !sc.check_all) continue;
+        if (below_chosen && !sc.check_all) continue;
         ArmMotion m;
         const bool wanted = arm == sc.arm && !chosen;
         c.arms[arm] = checkFeasibility(model, arm, placed->tcp, gs, reach, checker, home[arm],
