@@ -2,10 +2,13 @@
 // every grasp executed), `synth` the analytic sample.
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -250,21 +253,75 @@ void addGenerateCommand(CLI::App* dataset) {
 struct DrawArgs {
   std::string dataset, out;
   int first = 0, count = 8;
+  bool candidates = false;
 };
 
+// The colour (BGR) of a candidate's outcome in the candidates' pictures.
+cv::Scalar outcomeColour(const std::string& reason) {
+  static const std::map<std::string, cv::Scalar> colours{
+      {"success", {40, 200, 40}},    {"sim error", {40, 40, 230}},
+      {"not lifted", {0, 140, 255}}, {"missed", {230, 130, 40}},
+      {"dropped", {200, 40, 200}},   {"not at the place", {0, 220, 220}}};
+  const auto it = colours.find(reason);
+  return it == colours.end() ? cv::Scalar(160, 160, 160) : it->second;
+}
+
+// The candidates of `candidates_jsonl` (dataset generate --log-candidates) drawn over `picture`,
+// each in its outcome's colour; the number drawn. Throws Error naming the file and line of a
+// line that is not a candidate.
+int drawCandidates(const std::string& candidates_jsonl, cv::Mat& picture) {
+  std::ifstream in(candidates_jsonl);
+  int line_number = 0, drawn = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_number;
+    try {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      grasp::GraspRect g;
+      g.center = {j.at("center_px").at(0).get<double>(), j.at("center_px").at(1).get<double>()};
+      g.angle = j.at("angle_rad").get<double>();
+      g.opening = j.at("opening_px").get<double>();
+      g.jaw = j.at("jaw_px").get<double>();
+      grasp::drawGrasp(picture, g, outcomeColour(j.at("reason").get<std::string>()));
+      ++drawn;
+    } catch (const nlohmann::json::exception& e) {
+      throw fileError(candidates_jsonl, line_number,
+                      std::string("not a candidate (made by dataset generate --log-candidates "
+                                  "since 2026-12-20?): ") +
+                          e.what());
+    }
+  }
+  return drawn;
+}
+
 // Each image's depth with its annotated grasps drawn (one colour per jaw size's line, the jaws
-// thick), for looking at what a dataset holds.
+// thick), for looking at what a dataset holds; with `candidates`, each image's candidates too,
+// coloured by outcome, in a picture of their own.
 void runDraw(const DrawArgs& a) {
   const grasp::Dataset d = grasp::Dataset::open(a.dataset);
   std::filesystem::create_directories(a.out);
-  int drawn = 0;
+  int drawn = 0, logs = 0;
   for (int i = a.first; i < std::min(int(d.size()), a.first + a.count); ++i, ++drawn) {
-    cv::Mat picture = grasp::depthToBgr(d.depth(std::size_t(i)));
+    const grasp::Sample& sample = d.samples()[std::size_t(i)];
+    const cv::Mat depth = grasp::depthToBgr(d.depth(std::size_t(i)));
+    cv::Mat picture = depth.clone();
     for (const grasp::GraspRect& g : d.grasps(std::size_t(i)))
       grasp::drawGrasp(picture, g, cv::Scalar(40, 200, 40));
-    grasp::writeImage(a.out + "/" + d.samples()[std::size_t(i)].name + "_grasps.png", picture);
+    grasp::writeImage(a.out + "/" + sample.name + "_grasps.png", picture);
+    const std::string log =
+        (std::filesystem::path(sample.grasps).parent_path() / (sample.name + "_candidates.jsonl"))
+            .string();
+    if (!a.candidates || !std::filesystem::exists(log)) continue;
+    cv::Mat candidates = depth.clone();
+    drawCandidates(log, candidates);
+    grasp::writeImage(a.out + "/" + sample.name + "_candidates.png", candidates);
+    ++logs;
   }
-  std::cout << fmt::format("drew {} images of {} to {}\n", drawn, a.dataset, a.out);
+  if (a.candidates && logs == 0)
+    throw Error(a.dataset +
+                ": none of the images drawn has a candidates log (<stem>_candidates"
+                ".jsonl, from dataset generate --log-candidates)");
+  std::cout << fmt::format("drew {} images of {} to {}{}\n", drawn, a.dataset, a.out,
+                           a.candidates ? fmt::format(" ({} with their candidates)", logs) : "");
 }
 
 void addDrawCommand(CLI::App* dataset) {
@@ -279,6 +336,10 @@ void addDrawCommand(CLI::App* dataset) {
   draw->add_option("--count", args->count, "how many images")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  draw->add_flag("--candidates", args->candidates,
+                 "also draw each image's candidates in their outcome's colour (success green, "
+                 "sim error red, not lifted orange, missed blue, dropped magenta, not at the "
+                 "place yellow), from the <stem>_candidates.jsonl of --log-candidates");
   draw->callback([args] { runDraw(*args); });
 }
 

@@ -230,6 +230,9 @@ std::string candidateLogLine(const Candidate& c, const grasp::GraspRect& rect,
                              const GraspTrials& trials, int jaw) {
   const GraspTrials::Reach reach = trials.reach(g, jaw);
   return json{{"angle_rad", rect.angle},
+              {"center_px", {rect.center.row, rect.center.col}},
+              {"opening_px", rect.opening},
+              {"jaw_px", rect.jaw},
               {"opening_m", g.opening},
               {"contact_angle_deg", c.contact_angle_deg},
               {"touchable", reach.touchable},

@@ -280,6 +280,33 @@ TEST(Cli, GenerateRecordsItsTrialPhysics) {
   EXPECT_THAT(r.out, HasSubstr("--trial-rate"));
 }
 
+// --log-candidates writes each candidate's rectangle and outcome; dataset draw --candidates
+// pictures them, and says so when there is no log to draw or a log line is not a candidate.
+TEST(Cli, DrawPicturesTheCandidatesOfTheirLog) {
+  TempDir dir;
+  const std::string data = dir / "sim", pictures = dir / "pictures";
+  CommandResult r = run("dataset generate --out " + data +
+                        " --images 1 --views 1 --objects box --size 128 --centers 4 --angles 2 "
+                        "--jaws 2 --no-progress --log-candidates");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string log = std::string(dir / "sim/00000_box/0_00000_box_candidates.jsonl");
+  const std::string first = readFile(log).substr(0, readFile(log).find('\n'));
+  EXPECT_THAT(first, HasSubstr("\"center_px\""));
+  EXPECT_THAT(first, HasSubstr("\"opening_px\""));
+  r = run("dataset draw --candidates --dataset " + data + " --out " + pictures);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("(1 with their candidates)"));
+  EXPECT_TRUE(std::filesystem::exists(pictures + "/0_00000_box_candidates.png"));
+  std::ofstream(log, std::ios::app) << "{\"angle_rad\": 0.1}\n";
+  r = run("dataset draw --candidates --dataset " + data + " --out " + pictures);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("0_00000_box_candidates.jsonl:"));
+  std::filesystem::remove(log);
+  r = run("dataset draw --candidates --dataset " + data + " --out " + pictures);
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.out, HasSubstr("--log-candidates"));
+}
+
 // The simulator's dataset, the grasp test of a model trained on it, the oracle and the errors.
 TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   TempDir dir;
