@@ -428,8 +428,10 @@ TEST(Cli, RunOneObjectPerArmWritesTrialsAndResumes) {
   EXPECT_EQ(trials, 2);
   // The gripper holds the pear: it did in each of the YCB experiment's five trials and in this
   // file's seeds 1 to 3.
-  // The gripper's line, wherever it is (the hand's trial, the longer one, runs first).
-  std::istringstream jsonl(readFile(out + "/trials.jsonl"));
+  // The hand's trial, the longer one, runs first (one process: the lines in the run's order).
+  const std::string records = readFile(out + "/trials.jsonl");
+  EXPECT_THAT(records.substr(0, records.find('\n')), HasSubstr("\"arm\":\"right\""));
+  std::istringstream jsonl(records);
   std::string left;
   for (std::string line; std::getline(jsonl, line);)
     if (line.find("\"arm\":\"left\"") != std::string::npos) left = line;
