@@ -161,8 +161,8 @@ void addCandidateOptions(CLI::App* g, GenerateArgs& gen) {
       ->check(CLI::IsMember({"axis", "level", "vertical"}))
       ->capture_default_str();
   g->add_flag("--log-candidates", o.log_candidates,
-              "also write each image's candidates with their contact angles and outcomes "
-              "(<stem>_candidates.jsonl)");
+              "also write each image's candidates with their rectangles, contact angles and "
+              "outcomes (<stem>_candidates.jsonl, which dataset draw --candidates pictures)");
   g->add_option("--jaws", o.jaws,
                 "jaw sizes in cm: every candidate is tried with the first, a success with the "
                 "others too")
@@ -267,11 +267,11 @@ cv::Scalar outcomeColour(const std::string& reason) {
 }
 
 // The candidates of `candidates_jsonl` (dataset generate --log-candidates) drawn over `picture`,
-// each in its outcome's colour; the number drawn. Throws Error naming the file and line of a
-// line that is not a candidate.
-int drawCandidates(const std::string& candidates_jsonl, cv::Mat& picture) {
+// each in its outcome's colour. Throws Error naming the file and line of a line that is not a
+// candidate.
+void drawCandidates(const std::string& candidates_jsonl, cv::Mat& picture) {
   std::ifstream in(candidates_jsonl);
-  int line_number = 0, drawn = 0;
+  int line_number = 0;
   for (std::string line; std::getline(in, line);) {
     ++line_number;
     try {
@@ -282,7 +282,6 @@ int drawCandidates(const std::string& candidates_jsonl, cv::Mat& picture) {
       g.opening = j.at("opening_px").get<double>();
       g.jaw = j.at("jaw_px").get<double>();
       grasp::drawGrasp(picture, g, outcomeColour(j.at("reason").get<std::string>()));
-      ++drawn;
     } catch (const nlohmann::json::exception& e) {
       throw fileError(candidates_jsonl, line_number,
                       std::string("not a candidate (made by dataset generate --log-candidates "
@@ -290,7 +289,6 @@ int drawCandidates(const std::string& candidates_jsonl, cv::Mat& picture) {
                           e.what());
     }
   }
-  return drawn;
 }
 
 // Each image's depth with its annotated grasps drawn (one colour per jaw size's line, the jaws
@@ -307,9 +305,8 @@ void runDraw(const DrawArgs& a) {
     for (const grasp::GraspRect& g : d.grasps(std::size_t(i)))
       grasp::drawGrasp(picture, g, cv::Scalar(40, 200, 40));
     grasp::writeImage(a.out + "/" + sample.name + "_grasps.png", picture);
-    const std::string log =
-        (std::filesystem::path(sample.grasps).parent_path() / (sample.name + "_candidates.jsonl"))
-            .string();
+    const std::string log = dataset::candidateLogPath(
+        (std::filesystem::path(sample.grasps).parent_path() / sample.name).string());
     if (!a.candidates || !std::filesystem::exists(log)) continue;
     cv::Mat candidates = depth.clone();
     drawCandidates(log, candidates);

@@ -240,4 +240,6 @@ DatasetSummary generateDataset(const DatasetOptions& o, const std::string& root)
   return summary;
 }
 
+std::string candidateLogPath(const std::string& stem) { return stem + "_candidates.jsonl"; }
+
 }  // namespace orangesim::dataset

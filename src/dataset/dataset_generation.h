@@ -64,8 +64,9 @@ struct DatasetOptions {
   GraspTrialSettings trial;
   ObjectRanges ranges;
   double settle_time = 4.0;  // s at most for the drop
-  // Also write <view>_<object>_candidates.jsonl: every candidate with its contact angle and the
-  // first jaw's outcome (for measuring what a pre-check would keep); not part of the dataset.
+  // Also write <view>_<object>_candidates.jsonl (candidateLogPath): every candidate with its
+  // rectangle, contact angle and the first jaw's outcome (for measuring what a pre-check would
+  // keep, and for dataset draw --candidates); not part of the dataset.
   bool log_candidates = false;
   bool progress = true;
 };
@@ -97,6 +98,10 @@ struct DatasetSummary {
 // Throws Error for bad options, a folder that already holds a dataset without `resume`, or a
 // machine without EGL. `project_root` locates robots/ (and objects/ for the YCB set).
 DatasetSummary generateDataset(const DatasetOptions& options, const std::string& project_root);
+
+// The candidate log (DatasetOptions::log_candidates) beside the image whose files begin with
+// `stem` (a path without its "_grasps.txt" or "_perfect_depth.tiff").
+std::string candidateLogPath(const std::string& stem);
 
 // The images of one drop (DatasetOptions::scene_views), `index` the first of them, in this
 // process (what each worker runs): exposed for tests.

@@ -294,7 +294,7 @@ void annotate(const DatasetOptions& o, const std::string& root, std::vector<Scen
     if (!succeeded.empty()) annotateFurther(rect, g, succeeded, trials, images);
   }
   r.trial_seconds = secondsSince(trial_start);
-  if (o.log_candidates) writeFileAtomically(first.stem + "_candidates.jsonl", log);
+  if (o.log_candidates) writeFileAtomically(candidateLogPath(first.stem), log);
 }
 
 // The scene file's JSON of an image: the object, where it settled, and the camera.

@@ -290,7 +290,8 @@ TEST(Cli, DrawPicturesTheCandidatesOfTheirLog) {
                         "--jaws 2 --no-progress --log-candidates");
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string log = std::string(dir / "sim/00000_box/0_00000_box_candidates.jsonl");
-  const std::string first = readFile(log).substr(0, readFile(log).find('\n'));
+  const std::string logged = readFile(log);
+  const std::string first = logged.substr(0, logged.find('\n'));
   EXPECT_THAT(first, HasSubstr("\"center_px\""));
   EXPECT_THAT(first, HasSubstr("\"opening_px\""));
   r = run("dataset draw --candidates --dataset " + data + " --out " + pictures);
