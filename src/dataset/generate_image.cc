@@ -222,6 +222,8 @@ void annotateFurther(const grasp::GraspRect& rect, const trial::PlacedGrasp& exe
   }
 }
 
+json xyz(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
 // A line of <stem>_candidates.jsonl: the candidate, what a geometric pre-check could know of it
 // (docs/RESULTS.md, "A wider opening": nothing that separates the successes) and its first jaw's
 // outcome.
@@ -234,6 +236,9 @@ std::string candidateLogLine(const Candidate& c, const grasp::GraspRect& rect,
               {"opening_px", rect.opening},
               {"jaw_px", rect.jaw},
               {"opening_m", g.opening},
+              {"tcp_m", xyz(g.tcp.translation())},
+              {"approach", xyz(g.tcp.linear().col(0))},
+              {"closing", xyz(g.tcp.linear().col(1))},
               {"contact_angle_deg", c.contact_angle_deg},
               {"touchable", reach.touchable},
               {"approach_clearance_m", std::isfinite(reach.approach_clearance)
