@@ -1,12 +1,9 @@
 // cli: `orangesim sgt` — the simulated grasp test on a generated dataset: a model's best grasp,
 // a prediction file's or the oracle's, executed in the simulator for each image.
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -49,21 +46,6 @@ std::unique_ptr<trial::GraspProposer> proposerOf(const SgtArgs& a, grasp::Datase
                                                      orange::parsePrecision(a.precision));
 }
 
-void writeSgtFiles(const std::string& out, const dataset::SgtSummary& s, const std::string& table) {
-  std::filesystem::create_directories(out);
-  std::ofstream lines(out + "/sgt.jsonl");
-  for (const auto& r : s.records)
-    lines << nlohmann::json{{"image", r.image},
-                            {"family", r.family},
-                            {"proposed", r.proposed},
-                            {"success", r.success},
-                            {"reason", r.reason}}
-                 .dump()
-          << "\n";
-  std::ofstream(out + "/sgt.md") << table;
-  if (!lines) throw Error(out + "/sgt.jsonl: cannot write");
-}
-
 void runSgtCommand(const SgtArgs& a) {
   // The perfect depth for the oracle and prediction files, the model's own for a model.
   grasp::Dataset dataset = a.dataset.open();
@@ -86,7 +68,7 @@ void runSgtCommand(const SgtArgs& a) {
             << fmt::format("{} images of the {} split of {} in {:.1f} s ({:.1f} images/s)\n",
                            s.records.size(), a.split, a.dataset.folder, s.seconds,
                            double(s.records.size()) / std::max(1e-9, s.seconds));
-  if (!a.out.empty()) writeSgtFiles(a.out, s, table);
+  if (!a.out.empty()) dataset::writeSgtFiles(a.out, s, table);
 }
 
 }  // namespace

@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/progress.h"
@@ -48,6 +50,14 @@ SgtRecord testImage(const grasp::Dataset& dataset, int index, const std::string&
   return r;
 }
 
+void count(SgtSummary& summary, const SgtRecord& r) {
+  summary.successes += r.success;
+  auto& family = summary.by_family[r.family];
+  family.first += r.success;
+  family.second += 1;
+  summary.records.push_back(r);
+}
+
 }  // namespace
 
 SgtSummary runSgt(const grasp::Dataset& dataset, const std::string& root, const SgtOptions& o,
@@ -57,12 +67,7 @@ SgtSummary runSgt(const grasp::Dataset& dataset, const std::string& root, const 
   std::optional<ProgressBar> bar;
   if (o.progress) bar.emplace(o.indices.size(), "sgt", "img");
   for (int index : o.indices) {
-    const SgtRecord r = testImage(dataset, index, root, o.jaw_cm, proposer);
-    summary.successes += r.success;
-    auto& family = summary.by_family[r.family];
-    family.first += r.success;
-    family.second += 1;
-    summary.records.push_back(r);
+    count(summary, testImage(dataset, index, root, o.jaw_cm, proposer));
     if (bar) {
       bar->setStatus(fmt::format("{:.1f} % success", 100 * summary.rate()));
       bar->advance();
@@ -82,6 +87,44 @@ std::string sgtTable(const SgtSummary& s, const std::string& method) {
     out += fmt::format("| {} | {} | {} | {:.1f} % |\n", family, counts.second, counts.first,
                        100.0 * counts.first / std::max(1, counts.second));
   return out;
+}
+
+void writeSgtFiles(const std::string& out, const SgtSummary& s, const std::string& table) {
+  fs::create_directories(out);
+  std::ofstream lines(out + "/sgt.jsonl");
+  for (const SgtRecord& r : s.records)
+    lines << nlohmann::json{{"image", r.image},
+                            {"family", r.family},
+                            {"proposed", r.proposed},
+                            {"success", r.success},
+                            {"reason", r.reason}}
+                 .dump()
+          << "\n";
+  std::ofstream(out + "/sgt.md") << table;
+  if (!lines) throw Error(out + "/sgt.jsonl: cannot write");
+}
+
+SgtSummary readSgtRecords(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot read");
+  SgtSummary summary;
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    try {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      SgtRecord r;
+      r.image = j.at("image").get<std::string>();
+      r.family = j.at("family").get<std::string>();
+      r.proposed = j.at("proposed").get<bool>();
+      r.success = j.at("success").get<bool>();
+      r.reason = j.at("reason").get<std::string>();
+      count(summary, r);
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(fmt::format("{}:{}: not an SGT record ({})", path, number, e.what()));
+    }
+  }
+  return summary;
 }
 
 }  // namespace orangesim::dataset

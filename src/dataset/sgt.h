@@ -45,4 +45,10 @@ SgtSummary runSgt(const grasp::Dataset& dataset, const std::string& project_root
 // Markdown: overall and per-family success.
 std::string sgtTable(const SgtSummary& summary, const std::string& method);
 
+// OUT/sgt.jsonl (one line per image) and OUT/sgt.md (`table`); the folder is made if need be.
+void writeSgtFiles(const std::string& out, const SgtSummary& summary, const std::string& table);
+// The summary of an sgt.jsonl written by writeSgtFiles (its seconds left 0). Throws Error naming
+// the file and line of anything else.
+SgtSummary readSgtRecords(const std::string& path);
+
 }  // namespace orangesim::dataset

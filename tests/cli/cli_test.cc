@@ -362,6 +362,24 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   r = run("sgt --dataset " + data + " --oracle --model " + model);
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("at most one of --model, --predictions and --oracle"));
+  // A comparison plan with the SGT: two seeds of one model, their spread, the oracle beside them;
+  // a second run reuses every result.
+  orangesim::testing::writeFile(
+      dir / "compare.yaml",
+      "dataset: " + data + "\nout: " + (dir / "compare") +
+          "\nsgt_images: 1\nbase: {size: 32, extent: 0.3, depth: perfect, epochs: 1, threads: 2, "
+          "split: [0.5, 0.25]}\nvariants:\n  a_s1: {group: a}\n  a_s2: {group: a, seed: 2}\n");
+  r = run("ablation " + (dir / "compare.yaml") + " --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("SGT (%, 1 images)"));
+  EXPECT_THAT(r.out, HasSubstr("The annotations' first grasp (the SGT's oracle): "));
+  EXPECT_THAT(r.out, HasSubstr("| a | 2 |"));
+  for (const char* f : {"compare/a_s2/sgt.jsonl", "compare/oracle/sgt.jsonl"})
+    EXPECT_EQ(lines(orangesim::testing::readFile(dir / f)), 1) << f;
+  r = run("ablation " + (dir / "compare.yaml") + " --no-progress");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("SGT of " + (dir / "compare/a_s2") + " done already"));
+  EXPECT_THAT(r.out, HasSubstr("SGT of " + (dir / "compare/oracle") + " done already"));
   // No method: the shipped model (here a project root without one).
   r = run("sgt --dataset " + data, "ORANGESIM_ROOT=" + (dir / "root"));
   EXPECT_EQ(r.status, 1);

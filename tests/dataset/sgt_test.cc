@@ -1,6 +1,6 @@
 // The simulated grasp test: the oracle's grasps, replayed from the scene files, succeed; a method
 // that proposes nothing fails every image; an image without a scene file is an error; the table
-// gives the rate overall and per family.
+// gives the rate overall and per family; the records read back as written.
 #include "dataset/sgt.h"
 
 #include <gmock/gmock.h>
@@ -70,6 +70,29 @@ TEST_F(Sgt, NothingProposedFailsEveryImage) {
   for (const SgtRecord& r : s.records) EXPECT_EQ(r.reason, "no grasp");
   const std::string table = sgtTable(s, "none");
   EXPECT_THAT(table, ::testing::HasSubstr("| all | 2 | 0 | 0.0 % |"));
+}
+
+// What writeSgtFiles writes reads back to the same summary; a line of anything else is an error
+// naming the file and line.
+TEST(SgtFiles, RecordsReadBackAsWritten) {
+  testing::TempDir dir;
+  SgtSummary s;
+  s.records = {{"0_a", "box", true, true, "success"},
+               {"0_b", "mug", true, false, "dropped"},
+               {"0_c", "mug", false, false, "no grasp"}};
+  s.successes = 1;
+  writeSgtFiles(dir / "out", s, "table\n");
+  const SgtSummary back = readSgtRecords(dir / "out/sgt.jsonl");
+  ASSERT_EQ(back.records.size(), 3u);
+  EXPECT_EQ(back.successes, 1);
+  EXPECT_EQ(back.records[1].reason, "dropped");
+  EXPECT_FALSE(back.records[2].proposed);
+  EXPECT_EQ(back.by_family.at("mug"), std::make_pair(0, 2));
+  EXPECT_EQ(testing::readFile(dir / "out/sgt.md"), "table\n");
+  testing::writeFile(dir / "bad.jsonl",
+                     testing::readFile(dir / "out/sgt.jsonl") + "{\"image\": 3}\n");
+  EXPECT_THAT(testing::errorOf([&] { readSgtRecords(dir / "bad.jsonl"); }),
+              ::testing::HasSubstr("bad.jsonl:4: not an SGT record"));
 }
 
 TEST(SgtFiles, AnImageWithoutASceneFileIsAnError) {

@@ -48,6 +48,47 @@ variants:
   EXPECT_EQ(plan.variants[3].train.card.network.backbone, Backbone::kGgCnn2);
 }
 
+// A comparison of models: the crop by metres, the depth trained on, seeds grouped, the SGT's size;
+// the table gives the SGT column and each group's mean and spread over its seeds.
+TEST(Ablation, GroupsOfSeedsAndTheSgtColumn) {
+  testing::TempDir dir;
+  testing::writeFile(dir / "plan.yaml", R"(dataset: data
+out: out
+sgt_images: 200
+base: {extent: 0.24, depth: stereo}
+variants:
+  ggcnn2_s1: {group: ggcnn2}
+  ggcnn2_s2: {group: ggcnn2, seed: 2}
+  unet: {backbone: unet, depth: perfect}
+)");
+  const AblationPlan plan = loadAblationPlan(dir / "plan.yaml");
+  EXPECT_EQ(plan.sgt_images, 200);
+  ASSERT_EQ(plan.variants.size(), 3u);
+  EXPECT_DOUBLE_EQ(plan.variants[0].train.card.input_extent, 0.24);
+  EXPECT_EQ(plan.variants[0].train.card.input_depth, grasp::DepthSource::kStereo);
+  EXPECT_EQ(plan.variants[2].train.card.input_depth, grasp::DepthSource::kPerfect);
+  EXPECT_EQ(plan.variants[1].group, "ggcnn2");
+  EXPECT_EQ(plan.variants[1].train.seed, 2u);
+  EXPECT_EQ(plan.variants[2].group, "unet");
+
+  std::vector<AblationRow> rows(3);
+  const double iou[] = {0.80, 0.90, 0.70}, sgt[] = {0.50, 0.70, 0.40};
+  for (std::size_t i = 0; i < 3; ++i) {
+    rows[i].name = plan.variants[i].name;
+    rows[i].group = plan.variants[i].group;
+    rows[i].test_accuracy = {iou[i], 0, 0};
+    rows[i].sgt = sgt[i];
+  }
+  const std::string table = ablationTable(plan, rows, 0.95);
+  EXPECT_THAT(table, ::testing::HasSubstr("| SGT (%, 200 images) |"));
+  EXPECT_THAT(table,
+              ::testing::HasSubstr("| unet | 70.00 | 0.00 | 0.00 | 0 | 0 | – | – | 40.00 |\n"));
+  EXPECT_THAT(table, ::testing::HasSubstr("oracle): 95.00 %"));
+  // Mean and sample standard deviation of 0.8 and 0.9 (0.0707), of 0.5 and 0.7 (0.1414).
+  EXPECT_THAT(table, ::testing::HasSubstr("| ggcnn2 | 2 | 85.00 ± 7.07 | 60.00 ± 14.14 |"));
+  EXPECT_THAT(table, ::testing::Not(::testing::HasSubstr("| unet | 1 |")));
+}
+
 TEST(Ablation, TyposAndBadValuesAreNamed) {
   testing::TempDir dir;
   testing::writeFile(dir / "a.yaml", "dataset: d\nout: o\nvariants:\n  x: {bin: 6}\n");
@@ -60,6 +101,9 @@ TEST(Ablation, TyposAndBadValuesAreNamed) {
                      "dataset: d\nout: o\nbase: {precision: fp16}\nvariants:\n  x: {}\n");
   EXPECT_THAT(testing::errorOf([&] { loadAblationPlan(dir / "p.yaml"); }),
               ::testing::HasSubstr("unknown precision 'fp16'"));
+  testing::writeFile(dir / "d.yaml", "dataset: d\nout: o\nvariants:\n  x: {depth: sonar}\n");
+  EXPECT_THAT(testing::errorOf([&] { loadAblationPlan(dir / "d.yaml"); }),
+              ::testing::HasSubstr("sonar"));
   testing::writeFile(dir / "c.yaml", "dataset: d\nout: o\n");
   EXPECT_THAT(testing::errorOf([&] { loadAblationPlan(dir / "c.yaml"); }),
               ::testing::HasSubstr("no variants"));
