@@ -89,6 +89,23 @@ variants:
   EXPECT_THAT(table, ::testing::Not(::testing::HasSubstr("| unet | 1 |")));
 }
 
+// The shipped comparison of networks and bins (issue 20's item 3) loads as its comments say.
+TEST(Ablation, TheShippedModelComparisonLoads) {
+  const AblationPlan plan =
+      loadAblationPlan(std::string(ORANGESIM_SOURCE_DIR) + "/experiments/model_comparison.yaml");
+  EXPECT_EQ(plan.sgt_images, 300);
+  ASSERT_EQ(plan.variants.size(), 8u);
+  for (const AblationVariant& v : plan.variants) {
+    EXPECT_DOUBLE_EQ(v.train.card.input_extent, 0.24) << v.name;
+    EXPECT_EQ(v.train.card.input_depth, grasp::DepthSource::kStereo) << v.name;
+    EXPECT_EQ(v.train.schedule.epochs, 12) << v.name;
+  }
+  EXPECT_EQ(plan.variants[3].train.card.network.backbone, Backbone::kUNet);
+  EXPECT_EQ(plan.variants[4].train.card.network.unet_width, 32);
+  EXPECT_EQ(plan.variants[7].group, "ggcnn_maps");
+  EXPECT_EQ(plan.variants[7].train.seed, 3u);
+}
+
 TEST(Ablation, TyposAndBadValuesAreNamed) {
   testing::TempDir dir;
   testing::writeFile(dir / "a.yaml", "dataset: d\nout: o\nvariants:\n  x: {bin: 6}\n");
