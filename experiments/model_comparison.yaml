@@ -27,7 +27,7 @@ base:
   batch: 8
   lr: 0.002
   schedule: plateau
-  precision: bf16
+  precision: fp32  # bf16 only where the CPU has it (AVX-512): on AVX2 it runs emulated
   threads: 2
   seed: 1
 variants:
