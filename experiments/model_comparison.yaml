@@ -23,6 +23,7 @@ base:
   size: 160
   extent: 0.24      # m: the crop by metres that carries a model to another camera
   depth: stereo     # the head camera's sensor, as the robot sees
+  masked_geometry: true  # angle and opening scored on grasp pixels (RESULTS, session 9: SGT 19 -> 34 %)
   epochs: 12
   batch: 8
   lr: 0.002

@@ -99,6 +99,7 @@ TEST(Ablation, TheShippedModelComparisonLoads) {
     EXPECT_DOUBLE_EQ(v.train.card.input_extent, 0.24) << v.name;
     EXPECT_EQ(v.train.card.input_depth, grasp::DepthSource::kStereo) << v.name;
     EXPECT_EQ(v.train.schedule.epochs, 12) << v.name;
+    EXPECT_TRUE(v.train.card.loss.masked_geometry) << v.name;
   }
   EXPECT_EQ(plan.variants[3].train.card.network.backbone, Backbone::kUNet);
   EXPECT_EQ(plan.variants[4].train.card.network.unet_width, 32);
