@@ -7,8 +7,6 @@
 #include <memory>
 #include <optional>
 
-#include <fmt/format.h>
-
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/log.h"
@@ -24,14 +22,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Whether `s` holds the images `indices` of `dataset`, in order.
+bool recordsOf(const dataset::SgtSummary& s, const grasp::Dataset& dataset,
+               const std::vector<int>& indices) {
+  if (s.records.size() != indices.size()) return false;
+  for (std::size_t k = 0; k < indices.size(); ++k)
+    if (s.records[k].image != dataset.samples()[std::size_t(indices[k])].name) return false;
+  return true;
+}
+
 // The success rate of `proposer` over `indices` of `dataset`, from OUT_DIR/sgt.jsonl when a run
-// before left it (as many images), else run now and written there.
+// before left it for the same images, else run now and written there.
 double sgtRate(const grasp::Dataset& dataset, const std::vector<int>& indices,
                const trial::GraspProposer& proposer, const std::string& out_dir, bool progress) {
   const std::string records = out_dir + "/sgt.jsonl";
   if (fs::exists(records)) {
     const dataset::SgtSummary s = dataset::readSgtRecords(records);
-    if (s.records.size() == indices.size()) {
+    if (recordsOf(s, dataset, indices)) {
       log().info("ablation: SGT of {} done already ({})", out_dir, records);
       return s.rate();
     }
