@@ -58,11 +58,11 @@ double sgtRate(const grasp::Dataset& dataset, const std::vector<int>& indices,
 // wherever the variants share their split, as the plan's usually do.
 double addSgt(const orange::AblationPlan& plan, std::vector<orange::AblationRow>& rows,
               bool progress) {
+  grasp::Dataset dataset = grasp::Dataset::open(plan.dataset);
   std::vector<int> first_test;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const orange::AblationVariant& v = plan.variants[i];
     auto model = std::make_shared<orange::Model>(orange::Model::load(v.train.out));
-    grasp::Dataset dataset = grasp::Dataset::open(plan.dataset);
     dataset.useDepth(model->card().input_depth);
     std::vector<int> test = grasp::splitByObject(dataset, model->card().trainingSplit()).test;
     if (test.size() > std::size_t(plan.sgt_images)) test.resize(std::size_t(plan.sgt_images));
@@ -71,7 +71,7 @@ double addSgt(const orange::AblationPlan& plan, std::vector<orange::AblationRow>
                                              orange::Precision::kFloat32);
     rows[i].sgt = sgtRate(dataset, test, proposer, v.train.out, progress);
   }
-  const grasp::Dataset dataset = grasp::Dataset::open(plan.dataset);
+  dataset.useDepth(grasp::DepthSource::kPerfect);
   const proposers::AnnotationProposer oracle(dataset);
   return sgtRate(dataset, first_test, oracle, plan.out + "/oracle", progress);
 }

@@ -199,7 +199,6 @@ std::vector<AblationRow> runAblation(const AblationPlan& plan, bool progress) {
     r.paper_30 = v.paper_30;
     rows.push_back(r);
   }
-  std::ofstream(plan.out + "/table.md") << ablationTable(plan, rows);
   return rows;
 }
 

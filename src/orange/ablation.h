@@ -49,7 +49,8 @@ struct AblationRow {
 };
 
 // Runs what is not done yet and returns every variant's row, in plan order. Writes
-// OUT/results.jsonl as it goes and OUT/table.md at the end.
+// OUT/results.jsonl as it goes; the caller writes the table (ablationTable), once the SGT's
+// column is in the rows where the plan asks for it.
 std::vector<AblationRow> runAblation(const AblationPlan& plan, bool progress = true);
 
 // The Markdown table of the rows (ours and the paper's; the SGT's where run, with the oracle's
