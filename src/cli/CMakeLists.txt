@@ -1,5 +1,6 @@
 add_executable(orangesim
   main.cc
+  confirm_command.cc
   dataset_command.cc
   eval_command.cc
   hold_command.cc

@@ -9,6 +9,8 @@ namespace orangesim::cli {
 void addMapsCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 void addDatasetCommand(CLI::App& app);
+// `dataset confirm`, added by addDatasetCommand (confirm_command.cc).
+void addConfirmCommand(CLI::App* dataset);
 void addHoldCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addTrainCommand(CLI::App& app);

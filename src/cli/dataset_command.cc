@@ -348,6 +348,7 @@ void addDatasetCommand(CLI::App& app) {
   addSynthCommand(dataset);
   addGenerateCommand(dataset);
   addDrawCommand(dataset);
+  addConfirmCommand(dataset);
 }
 
 }  // namespace orangesim::cli

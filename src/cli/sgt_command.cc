@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/error.h"
+#include "core/units.h"
 #include "dataset/sgt.h"
 #include "grasp/evaluation.h"
 #include "grasp/split.h"
@@ -24,6 +25,8 @@ struct SgtArgs {
   std::string root = defaultProjectRoot();
   bool oracle = false, no_progress = false;
   int images = 500, threads = 0, jaw = 2;
+  double jitter = 0, turn_deg = 0;
+  std::uint64_t seed = 1;
   DecodeFlags decode;
 };
 
@@ -61,6 +64,9 @@ void runSgtCommand(const SgtArgs& a) {
   dataset::SgtOptions options;
   options.indices = indices;
   options.jaw_cm = a.jaw;
+  options.jitter = a.jitter;
+  options.turn = degreesToRadians(a.turn_deg);
+  options.seed = a.seed;
   options.progress = !a.no_progress;
   const dataset::SgtSummary s = dataset::runSgt(dataset, a.root, options, *proposer);
   const std::string table = dataset::sgtTable(s, proposer->describe());
@@ -101,6 +107,16 @@ void addSgtCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--out", args->out, "also write sgt.jsonl (one line per image) and sgt.md here");
   sub->add_option("--root", args->root, "project folder holding robots/");
+  sub->add_option("--jitter", args->jitter,
+                  "m each grasp is moved across the image (at its depth, a random direction) "
+                  "before it is executed")
+      ->check(CLI::Range(0.0, 0.05))
+      ->capture_default_str();
+  sub->add_option("--turn", args->turn_deg, "degrees each grasp is turned, either way")
+      ->check(CLI::Range(0.0, 45.0))
+      ->capture_default_str();
+  sub->add_option("--seed", args->seed, "random seed of --jitter and --turn")
+      ->capture_default_str();
   sub->add_flag("--no-progress", args->no_progress, "no progress bar");
   args->decode.add(*sub);
   sub->callback([args] { runSgtCommand(*args); });

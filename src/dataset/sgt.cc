@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "dataset/annotation_trial.h"
+#include "dataset/confirm.h"
 #include "dataset/scene_file.h"
 
 namespace orangesim::dataset {
@@ -19,8 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // One image's test: propose, place, execute.
-SgtRecord testImage(const grasp::Dataset& dataset, int index, const std::string& root, int jaw_cm,
-                    const trial::GraspProposer& proposer) {
+SgtRecord testImage(const grasp::Dataset& dataset, int index, const std::string& root,
+                    const SgtOptions& o, const trial::GraspProposer& proposer) {
   const grasp::Sample& sample = dataset.samples().at(std::size_t(index));
   const std::string scene_path = sceneFileOf(sample.grasps);
   if (!fs::exists(scene_path))
@@ -32,7 +33,12 @@ SgtRecord testImage(const grasp::Dataset& dataset, int index, const std::string&
   SgtRecord r;
   r.image = sample.name;
   r.family = scene.family;
-  const std::optional<grasp::DecodedGrasp> best = trial::bestProposal(proposer, view);
+  std::optional<grasp::DecodedGrasp> best = trial::bestProposal(proposer, view);
+  if (best && (o.jitter > 0 || o.turn > 0)) {
+    Rng rng = streamRng(imageSeed(o.seed, sample.name), 1);
+    const double d = trial::centreDepth(view.depth, best->rect.center.row, best->rect.center.col);
+    best->rect = jitteredRect(best->rect, d, scene.intrinsics.fx, o.jitter, o.turn, rng);
+  }
   trial::PlacedGrasp g;
   if (!best) {
     r.reason = "no grasp";
@@ -42,8 +48,8 @@ SgtRecord testImage(const grasp::Dataset& dataset, int index, const std::string&
     r.reason = "no depth at the centre, or the pads cannot reach down";
   } else {
     r.proposed = true;
-    const GraspTrials trials(scene.scene, root, scene.trial, {jaw_cm});
-    const TrialOutcome t = trials.run(g, jaw_cm);
+    const GraspTrials trials(scene.scene, root, scene.trial, {o.jaw_cm});
+    const TrialOutcome t = trials.run(g, o.jaw_cm);
     r.success = t.success;
     r.reason = t.reason;
   }
@@ -67,7 +73,7 @@ SgtSummary runSgt(const grasp::Dataset& dataset, const std::string& root, const 
   std::optional<ProgressBar> bar;
   if (o.progress) bar.emplace(o.indices.size(), "sgt", "img");
   for (int index : o.indices) {
-    count(summary, testImage(dataset, index, root, o.jaw_cm, proposer));
+    count(summary, testImage(dataset, index, root, o, proposer));
     if (bar) {
       bar->setStatus(fmt::format("{:.1f} % success", 100 * summary.rate()));
       bar->advance();

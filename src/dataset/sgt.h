@@ -6,6 +6,7 @@
 // overall and per object family.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -19,6 +20,11 @@ namespace orangesim::dataset {
 struct SgtOptions {
   std::vector<int> indices;  // images to test, dataset order
   int jaw_cm = 2;            // pads the grasps are executed with
+  // Each proposal moved `jitter` m across the image and turned by +-`turn` rad before it is
+  // placed (dataset/confirm.h, jitteredRect; drawn from `seed` and the image's name): what a
+  // method's grasps, or the oracle's, are worth a little off where they were proposed.
+  double jitter = 0, turn = 0;
+  std::uint64_t seed = 1;
   bool progress = true;
 };
 
