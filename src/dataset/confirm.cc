@@ -174,6 +174,36 @@ json confirmImage(const grasp::Dataset& dataset, std::size_t index, const Confir
       {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
 }
 
+// Makes OUT, or checks that it holds this very run (with --resume), and records the options;
+// returns the images its log holds.
+std::map<std::string, json> prepareOut(const ConfirmOptions& o) {
+  const json options = outputOptions(o);
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) throw Error(o.out + ": cannot create the folder: " + ec.message());
+  const std::string options_path = o.out + "/generation.json";
+  const std::string log_path = o.out + "/confirm_log.jsonl";
+  if (fs::exists(options_path)) {
+    std::ifstream in(options_path);
+    json there;
+    try {
+      there = json::parse(in);
+    } catch (const json::exception&) {
+      // Unreadable: it differs from the options, and the error below says so.
+    }
+    if (there != options)
+      throw Error(o.out +
+                  ": holds a set confirmed from another source or with other options; choose "
+                  "another folder");
+  }
+  std::map<std::string, json> done = loggedImages(log_path);
+  if (!done.empty() && !o.resume)
+    throw Error(fmt::format("{}: holds {} confirmed images already; pass --resume to go on", o.out,
+                            done.size()));
+  writeFileAtomically(options_path, options.dump(2) + "\n");
+  return done;
+}
+
 void account(ConfirmSummary& s, const json& record) {
   const long lines = record.at("lines").get<long>();
   const long kept = record.at("kept").get<long>();
@@ -207,29 +237,7 @@ ConfirmSummary confirmDataset(const ConfirmOptions& o, const std::string& root) 
   checkOptions(o);
   const auto start = std::chrono::steady_clock::now();
   grasp::Dataset dataset = grasp::Dataset::open(o.dataset, grasp::DatasetFormat::kJacquard);
-  const json options = outputOptions(o);
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec) throw Error(o.out + ": cannot create the folder: " + ec.message());
-  const std::string options_path = o.out + "/generation.json";
-  const std::string log_path = o.out + "/confirm_log.jsonl";
-  if (fs::exists(options_path)) {
-    std::ifstream in(options_path);
-    json there;
-    try {
-      there = json::parse(in);
-    } catch (const json::exception&) {
-    }
-    if (there != options)
-      throw Error(o.out +
-                  ": holds a set confirmed from another source or with other options; choose "
-                  "another folder");
-  }
-  std::map<std::string, json> done = loggedImages(log_path);
-  if (!done.empty() && !o.resume)
-    throw Error(fmt::format("{}: holds {} confirmed images already; pass --resume to go on", o.out,
-                            done.size()));
-  writeFileAtomically(options_path, options.dump(2) + "\n");
+  const std::map<std::string, json> done = prepareOut(o);
   mirrorObjects(dataset, o.out);
 
   ConfirmSummary summary;
@@ -244,6 +252,7 @@ ConfirmSummary confirmDataset(const ConfirmOptions& o, const std::string& root) 
       ++summary.resumed;
     }
   }
+  const std::string log_path = o.out + "/confirm_log.jsonl";
   std::ofstream log_out(log_path, std::ios::app);
   if (!log_out) throw Error(log_path + ": cannot write");
   std::optional<ProgressBar> bar;
