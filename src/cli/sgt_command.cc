@@ -23,7 +23,8 @@ struct SgtArgs {
   DatasetFlags dataset;
   std::string model, predictions, split = "test", precision = "fp32", out;
   std::string root = defaultProjectRoot();
-  bool oracle = false, no_progress = false;
+  bool oracle = false, no_progress = false, first_placeable = false;
+  int proposals = 1;
   int images = 500, threads = 0, jaw = 2;
   double jitter = 0, turn_deg = 0;
   std::uint64_t seed = 1;
@@ -45,8 +46,14 @@ std::unique_ptr<trial::GraspProposer> proposerOf(const SgtArgs& a, grasp::Datase
   a.decode.apply(model->card());
   split = model->card().trainingSplit();
   a.dataset.useDepth(dataset, model->card().input_depth);
-  return std::make_unique<proposers::OrangeProposer>(model, folder, a.threads,
-                                                     orange::parsePrecision(a.precision));
+  auto orange = std::make_unique<proposers::OrangeProposer>(model, folder, a.threads,
+                                                            orange::parsePrecision(a.precision));
+  if (a.proposals > 1) {
+    grasp::PeakOptions peaks;
+    peaks.per_bin = a.proposals;
+    orange->keepPeaks(peaks);
+  }
+  return orange;
 }
 
 void runSgtCommand(const SgtArgs& a) {
@@ -67,6 +74,7 @@ void runSgtCommand(const SgtArgs& a) {
   options.jitter = a.jitter;
   options.turn = degreesToRadians(a.turn_deg);
   options.seed = a.seed;
+  options.first_placeable = a.first_placeable;
   options.progress = !a.no_progress;
   const dataset::SgtSummary s = dataset::runSgt(dataset, a.root, options, *proposer);
   const std::string table = dataset::sgtTable(s, proposer->describe());
@@ -116,6 +124,15 @@ void addSgtCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 45.0))
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "random seed of --jitter and --turn")
+      ->capture_default_str();
+  sub->add_flag(
+      "--first-placeable", args->first_placeable,
+      "execute the best-ranked proposal that can be placed on the depth (its centre seen, "
+      "its pads reaching down the material) instead of the best whatever it is");
+  sub->add_option("--proposals", args->proposals,
+                  "ORANGE models: grasps each bin offers (its peaks, 10 px apart), for "
+                  "--first-placeable")
+      ->check(CLI::Range(1, 20))
       ->capture_default_str();
   sub->add_flag("--no-progress", args->no_progress, "no progress bar");
   args->decode.add(*sub);

@@ -33,17 +33,24 @@ SgtRecord testImage(const grasp::Dataset& dataset, int index, const std::string&
   SgtRecord r;
   r.image = sample.name;
   r.family = scene.family;
-  std::optional<grasp::DecodedGrasp> best = trial::bestProposal(proposer, view);
-  if (best && (o.jitter > 0 || o.turn > 0)) {
-    Rng rng = streamRng(imageSeed(o.seed, sample.name), 1);
-    const double d = trial::centreDepth(view.depth, best->rect.center.row, best->rect.center.col);
-    best->rect = jitteredRect(best->rect, d, scene.intrinsics.fx, o.jitter, o.turn, rng);
-  }
+  std::vector<grasp::DecodedGrasp> ranked = trial::rankedProposals(proposer, view);
+  if (!o.first_placeable && ranked.size() > 1) ranked.resize(1);
+  Rng rng = streamRng(imageSeed(o.seed, sample.name), 1);
   trial::PlacedGrasp g;
-  if (!best) {
+  bool placed = false;
+  for (std::size_t k = 0; k < ranked.size() && !placed; ++k) {
+    grasp::GraspRect rect = ranked[k].rect;
+    if (o.jitter > 0 || o.turn > 0) {
+      const double d = trial::centreDepth(view.depth, rect.center.row, rect.center.col);
+      rect = jitteredRect(rect, d, scene.intrinsics.fx, o.jitter, o.turn, rng);
+    }
+    placed = trial::graspFromRect(rect, view.depth, view.camera, scene.candidates.placement, g,
+                                  scene.candidates.aim());
+    r.rank = int(k);
+  }
+  if (ranked.empty()) {
     r.reason = "no grasp";
-  } else if (!trial::graspFromRect(best->rect, view.depth, view.camera, scene.candidates.placement,
-                                   g, scene.candidates.aim())) {
+  } else if (!placed) {
     r.proposed = true;
     r.reason = "no depth at the centre, or the pads cannot reach down";
   } else {
@@ -99,11 +106,8 @@ void writeSgtFiles(const std::string& out, const SgtSummary& s, const std::strin
   fs::create_directories(out);
   std::ofstream lines(out + "/sgt.jsonl");
   for (const SgtRecord& r : s.records)
-    lines << nlohmann::json{{"image", r.image},
-                            {"family", r.family},
-                            {"proposed", r.proposed},
-                            {"success", r.success},
-                            {"reason", r.reason}}
+    lines << nlohmann::json{{"image", r.image},     {"family", r.family}, {"proposed", r.proposed},
+                            {"success", r.success}, {"reason", r.reason}, {"rank", r.rank}}
                  .dump()
           << "\n";
   std::ofstream(out + "/sgt.md") << table;
@@ -125,6 +129,7 @@ SgtSummary readSgtRecords(const std::string& path) {
       r.proposed = j.at("proposed").get<bool>();
       r.success = j.at("success").get<bool>();
       r.reason = j.at("reason").get<std::string>();
+      r.rank = j.value("rank", 0);
       count(summary, r);
     } catch (const nlohmann::json::exception& e) {
       throw Error(fmt::format("{}:{}: not an SGT record ({})", path, number, e.what()));

@@ -25,6 +25,10 @@ struct SgtOptions {
   // method's grasps, or the oracle's, are worth a little off where they were proposed.
   double jitter = 0, turn = 0;
   std::uint64_t seed = 1;
+  // Execute the highest-ranked proposal that the placement can put on the depth (its centre
+  // seen, its pads reaching down the material), as the robot's pipeline passes over grasps it
+  // cannot place, instead of the best one whatever it is (the paper's test).
+  bool first_placeable = false;
   bool progress = true;
 };
 
@@ -33,6 +37,7 @@ struct SgtRecord {
   bool proposed = false;  // false: no grasp (a failure)
   bool success = false;
   std::string reason;  // the trial's, or "no grasp" / "no depth at the centre"
+  int rank = 0;        // which of the ranked proposals was executed (first_placeable), from 0
 };
 
 struct SgtSummary {

@@ -72,6 +72,39 @@ TEST_F(Sgt, NothingProposedFailsEveryImage) {
   EXPECT_THAT(table, ::testing::HasSubstr("| all | 2 | 0 | 0.0 % |"));
 }
 
+// A proposer whose best grasp lies on the bare plane (nothing for the pads to reach down) and whose
+// second is the first annotated one: the paper's test executes the best and fails to place it;
+// --first-placeable passes over it and executes the second.
+TEST_F(Sgt, FirstPlaceablePassesOverAGraspThatCannotBePlaced) {
+  const grasp::Dataset d = grasp::Dataset::open(*dir_ / "d");
+  int image = -1;
+  for (std::size_t i = 0; i < d.size() && image < 0; ++i)
+    if (!d.grasps(i).empty()) image = int(i);
+  ASSERT_GE(image, 0);
+  const grasp::GraspRect annotated = d.grasps(std::size_t(image)).front();
+  const proposers::ScriptedProposer script(
+      [&](const trial::DepthView&) {
+        grasp::DecodedGrasp on_the_plane, second;
+        on_the_plane.rect = annotated;
+        on_the_plane.rect.center = {2, 2};  // a corner of the 128 px image: the bare plane
+        on_the_plane.score = 2;
+        second.rect = annotated;
+        second.score = 1;
+        return std::vector<grasp::DecodedGrasp>{on_the_plane, second};
+      },
+      "scripted");
+  SgtOptions o;
+  o.indices = {image};
+  o.progress = false;
+  const SgtSummary best = runSgt(d, kRoot, o, script);
+  EXPECT_FALSE(best.records.at(0).success);
+  EXPECT_THAT(best.records.at(0).reason, ::testing::HasSubstr("cannot reach down"));
+  o.first_placeable = true;
+  const SgtSummary placeable = runSgt(d, kRoot, o, script);
+  EXPECT_TRUE(placeable.records.at(0).success) << placeable.records.at(0).reason;
+  EXPECT_EQ(placeable.records.at(0).rank, 1);
+}
+
 // What writeSgtFiles writes reads back to the same summary; a line of anything else is an error
 // naming the file and line.
 TEST(SgtFiles, RecordsReadBackAsWritten) {
@@ -87,6 +120,7 @@ TEST(SgtFiles, RecordsReadBackAsWritten) {
   EXPECT_EQ(back.successes, 1);
   EXPECT_EQ(back.records[1].reason, "dropped");
   EXPECT_FALSE(back.records[2].proposed);
+  EXPECT_EQ(back.records[0].rank, 0);
   EXPECT_EQ(back.by_family.at("mug"), std::make_pair(0, 2));
   EXPECT_EQ(testing::readFile(dir / "out/sgt.md"), "table\n");
   testing::writeFile(dir / "bad.jsonl",
