@@ -6,6 +6,8 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <tuple>
+#include <utility>
 
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -34,7 +36,8 @@ bool recordsOf(const dataset::SgtSummary& s, const grasp::Dataset& dataset,
 // The success rate of `proposer` over `indices` of `dataset`, from OUT_DIR/sgt.jsonl when a run
 // before left it for the same images, else run now and written there.
 double sgtRate(const grasp::Dataset& dataset, const std::vector<int>& indices,
-               const trial::GraspProposer& proposer, const std::string& out_dir, bool progress) {
+               const trial::GraspProposer& proposer, const std::string& out_dir, bool progress,
+               double jitter = 0) {
   const std::string records = out_dir + "/sgt.jsonl";
   if (fs::exists(records)) {
     const dataset::SgtSummary s = dataset::readSgtRecords(records);
@@ -46,6 +49,7 @@ double sgtRate(const grasp::Dataset& dataset, const std::vector<int>& indices,
   dataset::SgtOptions o;
   o.indices = indices;
   o.progress = progress;
+  o.jitter = jitter;
   const dataset::SgtSummary s = dataset::runSgt(dataset, defaultProjectRoot(), o, proposer);
   dataset::writeSgtFiles(out_dir, s, dataset::sgtTable(s, proposer.describe()));
   log().info("ablation: SGT of {}: {:.1f} % of {} images", out_dir, 100 * s.rate(),
@@ -54,10 +58,10 @@ double sgtRate(const grasp::Dataset& dataset, const std::vector<int>& indices,
 }
 
 // Each variant's SGT on the first plan.sgt_images images of its test split, and the oracle's
-// (the annotations' first grasp, on the perfect depth) on the first variant's: the same images
-// wherever the variants share their split, as the plan's usually do.
-double addSgt(const orange::AblationPlan& plan, std::vector<orange::AblationRow>& rows,
-              bool progress) {
+// (the annotations' first grasp, on the perfect depth; replayed, and moved 10 um) on the first
+// variant's: the same images wherever the variants share their split, as the plan's usually do.
+std::pair<double, double> addSgt(const orange::AblationPlan& plan,
+                                 std::vector<orange::AblationRow>& rows, bool progress) {
   grasp::Dataset dataset = grasp::Dataset::open(plan.dataset);
   std::vector<int> first_test;
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -73,7 +77,8 @@ double addSgt(const orange::AblationPlan& plan, std::vector<orange::AblationRow>
   }
   dataset.useDepth(grasp::DepthSource::kPerfect);
   const proposers::AnnotationProposer oracle(dataset);
-  return sgtRate(dataset, first_test, oracle, plan.out + "/oracle", progress);
+  return {sgtRate(dataset, first_test, oracle, plan.out + "/oracle", progress),
+          sgtRate(dataset, first_test, oracle, plan.out + "/oracle_moved", progress, 1e-5)};
 }
 
 }  // namespace
@@ -93,9 +98,10 @@ void addAblationCommand(CLI::App& app) {
   sub->callback([args] {
     const orange::AblationPlan plan = orange::loadAblationPlan(args->plan);
     std::vector<orange::AblationRow> rows = orange::runAblation(plan, !args->no_progress);
-    std::optional<double> oracle;
-    if (plan.sgt_images > 0) oracle = addSgt(plan, rows, !args->no_progress);
-    const std::string table = orange::ablationTable(plan, rows, oracle);
+    std::optional<double> oracle, oracle_moved;
+    if (plan.sgt_images > 0)
+      std::tie(oracle, oracle_moved) = addSgt(plan, rows, !args->no_progress);
+    const std::string table = orange::ablationTable(plan, rows, oracle, oracle_moved);
     std::ofstream(plan.out + "/table.md") << table;
     std::cout << table << "written to " << plan.out << "/table.md\n";
   });

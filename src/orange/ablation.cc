@@ -247,7 +247,8 @@ std::string groupLines(const std::vector<AblationRow>& rows) {
 }  // namespace
 
 std::string ablationTable(const AblationPlan& plan, const std::vector<AblationRow>& rows,
-                          std::optional<double> sgt_oracle) {
+                          std::optional<double> sgt_oracle,
+                          std::optional<double> sgt_oracle_moved) {
   auto paper = [](const std::optional<double>& x) {
     return x ? fmt::format("{:.2f}", *x) : std::string("–");
   };
@@ -265,8 +266,13 @@ std::string ablationTable(const AblationPlan& plan, const std::vector<AblationRo
                      sgt ? " " + percent(r.sgt) + " |" : "");
   }
   if (sgt && sgt_oracle)
-    t += fmt::format("\nThe annotations' first grasp (the SGT's oracle): {} %.\n",
-                     percent(sgt_oracle));
+    t += fmt::format(
+        "\nThe annotations' first grasp (the SGT's oracle): {} % replayed as annotated{}.\n",
+        percent(sgt_oracle),
+        sgt_oracle_moved ? fmt::format(", {} % moved 10 um (the fair ceiling: the "
+                                       "replay repeats the trial that made the label)",
+                                       percent(sgt_oracle_moved))
+                         : "");
   return t + groupLines(rows);
 }
 

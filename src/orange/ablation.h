@@ -56,7 +56,11 @@ std::vector<AblationRow> runAblation(const AblationPlan& plan, bool progress = t
 // The Markdown table of the rows (ours and the paper's; the SGT's where run, with the oracle's
 // rate `sgt_oracle`), then one line per group of more than one variant: mean and standard
 // deviation over its seeds.
+// `sgt_oracle_moved`: the oracle's grasps moved 10 um before they are executed, the fair ceiling
+// (the exact replay repeats the very trial that made each label: docs/RESULTS.md, "Grasps that
+// hold twice").
 std::string ablationTable(const AblationPlan& plan, const std::vector<AblationRow>& rows,
-                          std::optional<double> sgt_oracle = std::nullopt);
+                          std::optional<double> sgt_oracle = std::nullopt,
+                          std::optional<double> sgt_oracle_moved = std::nullopt);
 
 }  // namespace orangesim::orange

@@ -374,7 +374,8 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   EXPECT_THAT(r.out, HasSubstr("SGT (%, 1 images)"));
   EXPECT_THAT(r.out, HasSubstr("The annotations' first grasp (the SGT's oracle): "));
   EXPECT_THAT(r.out, HasSubstr("| a | 2 |"));
-  for (const char* f : {"compare/a_s2/sgt.jsonl", "compare/oracle/sgt.jsonl"})
+  for (const char* f :
+       {"compare/a_s2/sgt.jsonl", "compare/oracle/sgt.jsonl", "compare/oracle_moved/sgt.jsonl"})
     EXPECT_EQ(lines(orangesim::testing::readFile(dir / f)), 1) << f;
   r = run("ablation " + (dir / "compare.yaml") + " --no-progress");
   ASSERT_EQ(r.status, 0) << r.out;

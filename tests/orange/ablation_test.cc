@@ -79,11 +79,12 @@ variants:
     rows[i].test_accuracy = {iou[i], 0, 0};
     rows[i].sgt = sgt[i];
   }
-  const std::string table = ablationTable(plan, rows, 0.95);
+  const std::string table = ablationTable(plan, rows, 0.95, 0.7);
   EXPECT_THAT(table, ::testing::HasSubstr("| SGT (%, 200 images) |"));
   EXPECT_THAT(table,
               ::testing::HasSubstr("| unet | 70.00 | 0.00 | 0.00 | 0 | 0 | – | – | 40.00 |\n"));
-  EXPECT_THAT(table, ::testing::HasSubstr("oracle): 95.00 %"));
+  EXPECT_THAT(table,
+              ::testing::HasSubstr("oracle): 95.00 % replayed as annotated, 70.00 % moved 10 um"));
   // Mean and sample standard deviation of 0.8 and 0.9 (0.0707), of 0.5 and 0.7 (0.1414).
   EXPECT_THAT(table, ::testing::HasSubstr("| ggcnn2 | 2 | 85.00 ± 7.07 | 60.00 ± 14.14 |"));
   EXPECT_THAT(table, ::testing::Not(::testing::HasSubstr("| unet | 1 |")));
