@@ -94,12 +94,12 @@ variants:
 TEST(Ablation, TheShippedModelComparisonLoads) {
   const AblationPlan plan =
       loadAblationPlan(std::string(ORANGESIM_SOURCE_DIR) + "/experiments/model_comparison.yaml");
-  EXPECT_EQ(plan.sgt_images, 300);
+  EXPECT_EQ(plan.sgt_images, 1000);
   ASSERT_EQ(plan.variants.size(), 8u);
   for (const AblationVariant& v : plan.variants) {
     EXPECT_DOUBLE_EQ(v.train.card.input_extent, 0.24) << v.name;
     EXPECT_EQ(v.train.card.input_depth, grasp::DepthSource::kStereo) << v.name;
-    EXPECT_EQ(v.train.schedule.epochs, 12) << v.name;
+    EXPECT_EQ(v.train.schedule.epochs, 4) << v.name;
     EXPECT_TRUE(v.train.card.loss.masked_geometry) << v.name;
   }
   EXPECT_EQ(plan.variants[3].train.card.network.backbone, Backbone::kUNet);
