@@ -144,6 +144,41 @@ void Config::allowOnly(std::initializer_list<const char*> allowed) const {
   allowOnly(std::vector<std::string>(allowed.begin(), allowed.end()));
 }
 
+namespace {
+
+// Levenshtein's distance: the fewest single-character edits that turn `a` into `b`.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The allowed key a typo most likely meant: the nearest, if within a third of its length (at
+// least 2 edits); "" for none.
+std::string closestKey(const std::string& key, const std::vector<std::string>& allowed) {
+  std::string best;
+  std::size_t best_distance = 0;
+  for (const std::string& a : allowed) {
+    const std::size_t d = editDistance(key, a);
+    if (best.empty() || d < best_distance) {
+      best = a;
+      best_distance = d;
+    }
+  }
+  return best_distance <= std::max<std::size_t>(2, best.size() / 3) ? best : "";
+}
+
+}  // namespace
+
 void Config::allowOnly(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
@@ -151,8 +186,11 @@ void Config::allowOnly(const std::vector<std::string>& allowed) const {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    const std::string closest = closestKey(key, allowed);
     throw Error(origin_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": unknown key '" +
-                prefix_ + key + "' (known: " + list + ")");
+                prefix_ + key + "' (" +
+                (closest.empty() ? "" : "did you mean '" + prefix_ + closest + "'? ") +
+                "known: " + list + ")");
   }
 }
 

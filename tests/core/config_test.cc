@@ -33,6 +33,18 @@ TEST(Config, ErrorsNameFileLineAndKey) {
               HasSubstr("s.yaml:4: key 'sub.k': expected a list of 3"));
   EXPECT_THAT(errorOf([&] { c.text("nope"); }), HasSubstr("key 'nope' is required"));
   EXPECT_THAT(errorOf([&] { c.allowOnly({"a", "sub"}); }), HasSubstr("s.yaml:2: unknown key 'b'"));
+  // A typo names the key it most likely meant; a key like none of them does not.
+  const Config typo = Config::parse("physics:\n  substep: 4\n  zzzzzzzz: 1\n", "t.yaml");
+  EXPECT_THAT(errorOf([&] {
+                typo.section("physics").allowOnly({"substeps", "time_step"});
+              }),
+              HasSubstr("unknown key 'physics.substep' (did you mean 'physics.substeps'? known: "
+                        "substeps, time_step)"));
+  const Config far = Config::parse("physics:\n  zzzzzzzz: 1\n", "f.yaml");
+  EXPECT_THAT(errorOf([&] {
+                far.section("physics").allowOnly({"substeps", "time_step"});
+              }),
+              HasSubstr("unknown key 'physics.zzzzzzzz' (known: substeps, time_step)"));
   EXPECT_THAT(errorOf([&] { Config::parse("a: [1, 2\n", "bad.yaml"); }), HasSubstr("bad.yaml:"));
   EXPECT_THAT(errorOf([&] { Config::parse("- 1\n- 2\n", "list.yaml"); }),
               HasSubstr("expected a mapping"));
