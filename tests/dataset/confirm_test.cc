@@ -20,6 +20,7 @@
 #include "proposers/recorded.h"
 #include "testutil/error_of.h"
 #include "testutil/temp_dir.h"
+#include "tiny_set.h"
 
 namespace orangesim::dataset {
 namespace {
@@ -49,17 +50,7 @@ class Confirm : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new testing::TempDir();
-    DatasetOptions o;
-    o.out = *dir_ / "d";
-    o.images = 2;
-    o.views = 1;
-    o.families = {ObjectFamily::kBox, ObjectFamily::kCylinder};
-    o.image_size = 128;
-    o.candidates.centers = 8;
-    o.candidates.angles = 2;
-    o.jaws = {2, 4};
-    o.progress = false;
-    generateDataset(o, kRoot);
+    testing::makeTinySet(*dir_ / "d", kRoot, 8, {2, 4});
   }
   static void TearDownTestSuite() { delete dir_; }
   static ConfirmOptions optionsTo(const std::string& name) {

@@ -12,6 +12,7 @@
 #include "proposers/recorded.h"
 #include "testutil/error_of.h"
 #include "testutil/temp_dir.h"
+#include "tiny_set.h"
 
 namespace orangesim::dataset {
 namespace {
@@ -22,17 +23,7 @@ class Sgt : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new testing::TempDir();
-    DatasetOptions o;
-    o.out = *dir_ / "d";
-    o.images = 2;
-    o.views = 1;
-    o.families = {ObjectFamily::kBox, ObjectFamily::kCylinder};
-    o.image_size = 128;
-    o.candidates.centers = 6;
-    o.candidates.angles = 2;
-    o.jaws = {2};
-    o.progress = false;
-    generateDataset(o, kRoot);
+    testing::makeTinySet(*dir_ / "d", kRoot, 6, {2});
   }
   static void TearDownTestSuite() { delete dir_; }
   static testing::TempDir* dir_;

@@ -1,0 +1,27 @@
+// The tests' smallest generated set: two top-down 128 px images, a box and a cylinder, a few
+// candidates each, made in `out`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dataset/dataset_generation.h"
+
+namespace orangesim::testing {
+
+inline void makeTinySet(const std::string& out, const std::string& root, int centers,
+                        const std::vector<int>& jaws) {
+  dataset::DatasetOptions o;
+  o.out = out;
+  o.images = 2;
+  o.views = 1;
+  o.families = {dataset::ObjectFamily::kBox, dataset::ObjectFamily::kCylinder};
+  o.image_size = 128;
+  o.candidates.centers = centers;
+  o.candidates.angles = 2;
+  o.jaws = jaws;
+  o.progress = false;
+  dataset::generateDataset(o, root);
+}
+
+}  // namespace orangesim::testing
