@@ -20,6 +20,7 @@ struct HoldArgs {
   double friction = -1;
   double perturb = 0;
   bool trace = false;
+  OverrideFlags sets;
 };
 
 void runRobotHold(const Config& c, const HoldArgs& a) {
@@ -36,7 +37,7 @@ void runRobotHold(const Config& c, const HoldArgs& a) {
 
 void runHoldCommand(const HoldArgs& a) {
   for (const std::string& path : a.scenarios) {
-    const Config c = Config::load(path);
+    const Config c = Config::load(path).withOverrides(a.sets.overrides());
     if (scenario::isRobotHoldScenario(c)) {
       runRobotHold(c, a);
       continue;
@@ -85,6 +86,7 @@ void addHoldCommand(CLI::App& app) {
                   "also run the grasp moved this far (m) along +-x, +-y, +-z: 7 holds, robustness")
       ->check(CLI::Range(0.0, 0.05));
   sub->add_flag("--trace", args->trace, "log each phase: object displacement and what touches it");
+  args->sets.add(*sub);
   sub->callback([args] { runHoldCommand(*args); });
 }
 

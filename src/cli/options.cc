@@ -85,6 +85,19 @@ void DecodeFlags::apply(orange::ModelCard& card) const {
   if (sigma >= 0) card.decode_sigma = sigma;
 }
 
+void OverrideFlags::add(CLI::App& sub) {
+  sub.add_option("--set", sets,
+                 "KEY.PATH=VALUE: replace or add one of the scenario file's values (repeatable; "
+                 "e.g. --set object_friction=0.3 --set physics.right.solver_iterations=40)")
+      ->allow_extra_args(false);
+}
+
+std::vector<ConfigOverride> OverrideFlags::overrides() const {
+  std::vector<ConfigOverride> out;
+  for (const std::string& s : sets) out.push_back(parseOverride(s));
+  return out;
+}
+
 grasp::HitRule MetricFlags::hitRule() const {
   if (hit == "inclusive") return grasp::HitRule::kInclusive;
   if (hit == "orange-floor") return grasp::HitRule::kOrangeFloor;

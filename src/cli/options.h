@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/config.h"
 #include "grasp/dataset.h"
 #include "grasp/metric.h"
 #include "orange/model.h"
@@ -54,6 +55,15 @@ struct DecodeFlags {
 
   void add(CLI::App& sub);
   void apply(orange::ModelCard& card) const;
+};
+
+// --set KEY.PATH=VALUE (repeatable): a scenario value replaced or added before the file is read.
+struct OverrideFlags {
+  std::vector<std::string> sets;
+
+  void add(CLI::App& sub);
+  // Throws Error for a malformed one (no '=', an empty key or value).
+  std::vector<ConfigOverride> overrides() const;
 };
 
 }  // namespace orangesim::cli

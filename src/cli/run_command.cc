@@ -26,6 +26,7 @@ struct RunArgs {
   int trials = -1, jobs = 1;
   long long seed = -1;
   bool resume = false, no_images = false, trace = false;
+  OverrideFlags sets;
 };
 
 // ORANGE's best grasps of each bin (as many as the experiment's proposals ask), with the model's
@@ -40,7 +41,8 @@ std::unique_ptr<trial::GraspProposer> modelProposer(const std::string& folder,
 }
 
 void runRunCommand(const RunArgs& a) {
-  const scenario::RobotExperiment e = scenario::loadRobotExperiment(a.experiment, a.root);
+  const scenario::RobotExperiment e =
+      scenario::loadRobotExperiment(a.experiment, a.root, a.sets.overrides());
   const std::string model = modelFolderOrDefault(a.model.empty() ? e.model : a.model);
   experiment::RobotRunOptions o;
   o.out = a.out.empty() ? a.root + "/results/" + e.name : a.out;
@@ -77,6 +79,7 @@ void addRunCommand(CLI::App& app) {
   sub->add_option("--seed", args->seed, "random seed (default: the file's)")
       ->check(CLI::Range(0LL, 1LL << 62));
   sub->add_flag("--resume", args->resume, "go on with the trials of a stopped run");
+  args->sets.add(*sub);
   sub->add_option("--jobs", args->jobs, "worker processes")->check(CLI::Range(1, 256));
   sub->add_option("--model", args->model, "model folder (default: the file's, else models/default)")
       ->check(CLI::ExistingDirectory);

@@ -34,7 +34,76 @@ Config Config::load(const std::string& path) {
   return Config(root, path, "");
 }
 
+ConfigOverride parseOverride(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos)
+    throw Error("--set '" + text +
+                "': expected KEY.PATH=VALUE (for example physics.time_step=0.002)");
+  ConfigOverride o{text.substr(0, eq), text.substr(eq + 1)};
+  if (o.key.empty() || o.value.empty())
+    throw Error("--set '" + text + "': both the key and the value must be given");
+  if (o.key.front() == '.' || o.key.back() == '.' || o.key.find("..") != std::string::npos)
+    throw Error("--set '" + text + "': '" + o.key + "' has an empty section name");
+  return o;
+}
+
+namespace {
+
+std::vector<std::string> splitKey(const std::string& key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1)
+    parts.push_back(key.substr(start, dot - start));
+  parts.push_back(key.substr(start));
+  return parts;
+}
+
+// Puts `value` at parts[i..] under `node` (a mapping), making the sections on the way.
+void setAt(YAML::Node node, const std::vector<std::string>& parts, std::size_t i,
+           const YAML::Node& value, const std::string& key) {
+  if (i + 1 == parts.size()) {
+    node[parts[i]] = value;
+    return;
+  }
+  const YAML::Node child = node[parts[i]];
+  if (!child.IsDefined() || child.IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+  const YAML::Node section = node[parts[i]];
+  if (!section.IsMap()) {
+    std::string path;
+    for (std::size_t k = 0; k <= i; ++k) path += (k ? "." : "") + parts[k];
+    throw Error("--set " + key + ": '" + path +
+                "' is a value, not a section; set it whole (--set " + path + "=...)");
+  }
+  setAt(section, parts, i + 1, value, key);
+}
+
+}  // namespace
+
+Config Config::withOverrides(const std::vector<ConfigOverride>& overrides) const {
+  Config out(YAML::Clone(node_), origin_, prefix_);
+  auto keys = std::make_shared<std::set<std::string>>();
+  if (overridden_) *keys = *overridden_;
+  for (const ConfigOverride& o : overrides) {
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.value);
+    } catch (const YAML::Exception& e) {
+      throw Error("--set " + o.key + "=" + o.value + ": the value is not valid YAML (" + e.msg +
+                  ")");
+    }
+    setAt(out.node_, splitKey(o.key), 0, value, o.key);
+    keys->insert(prefix_ + o.key);
+  }
+  out.overridden_ = std::move(keys);
+  return out;
+}
+
+bool Config::overridden(const std::string& key) const {
+  return overridden_ && overridden_->count(prefix_ + key) > 0;
+}
+
 std::string Config::where(const std::string& key) const {
+  if (overridden(key)) return "--set '" + prefix_ + key + "'";
   const YAML::Node n = node_[key];
   const int line =
       n.IsDefined() ? n.Mark().line + 1 : (node_.Mark().line >= 0 ? node_.Mark().line + 1 : 0);
@@ -56,10 +125,10 @@ YAML::Node Config::value(const std::string& key) const {
 }
 
 Config Config::section(const std::string& key) const {
-  if (!has(key)) return Config(YAML::Node(YAML::NodeType::Map), origin_, prefix_ + key + ".");
-  const YAML::Node n = node_[key];
-  if (!n.IsMap()) throw Error(where(key) + ": expected a mapping");
-  return Config(n, origin_, prefix_ + key + ".");
+  if (has(key) && !node_[key].IsMap()) throw Error(where(key) + ": expected a mapping");
+  Config out(has(key) ? node_[key] : YAML::Node(YAML::NodeType::Map), origin_, prefix_ + key + ".");
+  out.overridden_ = overridden_;
+  return out;
 }
 
 double Config::number(const std::string& key) const {
@@ -187,8 +256,9 @@ void Config::allowOnly(const std::vector<std::string>& allowed) const {
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
     const std::string closest = closestKey(key, allowed);
-    throw Error(origin_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": unknown key '" +
-                prefix_ + key + "' (" +
+    const std::string place =
+        overridden(key) ? "--set" : origin_ + ":" + std::to_string(kv.first.Mark().line + 1) + ":";
+    throw Error(place + " unknown key '" + prefix_ + key + "' (" +
                 (closest.empty() ? "" : "did you mean '" + prefix_ + closest + "'? ") +
                 "known: " + list + ")");
   }

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <initializer_list>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -11,12 +13,29 @@
 
 namespace orangesim {
 
+// One command-line override of a scenario value, `--set KEY.PATH=VALUE`: the dotted path of a
+// key (sections by name) and its value as YAML text (a number, true or false, a word, a list
+// `[0.6, 0.1]`, a mapping `{a: 1}`).
+struct ConfigOverride {
+  std::string key;
+  std::string value;
+};
+// Splits "KEY.PATH=VALUE" at its first '='; throws Error for no '=', an empty key or value, or
+// an empty section name ("a..b").
+ConfigOverride parseOverride(const std::string& text);
+
 // A YAML mapping together with where it came from. Cheap to copy.
 class Config {
  public:
   // Throws Error "PATH:LINE: ..." when the file is missing or not valid YAML, or is not a mapping.
   static Config load(const std::string& path);
   static Config parse(const std::string& text, const std::string& origin);
+
+  // This file's tree with each override's value put at its key (sections made as needed), on a
+  // copy. The readers then check overridden keys like the file's own, and their errors name
+  // `--set KEY` instead of a line, so a mistyped key is refused with the nearest valid one.
+  // Throws Error for a value that is not YAML or a path through a value that is not a section.
+  Config withOverrides(const std::vector<ConfigOverride>& overrides) const;
 
   bool has(const std::string& key) const;
   // The keys of this mapping, in file order.
@@ -48,10 +67,13 @@ class Config {
  private:
   Config(YAML::Node node, std::string origin, std::string prefix);
   YAML::Node value(const std::string& key) const;  // throws when absent
+  bool overridden(const std::string& key) const;   // set by --set (prefix_ + key)
 
   YAML::Node node_;
   std::string origin_;
   std::string prefix_;  // dotted path of this section, for messages
+  // The dotted keys withOverrides set, shared by every section of the tree.
+  std::shared_ptr<const std::set<std::string>> overridden_;
 };
 
 }  // namespace orangesim

@@ -202,8 +202,9 @@ void readProposals(const Config& c, RobotExperiment& e) {
 
 }  // namespace
 
-RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root) {
-  const Config c = Config::load(path);
+RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root,
+                                    const std::vector<ConfigOverride>& overrides) {
+  const Config c = Config::load(path).withOverrides(overrides);
   c.allowOnly({"name",     "objects",   "arms",      "trials",          "seed",
                "model",    "placement", "table",     "object_friction", "settle_time",
                "approach", "grasp",     "motion",    "planning",        "physics",

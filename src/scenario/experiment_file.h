@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config.h"
 #include "grasp/decode.h"
 #include "scene/effector.h"
 #include "trial/robot_trial.h"
@@ -44,7 +45,9 @@ struct RobotExperiment {
 // (network pixels)}, camera {noise (on unless false), baseline, disparity_sigma, disparity_step,
 // edge_jump, edge_width, dropout}, and paper {trials, left: [...], right: [...]} (successes per
 // object, in the objects' order). Throws Error naming file,
-// line and key.
-RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root);
+// line and key. `overrides` (run --set) replace or add values before anything is read, and are
+// checked like the file's own.
+RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root,
+                                    const std::vector<ConfigOverride>& overrides = {});
 
 }  // namespace orangesim::scenario

@@ -110,8 +110,9 @@ trial::HoldScenario parseHoldScenario(const Config& c, const std::string& projec
   return s;
 }
 
-trial::HoldScenario loadHoldScenario(const std::string& path, const std::string& project_root) {
-  return parseHoldScenario(Config::load(path), project_root);
+trial::HoldScenario loadHoldScenario(const std::string& path, const std::string& project_root,
+                                     const std::vector<ConfigOverride>& overrides) {
+  return parseHoldScenario(Config::load(path).withOverrides(overrides), project_root);
 }
 
 bool isRobotHoldScenario(const Config& c) { return c.text("effector", "") == "robot_gripper"; }

@@ -53,5 +53,46 @@ TEST(Config, ErrorsNameFileLineAndKey) {
               HasSubstr("finite"));
 }
 
+TEST(ConfigOverride, SplitsAtTheFirstEqualsSign) {
+  const ConfigOverride o = parseOverride("camera.noise=a=b");
+  EXPECT_EQ(o.key, "camera.noise");
+  EXPECT_EQ(o.value, "a=b");
+  EXPECT_THAT(errorOf([] { parseOverride("physics.time_step"); }), HasSubstr("KEY.PATH=VALUE"));
+  EXPECT_THAT(errorOf([] { parseOverride("=3"); }), HasSubstr("must be given"));
+  EXPECT_THAT(errorOf([] { parseOverride("physics..x=3"); }), HasSubstr("empty section name"));
+}
+
+TEST(ConfigOverride, ReachesANestedKeyAndMakesTheSectionsOnTheWay) {
+  const Config file =
+      Config::parse("physics:\n  time_step: 0.004\n  left: {substeps: 1}\n", "e.yaml");
+  const Config c = file.withOverrides({parseOverride("physics.left.substeps=3"),
+                                       parseOverride("hand.max_tension=25"),
+                                       parseOverride("placement.position=[0.5, 0.1]")});
+  EXPECT_EQ(c.section("physics").section("left").integer("substeps", 0), 3);
+  EXPECT_DOUBLE_EQ(c.section("physics").number("time_step"), 0.004);  // untouched
+  EXPECT_DOUBLE_EQ(c.section("hand").number("max_tension"), 25.0);
+  EXPECT_EQ(c.section("placement").numbers("position", 2), (std::vector<double>{0.5, 0.1}));
+  // The file's own tree is not changed.
+  EXPECT_EQ(file.section("physics").section("left").integer("substeps", 0), 1);
+  EXPECT_FALSE(file.has("hand"));
+}
+
+TEST(ConfigOverride, ErrorsNameTheOverrideAndTheNearestKey) {
+  const Config c = Config::parse("physics:\n  time_step: 0.004\n", "e.yaml")
+                       .withOverrides({parseOverride("physics.solver_iteratons=20"),
+                                       parseOverride("physics.time_step=fast")});
+  EXPECT_THAT(errorOf([&] {
+                c.section("physics").allowOnly({"solver_iterations", "time_step"});
+              }),
+              HasSubstr("--set unknown key 'physics.solver_iteratons' (did you mean "
+                        "'physics.solver_iterations'?"));
+  EXPECT_THAT(errorOf([&] { c.section("physics").number("time_step"); }),
+              HasSubstr("--set 'physics.time_step': expected a finite number"));
+  EXPECT_THAT(errorOf([&] { c.withOverrides({parseOverride("physics.time_step.x=1")}); }),
+              HasSubstr("'physics.time_step' is a value, not a section"));
+  EXPECT_THAT(errorOf([&] { c.withOverrides({parseOverride("a=[1, 2")}); }),
+              HasSubstr("not valid YAML"));
+}
+
 }  // namespace
 }  // namespace orangesim
