@@ -36,6 +36,8 @@ packages=(
   libdnnl-dev
   # tests and benchmarks (python3: the layout check and the golden records' script)
   libgtest-dev libgmock-dev libbenchmark-dev python3
+  # sweep report: the plots (scripts/plot_sweep.py)
+  python3-matplotlib
 )
 
 if [ "$install" = 1 ]; then

@@ -20,7 +20,7 @@ endfunction()
 orangesim_test(core_test
   SOURCES core/progress_test.cc core/table_test.cc core/rng_test.cc core/config_test.cc
           core/worker_pool_test.cc core/atomic_file_test.cc core/clock_test.cc core/error_test.cc
-          core/log_test.cc core/pose_test.cc core/units_test.cc
+          core/log_test.cc core/pose_test.cc core/units_test.cc core/jsonl_test.cc
   LIBS orangesim::core)
 
 orangesim_test(grasp_test
@@ -98,6 +98,10 @@ orangesim_test(experiment_test
           experiment/summary_test.cc
   LIBS orangesim::experiment orangesim::proposers
   LABEL slow)
+
+orangesim_test(sweep_test
+  SOURCES sweep/sweep_file_test.cc sweep/sweep_run_test.cc sweep/sweep_report_test.cc
+  LIBS orangesim::sweep)
 
 orangesim_test(cli_test
   SOURCES cli/cli_test.cc

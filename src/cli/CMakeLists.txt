@@ -12,6 +12,7 @@ add_executable(orangesim
   options.cc
   run_command.cc
   sgt_command.cc
+  sweep_command.cc
 )
 # The program's own headers, through an include root of their own (src/CMakeLists.txt says why).
 set(cli_root ${PROJECT_BINARY_DIR}/include/cli)
@@ -22,7 +23,7 @@ endif()
 target_include_directories(orangesim PRIVATE ${cli_root})
 # orangesim runs networks: tcmalloc (CMakeLists.txt says why).
 target_link_libraries(orangesim PRIVATE orangesim::grasp orangesim::orange orangesim::dataset
-                      orangesim::scenario orangesim::experiment orangesim::proposers
+                      orangesim::scenario orangesim::experiment orangesim::sweep orangesim::proposers
                       CLI11::CLI11 ${TCMALLOC_LIBRARY})
 target_compile_definitions(orangesim PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(orangesim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

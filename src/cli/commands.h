@@ -18,5 +18,6 @@ void addPredictCommand(CLI::App& app);
 void addAblationCommand(CLI::App& app);
 void addSgtCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
+void addSweepCommand(CLI::App& app);
 
 }  // namespace orangesim::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   orangesim::cli::addEvalCommand(app);
   orangesim::cli::addDatasetCommand(app);
   orangesim::cli::addRunCommand(app);
+  orangesim::cli::addSweepCommand(app);
   orangesim::cli::addSgtCommand(app);
   orangesim::cli::addHoldCommand(app);
   orangesim::cli::addRenderCommand(app);

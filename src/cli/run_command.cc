@@ -29,17 +29,6 @@ struct RunArgs {
   OverrideFlags sets;
 };
 
-// ORANGE's best grasps of each bin (as many as the experiment's proposals ask), with the model's
-// own crop and decoding; one thread per process (the workers are the parallelism).
-std::unique_ptr<trial::GraspProposer> modelProposer(const std::string& folder,
-                                                    const scenario::RobotExperiment& e) {
-  std::unique_ptr<proposers::OrangeProposer> p = proposers::OrangeProposer::load(folder, 1);
-  if (p->model().card().network.heads != orange::Heads::kOrange)
-    throw Error(folder + ": the robot experiment needs a model with ORANGE maps (per-bin grasps)");
-  p->keepPeaks(e.proposals);
-  return p;
-}
-
 void runRunCommand(const RunArgs& a) {
   const scenario::RobotExperiment e =
       scenario::loadRobotExperiment(a.experiment, a.root, a.sets.overrides());
@@ -54,7 +43,7 @@ void runRunCommand(const RunArgs& a) {
   o.trace = a.trace;
   log().info("run {}: model {}", e.name, model);
   const experiment::RobotRunSummary s =
-      experiment::runRobotExperiment(e, a.root, o, [&] { return modelProposer(model, e); });
+      experiment::runRobotExperiment(e, a.root, o, [&] { return proposers::loadPerBinProposer(model, e.proposals); });
   const std::string md = experiment::summaryMarkdown(e, s);
   writeFileAtomically(o.out + "/summary.md", md);
   writeFileAtomically(o.out + "/summary.csv", experiment::summaryCsv(e, s));

@@ -1,3 +1,4 @@
 orangesim_library(core
-  SOURCES atomic_file.cc error.cc log.cc progress.cc config.cc table.cc worker_pool.cc
-  PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads yaml-cpp)
+  SOURCES atomic_file.cc error.cc jsonl.cc log.cc progress.cc config.cc table.cc worker_pool.cc
+  PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads yaml-cpp
+         nlohmann_json::nlohmann_json)

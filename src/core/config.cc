@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "core/error.h"
 
@@ -18,20 +20,17 @@ Config Config::parse(const std::string& text, const std::string& origin) {
     throw fileError(origin, e.mark.line + 1, "not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw fileError(origin, 1, "expected a mapping of keys to values at the top");
-  return Config(root, origin, "");
+  Config c(root, origin, "");
+  c.source_ = std::make_shared<const std::string>(text);
+  return c;
 }
 
 Config Config::load(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw fileError(path, 0, "cannot open");
-  } catch (const YAML::Exception& e) {
-    throw fileError(path, e.mark.line + 1, "not valid YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw fileError(path, 1, "expected a mapping of keys to values at the top");
-  return Config(root, path, "");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fileError(path, 0, "cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path);
 }
 
 ConfigOverride parseOverride(const std::string& text) {
@@ -80,10 +79,14 @@ void setAt(YAML::Node node, const std::vector<std::string>& parts, std::size_t i
 }  // namespace
 
 Config Config::withOverrides(const std::vector<ConfigOverride>& overrides) const {
-  Config out(YAML::Clone(node_), origin_, prefix_);
-  auto keys = std::make_shared<std::set<std::string>>();
-  if (overridden_) *keys = *overridden_;
-  for (const ConfigOverride& o : overrides) {
+  if (!source_) throw Error(origin_ + ": --set applies to a whole file, not to a section");
+  // A fresh tree from the file's text (a clone would lose the lines its messages name), with the
+  // earlier overrides and then these.
+  Config out = parse(*source_, origin_);
+  auto all = std::make_shared<std::vector<ConfigOverride>>();
+  if (overrides_) *all = *overrides_;
+  all->insert(all->end(), overrides.begin(), overrides.end());
+  for (const ConfigOverride& o : *all) {
     YAML::Node value;
     try {
       value = YAML::Load(o.value);
@@ -92,14 +95,17 @@ Config Config::withOverrides(const std::vector<ConfigOverride>& overrides) const
                   ")");
     }
     setAt(out.node_, splitKey(o.key), 0, value, o.key);
-    keys->insert(prefix_ + o.key);
   }
-  out.overridden_ = std::move(keys);
+  out.overrides_ = std::move(all);
   return out;
 }
 
 bool Config::overridden(const std::string& key) const {
-  return overridden_ && overridden_->count(prefix_ + key) > 0;
+  if (!overrides_) return false;
+  const std::string path = prefix_ + key;
+  for (const ConfigOverride& o : *overrides_)
+    if (o.key == path) return true;
+  return false;
 }
 
 std::string Config::where(const std::string& key) const {
@@ -127,7 +133,23 @@ YAML::Node Config::value(const std::string& key) const {
 Config Config::section(const std::string& key) const {
   if (has(key) && !node_[key].IsMap()) throw Error(where(key) + ": expected a mapping");
   Config out(has(key) ? node_[key] : YAML::Node(YAML::NodeType::Map), origin_, prefix_ + key + ".");
-  out.overridden_ = overridden_;
+  out.overrides_ = overrides_;
+  return out;
+}
+
+std::vector<Config> Config::sections(const std::string& key) const {
+  std::vector<Config> out;
+  if (!has(key)) return out;
+  const YAML::Node list = node_[key];
+  if (!list.IsSequence()) throw Error(where(key) + ": expected a list of mappings");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].IsMap())
+      throw Error(origin_ + ":" + std::to_string(list[i].Mark().line + 1) + ": key '" + prefix_ +
+                  key + "[" + std::to_string(i) + "]': expected a mapping");
+    Config item(list[i], origin_, prefix_ + key + "[" + std::to_string(i) + "].");
+    item.overrides_ = overrides_;
+    out.push_back(item);
+  }
   return out;
 }
 

@@ -4,7 +4,6 @@
 
 #include <initializer_list>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -42,6 +41,10 @@ class Config {
   std::vector<std::string> keys() const;
   // A nested mapping; an absent key gives an empty one (so every value takes its default).
   Config section(const std::string& key) const;
+  // A list of mappings (messages name its items "key[i].sub"); an absent key gives none.
+  std::vector<Config> sections(const std::string& key) const;
+  // The value itself, whatever its kind, for a reader that takes it apart on its own (required).
+  YAML::Node node(const std::string& key) const { return value(key); }
 
   double number(const std::string& key, double fallback) const;
   double number(const std::string& key) const;  // required
@@ -72,8 +75,10 @@ class Config {
   YAML::Node node_;
   std::string origin_;
   std::string prefix_;  // dotted path of this section, for messages
-  // The dotted keys withOverrides set, shared by every section of the tree.
-  std::shared_ptr<const std::set<std::string>> overridden_;
+  // The overrides withOverrides applied (their keys are dotted paths from the top), shared by
+  // every section of the tree; and the file's text, which withOverrides reads afresh.
+  std::shared_ptr<const std::vector<ConfigOverride>> overrides_;
+  std::shared_ptr<const std::string> source_;
 };
 
 }  // namespace orangesim

@@ -12,6 +12,7 @@
 
 #include "core/clock.h"
 #include "core/error.h"
+#include "core/jsonl.h"
 #include "core/log.h"
 #include "core/worker_pool.h"
 #include "grasp/image_io.h"
@@ -33,27 +34,15 @@ struct TrialSlot {
   int trial;
 };
 
-// The finished trials of a results folder; a last line cut short by a stop is dropped (the file
-// is rewritten without it), any other bad line is an error.
+// The finished trials of a results folder (a last line cut short by a stop is dropped).
 std::vector<TrialResult> readTrials(const std::string& path) {
   std::vector<TrialResult> out;
-  std::ifstream in(path);
-  if (!in) return out;
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) lines.push_back(line);
-  in.close();
-  std::vector<std::string> kept;
+  const std::vector<json> lines = readJsonLines(path);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     try {
-      out.push_back(scenario::trialResultFromJson(json::parse(lines[i])));
-      kept.push_back(lines[i]);
+      out.push_back(scenario::trialResultFromJson(lines[i]));
     } catch (const std::exception& e) {
-      if (i + 1 < lines.size())
-        throw Error(fmt::format("{}:{}: not a trial record ({})", path, i + 1, e.what()));
-      log().warn("{}: dropping its last line, cut short ({})", path, e.what());
-      std::ofstream rewrite(path, std::ios::trunc);
-      for (const std::string& k : kept) rewrite << k << "\n";
+      throw Error(fmt::format("{}:{}: not a trial record ({})", path, i + 1, e.what()));
     }
   }
   return out;

@@ -1,5 +1,6 @@
 #include "proposers/orange_proposer.h"
 
+#include "core/error.h"
 #include "orange/preprocess.h"
 
 namespace orangesim::proposers {
@@ -32,6 +33,15 @@ std::vector<grasp::DecodedGrasp> OrangeProposer::propose(const trial::DepthView&
   }
   if (p.best) return {*p.best};
   return {};
+}
+
+std::unique_ptr<OrangeProposer> loadPerBinProposer(const std::string& folder,
+                                                   const grasp::PeakOptions& peaks) {
+  std::unique_ptr<OrangeProposer> p = OrangeProposer::load(folder, 1);
+  if (p->model().card().network.heads != orange::Heads::kOrange)
+    throw Error(folder + ": the robot experiment needs a model with ORANGE maps (per-bin grasps)");
+  p->keepPeaks(peaks);
+  return p;
 }
 
 }  // namespace orangesim::proposers

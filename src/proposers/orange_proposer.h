@@ -39,4 +39,10 @@ class OrangeProposer : public trial::GraspProposer {
   std::unique_ptr<orange::Predictor> predictor_;
 };
 
+// The robot experiment's proposer: the ORANGE model in `folder` offering `peaks` of each bin, on
+// one thread (the worker processes are the parallelism). Throws Error for a bad folder or a
+// model without ORANGE heads (no bins to offer).
+std::unique_ptr<OrangeProposer> loadPerBinProposer(const std::string& folder,
+                                                   const grasp::PeakOptions& peaks);
+
 }  // namespace orangesim::proposers

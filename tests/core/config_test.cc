@@ -72,6 +72,10 @@ TEST(ConfigOverride, ReachesANestedKeyAndMakesTheSectionsOnTheWay) {
   EXPECT_DOUBLE_EQ(c.section("physics").number("time_step"), 0.004);  // untouched
   EXPECT_DOUBLE_EQ(c.section("hand").number("max_tension"), 25.0);
   EXPECT_EQ(c.section("placement").numbers("position", 2), (std::vector<double>{0.5, 0.1}));
+  // The file's own keys keep the lines their messages name.
+  EXPECT_THAT(c.section("physics").where("time_step"),
+              HasSubstr("e.yaml:2: key 'physics.time_step'"));
+  EXPECT_EQ(c.section("hand").where("max_tension"), "--set 'hand.max_tension'");
   // The file's own tree is not changed.
   EXPECT_EQ(file.section("physics").section("left").integer("substeps", 0), 1);
   EXPECT_FALSE(file.has("hand"));
