@@ -8,7 +8,11 @@ Rerun it only when a change is meant to change what the simulator does, and say 
 commit: the records are what "behaviour unchanged" is checked against.
 
 Usage: scripts/golden_records.py [--binary build/orangesim] [--jobs 2] [--only holds|robot]
-                                 [--out DIR]
+                                 [--out DIR] [--isa avx2]
+
+--isa avx2 writes the AVX2 machines' robot records on an AVX-512 machine: oneDNN and ATen are
+capped at AVX2 (ONEDNN_MAX_CPU_ISA, ATEN_CPU_CAPABILITY), which on the session-11 machine gave
+the AVX2 machine's 50 records exactly.
 """
 import argparse
 import glob
@@ -57,16 +61,20 @@ def cpu_vector_class():
     return "avx512" if "avx512f" in flags else "avx2"
 
 
-def robot(binary, jobs):
+def robot(binary, jobs, isa):
+    env = dict(os.environ)
+    if isa == "avx2":
+        env.update(ONEDNN_MAX_CPU_ISA="AVX2", DNNL_MAX_CPU_ISA="AVX2", ATEN_CPU_CAPABILITY="avx2")
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([binary, "run", os.path.join(ROOT, "experiments", "ycb_per_arm.yaml"),
                         "--seed", "1", "--jobs", str(jobs), "--no-images", "--out", tmp],
-                       check=True)
+                       check=True, env=env)
         with open(os.path.join(tmp, "trials.jsonl"), encoding="utf-8") as f:
             records = [json.loads(line) for line in f if line.strip()]
     # Workers finish in any order; the test sorts the same way.
     records.sort(key=lambda r: (r["arm"], r["object"], r["trial"]))
-    write_lines(os.path.join(OUT, f"ycb_per_arm_seed1.{cpu_vector_class()}.jsonl"), records)
+    name = isa or cpu_vector_class()
+    write_lines(os.path.join(OUT, f"ycb_per_arm_seed1.{name}.jsonl"), records)
 
 
 def main():
@@ -75,6 +83,8 @@ def main():
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--only", choices=["holds", "robot"])
     parser.add_argument("--out", help="write here instead of tests/cli/testdata (to compare)")
+    parser.add_argument("--isa", choices=["avx2"],
+                        help="cap the vector instructions: another class's records")
     args = parser.parse_args()
     global OUT
     if args.out:
@@ -83,7 +93,7 @@ def main():
     if args.only in (None, "holds"):
         holds(args.binary)
     if args.only in (None, "robot"):
-        robot(args.binary, args.jobs)
+        robot(args.binary, args.jobs, args.isa)
     return 0
 
 

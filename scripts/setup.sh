@@ -25,6 +25,8 @@ packages=(
   libopencv-dev libtiff-dev
   # sim/
   libbullet-dev liburdfdom-dev liburdfdom-tools libtinyxml2-dev
+  # trial/: the grasp wrench hull (epsilon, volume)
+  libqhull-dev
   # plan/: OMPL; its CMake config names three Boost libraries whose -dev packages it does not pull
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # render/: EGL and desktop GL through libepoxy, Mesa's llvmpipe as the renderer (no GPU)

@@ -72,7 +72,8 @@ orangesim_test(trial_test
   SOURCES trial/hold_test.cc trial/robot_hold_test.cc trial/robot_trial_test.cc
           trial/placement_test.cc trial/arm_grasp_test.cc trial/arm_motion_test.cc
           trial/execution_test.cc trial/judge_test.cc trial/perception_test.cc
-          trial/pictures_test.cc trial/feasibility_test.cc
+          trial/pictures_test.cc trial/feasibility_test.cc trial/grasp_quality_test.cc
+          trial/disturbance_test.cc
   LIBS orangesim::trial orangesim::scenario orangesim::proposers
   LABEL slow)
 

@@ -65,14 +65,41 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s,
   return s;
 }
 
+namespace {
+
+// judge.disturbance: {enabled, shake_amplitude, shake_angle, shake_frequency, shake_cycles,
+// pull_rate, pull_max}.
+trial::DisturbanceSettings readDisturbance(const Config& c) {
+  c.allowOnly({"enabled", "shake_amplitude", "shake_angle", "shake_frequency", "shake_cycles",
+               "pull_rate", "pull_max"});
+  trial::DisturbanceSettings d;
+  d.enabled = c.flag("enabled", !c.keys().empty());
+  d.shake_amplitude = c.number("shake_amplitude", d.shake_amplitude);
+  d.shake_angle = c.number("shake_angle", d.shake_angle);
+  d.shake_frequency = c.number("shake_frequency", d.shake_frequency);
+  d.shake_cycles = c.integer("shake_cycles", d.shake_cycles);
+  d.pull_rate = c.number("pull_rate", d.pull_rate);
+  d.pull_max = c.number("pull_max", d.pull_max);
+  if (!(d.shake_amplitude >= 0 && d.shake_angle >= 0))
+    throw Error(c.where("shake_amplitude") + ": shake sizes must not be negative");
+  if (!(d.shake_frequency > 0) || d.shake_cycles < 0)
+    throw Error(c.where("shake_frequency") + ": needs a positive frequency and cycles >= 0");
+  if (!(d.pull_rate > 0 && d.pull_max > 0))
+    throw Error(c.where("pull_rate") + ": pull_rate and pull_max must be positive");
+  return d;
+}
+
+}  // namespace
+
 trial::JudgeSettings readJudge(const Config& c) {
-  c.allowOnly({"hold_time", "margin", "slip_tolerance", "contact_grace"});
+  c.allowOnly({"hold_time", "margin", "slip_tolerance", "contact_grace", "disturbance"});
   trial::JudgeSettings j;
   j.hold_time = c.number("hold_time", j.hold_time);
   j.margin = c.number("margin", j.margin);
   j.slip_tolerance = c.number("slip_tolerance", j.slip_tolerance);
   j.contact_grace = c.number("contact_grace", j.contact_grace);
   if (!(j.hold_time > 0)) throw Error(c.where("hold_time") + ": must be positive");
+  j.disturbance = readDisturbance(c.section("disturbance"));
   return j;
 }
 

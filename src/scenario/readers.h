@@ -23,7 +23,9 @@ namespace orangesim::scenario {
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings defaults = {},
                                const std::vector<std::string>& sections = {});
 
-// judge: {hold_time, margin, slip_tolerance, contact_grace}
+// judge: {hold_time, margin, slip_tolerance, contact_grace, disturbance {enabled (true when the
+// section has any key), shake_amplitude, shake_angle, shake_frequency, shake_cycles, pull_rate,
+// pull_max}}
 trial::JudgeSettings readJudge(const Config& c);
 
 // hand: {max_tension, tendon_speed, tendon_stiffness, spring}, over `defaults`.

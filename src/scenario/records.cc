@@ -3,18 +3,27 @@
 namespace orangesim::scenario {
 
 nlohmann::json toJson(const trial::HoldRecord& r) {
-  return {{"held", r.held},
-          {"reason", r.reason},
-          {"detail", r.detail},
-          {"held_for_s", r.held_for},
-          {"slip_m", r.slip},
-          {"mean_contacts", r.mean_contacts},
-          {"grip_force_n", r.grip_force},
-          {"commanded_force_n", r.commanded_force},
-          {"lift_height_m", r.lift_height},
-          {"sim_time_s", r.sim_time},
-          {"wall_time_s", r.wall_time},
-          {"solver_iterations", r.solver_iterations}};
+  nlohmann::json j = {{"held", r.held},
+                      {"reason", r.reason},
+                      {"detail", r.detail},
+                      {"held_for_s", r.held_for},
+                      {"slip_m", r.slip},
+                      {"mean_contacts", r.mean_contacts},
+                      {"grip_force_n", r.grip_force},
+                      {"commanded_force_n", r.commanded_force},
+                      {"lift_height_m", r.lift_height},
+                      {"sim_time_s", r.sim_time},
+                      {"wall_time_s", r.wall_time},
+                      {"solver_iterations", r.solver_iterations},
+                      {"epsilon", r.epsilon},
+                      {"wrench_hull_volume", r.wrench_volume},
+                      {"start_contacts", r.start_contacts}};
+  if (r.disturbance.ran)
+    j["disturbance"] = {{"shakes_survived", r.disturbance.shakes_survived},
+                        {"shake_failed", r.disturbance.shake_failed},
+                        {"pull_resisted_n", r.disturbance.pull_resisted},
+                        {"pull_held_max", r.disturbance.pull_held_max}};
+  return j;
 }
 
 nlohmann::json toJson(const trial::RobotTrialRecord& r) {

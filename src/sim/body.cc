@@ -62,6 +62,17 @@ Eigen::Vector3d Body::centerOfMass(int index) const {
       .translation();
 }
 
+Eigen::Matrix3d Body::baseInertia() const {
+  // Bullet integrates the root in its own base frame, where this inertia is diagonal.
+  const Eigen::Matrix3d r = toEigen(multibody_->getBaseWorldTransform()).rotation();
+  return r * toEigen(multibody_->getBaseInertia()).asDiagonal() * r.transpose();
+}
+
+void Body::applyBaseWrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+  multibody_->addBaseForce(toBt(force));
+  multibody_->addBaseTorque(toBt(torque));
+}
+
 double Body::mass() const {
   double m = multibody_->getBaseMass();
   for (int i = 0; i < multibody_->getNumLinks(); ++i) m += multibody_->getLinkMass(i);

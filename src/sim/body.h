@@ -70,6 +70,11 @@ class Body {
   Eigen::Vector3d centerOfMass(int index) const;
   // Total mass (kg).
   double mass() const;
+  // The root link's inertia about its centre of mass, world frame (kg m^2).
+  Eigen::Matrix3d baseInertia() const;
+  // A force (N) and torque (N m) on the root link's centre of mass, world frame, for the next
+  // internal step only (Bullet clears them after each): call it from a World pre-step.
+  void applyBaseWrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
 
   // A locked joint reads its locked position and no velocity.
   double jointPosition(const std::string& joint) const;

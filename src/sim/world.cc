@@ -282,6 +282,7 @@ std::vector<ContactPoint> World::contacts(const std::string& body_a,
       cp.normal = toEigen(pt.m_normalWorldOnB) * (swap ? -1.0 : 1.0);
       cp.distance = pt.getDistance();
       cp.normal_force = pt.getAppliedImpulse() / dt;
+      cp.friction = pt.m_combinedFriction;
       out.push_back(cp);
     }
   }

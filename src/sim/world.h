@@ -40,6 +40,7 @@ struct ContactPoint {
   Eigen::Vector3d normal;    // on body b, pointing towards a
   double distance = 0;       // m, negative when penetrating
   double normal_force = 0;   // N, from the last step's impulse
+  double friction = 0;       // the contact's Coulomb coefficient (Bullet: the two bodies' product)
 };
 
 class World {

@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "core/error.h"
+#include "core/log.h"
+#include "trial/grasp_quality.h"
+
 namespace orangesim::trial {
 
 HoldJudge::HoldJudge(const JudgeSettings& settings, double table_height, std::string object,
@@ -19,6 +23,17 @@ void HoldJudge::start(const sim::World& world, const sim::Body& object, const Po
   start_relative_ = tcp.inverse() * object.linkPose(-1);
   start_time_ = last_contact_ = world.time();
   record_.lift_height = lowestAboveTable(object);
+  std::vector<QualityContact> contacts;
+  for (const sim::ContactPoint& c : world.contacts(object_, effector_))
+    contacts.push_back({c.position, c.normal, c.friction});  // the normal points into the object
+  record_.start_contacts = int(contacts.size());
+  try {
+    const GraspQuality q = graspQuality(contacts, object.centerOfMass(-1));
+    record_.epsilon = q.epsilon;
+    record_.wrench_volume = q.volume;
+  } catch (const Error& e) {
+    log().warn("judge: no grasp quality for this hold: {}", e.what());
+  }
 }
 
 void HoldJudge::observe(const sim::World& world, const sim::Body& object, const Pose& tcp,
@@ -86,7 +101,12 @@ HoldRecord watchHold(HoldJudge& judge, sim::World& world, const sim::Body& objec
     world.step();
     judge.observe(world, object, tcp(), commanded_force());
   }
-  return judge.record();
+  HoldRecord record = judge.record();
+  const JudgeSettings& s = judge.settings();
+  if (record.held && s.disturbance.enabled)
+    record.disturbance = disturb(world, world.body(object.name()), tcp, s.disturbance,
+                                 s.slip_tolerance, judge.tableHeight() + s.margin);
+  return record;
 }
 
 HoldRecord simulationErrorRecord(const sim::SimulationError& error) {

@@ -9,6 +9,7 @@
 
 #include "core/pose.h"
 #include "sim/world.h"
+#include "trial/disturbance.h"
 
 namespace orangesim::trial {
 
@@ -18,6 +19,8 @@ struct JudgeSettings {
   double slip_tolerance =
       0.01;  // m: object displacement relative to the end effector counted as slip
   double contact_grace = 0.1;  // s without contact tolerated (a contact flickering off)
+  // After a hold that held: shakes and a growing pull (disturbance.h); off unless enabled.
+  DisturbanceSettings disturbance;
 };
 
 // What one hold trial measured. reason: "held", "missed", "squeezed out", "slipped",
@@ -35,6 +38,11 @@ struct HoldRecord {
   double sim_time = 0;         // s simulated
   double wall_time = 0;        // s of computation
   double solver_iterations = 0;  // mean solver iterations per step (of physics.solver_iterations)
+  // The grasp's quality from the contacts between object and end effector when the hold began
+  // (grasp_quality.h): Ferrari-Canny epsilon, the wrench hull's volume, and the contacts.
+  double epsilon = 0, wrench_volume = 0;
+  int start_contacts = 0;
+  DisturbanceRecord disturbance;  // with JudgeSettings::disturbance, after a hold that held
 };
 
 // Judges the hold phase. Call start() once the lift is done, then observe() after every step
@@ -52,6 +60,7 @@ class HoldJudge {
   // Lowest point of the object above the table top (m).
   double lowestAboveTable(const sim::Body& object) const;
   const JudgeSettings& settings() const { return settings_; }
+  double tableHeight() const { return table_height_; }  // m
   HoldRecord record() const { return record_; }
 
  private:

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -87,15 +88,20 @@ TEST(GoldenRecords, TheScriptedHoldsGiveTheirRecords) {
 }
 
 // The robot's records run a network, whose floats round one way on AVX-512 and another on AVX2
-// (the scripted holds, physics alone, are the same on both): one file per class of CPU.
+// (the scripted holds, physics alone, are the same on both): one file per class of CPU. A machine
+// whose class has no file runs with its vector instructions capped at AVX2 (oneDNN's and ATen's
+// own switches, which reproduce the AVX2 records exactly), so that it checks the AVX2 ones.
 std::string robotRecords() {
-  return "ycb_per_arm_seed1." + orangesim::orange::cpuVectorClass() + ".jsonl";
+  const std::string own = "ycb_per_arm_seed1." + orangesim::orange::cpuVectorClass() + ".jsonl";
+  if (fs::exists(kRoot + "/tests/cli/testdata/" + own)) return own;
+  setenv("ONEDNN_MAX_CPU_ISA", "AVX2", 1);
+  setenv("DNNL_MAX_CPU_ISA", "AVX2", 1);
+  setenv("ATEN_CPU_CAPABILITY", "avx2", 1);
+  return "ycb_per_arm_seed1.avx2.jsonl";
 }
 
 TEST(GoldenRecords, TheRobotExperimentOnSeedOneGivesItsRecords) {
-  if (!fs::exists(kRoot + "/tests/cli/testdata/" + robotRecords()))
-    GTEST_SKIP() << "no robot records for this class of CPU (" << robotRecords()
-                 << "): scripts/golden_records.py --only robot writes them";
+  const std::string records = robotRecords();
   orangesim::testing::TempDir dir;
   const std::string out = dir / "ycb";
   int status = 0;
@@ -111,7 +117,7 @@ TEST(GoldenRecords, TheRobotExperimentOnSeedOneGivesItsRecords) {
                            j.at("trial").get<int>());
   };
   std::sort(got.begin(), got.end(), [&](const json& a, const json& b) { return key(a) < key(b); });
-  expectSameRecords(got, golden(robotRecords()));
+  expectSameRecords(got, golden(records));
 }
 
 }  // namespace
