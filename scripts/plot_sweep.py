@@ -7,7 +7,9 @@ Usage: plot_sweep.py DIR   ->   DIR/plots/*.png and *.svg (matplotlib, Debian's 
   as error bars (with other axes, one line per arm and value of the others);
 - success_<axis>_<arm>_objects: the same per object;
 - outcomes: the outcome mix of each point, per arm (stacked bars);
-- heatmap_<arm>: with two axes, the success rate over the grid.
+- heatmap_<arm>: with two axes, the success rate over the grid;
+- epsilon_<axis>, pull_<axis>: the grasp margins (the mean Ferrari-Canny epsilon of the judged
+  holds, the mean pull they resisted when the sweep disturbs them) against each swept value.
 """
 import csv
 import json
@@ -90,6 +92,27 @@ def success_plots(rows, axes, out, by_object):
             save(fig, out, stem.replace(".", "_"))
 
 
+def margin_plots(rows, axes, out, column, ylabel, stem):
+    rows = [r for r in rows if r.get(column, "") != ""]
+    if not rows:
+        return
+    for axis in axes:
+        fig, ax = plt.subplots(figsize=(6.4, 4.0))
+        for arm in sorted({r["arm"] for r in rows}):
+            pts = [r for r in rows if r["arm"] == arm]
+            xs, labels = positions([p[axis] for p in pts])
+            ax.plot(xs, [float(p[column]) for p in pts], marker="o",
+                    label=ARM_LABEL.get(arm, arm))
+            if labels:
+                ax.set_xticks(xs, labels)
+        ax.set_xlabel(axis)
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        ax.set_title(f"{ylabel} against {axis}", fontsize=9)
+        save(fig, out, f"{stem}_{axis}".replace(".", "_"))
+
+
 def outcome_plot(outcomes, axes, out):
     arms = sorted({r["arm"] for r in outcomes})
     reasons = sorted({r["reason"] for r in outcomes})
@@ -156,6 +179,8 @@ def main():
     success_plots(overall, axes, out, by_object=False)
     success_plots(rows, axes, out, by_object=True)
     outcome_plot(outcomes, axes, out)
+    margin_plots(overall, axes, out, "mean_epsilon", "mean epsilon (Ferrari-Canny, L1)", "epsilon")
+    margin_plots(overall, axes, out, "mean_pull_n", "mean pull resisted (N)", "pull")
     heatmaps(rows, axes, out)
     print(f"plot_sweep.py: plots in {out}")
 

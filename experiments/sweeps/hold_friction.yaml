@@ -18,6 +18,9 @@ trials: 3
 jitter: 0.003
 seed: 1
 seeds: common
+# After each hold that held: six shakes and a downward pull growing by 5 N/s to 30 N; the records
+# then carry the force each grasp resisted (judge.disturbance, trial/disturbance.h).
+set: {judge.disturbance: {enabled: true, pull_max: 30}}
 axes:
   - key: object_friction
     values: [0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]

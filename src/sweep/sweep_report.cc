@@ -105,7 +105,20 @@ namespace {
 struct Tally {
   int n = 0, held = 0;
   std::map<std::string, int> reasons;
+  // Over the judged holds: the grasp's epsilon; over the disturbed ones: the pull resisted (N).
+  double epsilon_sum = 0, pull_sum = 0;
+  int judged = 0, pulled = 0;
 };
+
+// The judge's record inside a sweep record: a hold's own, a robot trial's "hold".
+const json* holdRecord(const json& rec) {
+  const json& r = rec.at("record");
+  if (r.contains("epsilon")) return &r;
+  if (r.contains("hold") && r.at("hold").contains("epsilon")) return &r.at("hold");
+  return nullptr;
+}
+
+std::string mean(double sum, int n) { return n > 0 ? fmt::format("{:.4f}", sum / n) : ""; }
 
 std::string valueText(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
@@ -133,6 +146,14 @@ Tallies tally(const std::vector<json>& records) {
       ++t.n;
       t.held += rec.at("success").get<bool>();
       ++t.reasons[rec.at("reason").get<std::string>()];
+      if (const json* h = holdRecord(rec)) {
+        t.epsilon_sum += h->at("epsilon").get<double>();
+        ++t.judged;
+        if (h->contains("disturbance")) {
+          t.pull_sum += h->at("disturbance").at("pull_resisted_n").get<double>();
+          ++t.pulled;
+        }
+      }
     }
   }
   return out;
@@ -178,9 +199,9 @@ void reportPoint(const json& point, const std::vector<std::string>& axes,
     const auto& by_case = tallies[p][arm];
     for (const auto& [which, t] : by_case) {
       const auto [lo, hi] = wilsonInterval(t.held, t.n);
-      out.csv +=
-          fmt::format("{},{}{},{},{},{},{:.4f},{:.4f},{:.4f}\n", p, values, arm, csvField(which),
-                      t.n, t.held, t.n ? double(t.held) / t.n : 0.0, lo, hi);
+      out.csv += fmt::format("{},{}{},{},{},{},{:.4f},{:.4f},{:.4f},{},{}\n", p, values, arm,
+                             csvField(which), t.n, t.held, t.n ? double(t.held) / t.n : 0.0, lo,
+                             hi, mean(t.epsilon_sum, t.judged), mean(t.pull_sum, t.pulled));
     }
     const auto all = by_case.find("all");
     if (all == by_case.end()) {
@@ -213,7 +234,8 @@ std::string writeSweepReport(const std::string& folder) {
   for (const std::string& a : axes) header += csvField(a) + ",";
   ReportText text;
   text.md = markdownHead(m, axes, arms, r.records.size(), manifestTrials(m).size());
-  text.csv = "point," + header + "arm,case,trials,held,rate,wilson_low,wilson_high\n";
+  text.csv = "point," + header +
+             "arm,case,trials,held,rate,wilson_low,wilson_high,mean_epsilon,mean_pull_n\n";
   text.outcomes = "point," + header + "arm,reason,count\n";
   for (const json& point : m.at("points")) reportPoint(point, axes, arms, tallies, text);
   writeFileAtomically(folder + "/report.md", text.md);

@@ -43,9 +43,9 @@ TEST(SweepReport, TablesGiveEachPointArmAndObjectWithTheOutcomeMix) {
   EXPECT_THAT(md, HasSubstr("| 1 | 0.8 | 4/4 (51-100 %) | held 4 |"));
   const std::string csv = readFile(dir / "out/report.csv");
   EXPECT_THAT(csv, HasSubstr("point,object_friction,arm,case,trials,held,rate,wilson_low,"
-                             "wilson_high\n"));
-  EXPECT_THAT(csv, HasSubstr("1,0.8,left,all,4,4,1.0000,0.5101,1.0000\n"));
-  EXPECT_THAT(csv, HasSubstr("1,0.8,left,mug_gripper,2,2,1.0000,0.3424,1.0000\n"));
+                             "wilson_high,mean_epsilon,mean_pull_n\n"));
+  EXPECT_THAT(csv, HasSubstr("1,0.8,left,all,4,4,1.0000,0.5101,1.0000,0."));
+  EXPECT_THAT(csv, HasSubstr("1,0.8,left,mug_gripper,2,2,1.0000,0.3424,1.0000,0."));
   EXPECT_THAT(readFile(dir / "out/outcomes.csv"), HasSubstr("1,0.8,left,held,4\n"));
 }
 
