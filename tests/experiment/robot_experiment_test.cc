@@ -93,7 +93,7 @@ TEST(RobotExperiment, AMalformedLineBeforeTheLastIsAnError) {
   o.resume = true;
   o.progress = false;
   EXPECT_THAT(testing::errorOf([&] { runRobotExperiment(unreachable(), kRoot, o, middleGrasp()); }),
-              HasSubstr("trials.jsonl:1: not a trial record"));
+              HasSubstr("trials.jsonl:1: not a JSON record"));
 }
 
 }  // namespace
