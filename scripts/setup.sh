@@ -40,6 +40,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev python3
   # sweep report: the plots (scripts/plot_sweep.py)
   python3-matplotlib
+  # sweeps on a cluster (scripts/slurm/), and the one-node cluster its test starts
+  slurmctld slurmd slurm-client munge
 )
 
 if [ "$install" = 1 ]; then

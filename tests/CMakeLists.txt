@@ -109,6 +109,13 @@ orangesim_test(cli_test
   LIBS orangesim::core)
 add_dependencies(cli_test orangesim)
 
+# The sweep's cluster path on a real one-node Slurm cluster (about 20 s; root).
+add_test(NAME Slurm.AShardedSweepOnAClusterEqualsTheLocalRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:orangesim>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.AShardedSweepOnAClusterEqualsTheLocalRun
+                     PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # The layout rules of src/ (scripts/check_layout.py).
 orangesim_test(layout_test
   SOURCES layout/layout_test.cc
