@@ -81,6 +81,7 @@ orangesim_test(dataset_test
   SOURCES dataset/solids_test.cc dataset/object_family_test.cc dataset/dataset_generation_test.cc
           dataset/scene_file_test.cc dataset/candidates_test.cc dataset/annotation_trial_test.cc
           dataset/sgt_test.cc dataset/scene_views_test.cc dataset/confirm_test.cc
+          dataset/dataset_merge_test.cc
   LIBS orangesim::dataset orangesim::proposers
   LABEL slow)
 

@@ -13,11 +13,14 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/error.h"
+#include "core/log.h"
 #include "dataset/dataset_generation.h"
+#include "dataset/dataset_merge.h"
 #include "grasp/dataset.h"
 #include "grasp/image_io.h"
 #include "grasp/pictures.h"
 #include "grasp/synthetic_dataset.h"
+#include "sweep/sweep_run.h"
 
 namespace orangesim::cli {
 namespace {
@@ -42,6 +45,7 @@ struct GenerateArgs {
   double trial_rate = 1 / o.trial.physics.time_step;
   std::vector<double> distance{o.min_distance, o.max_distance};
   std::string root = defaultProjectRoot();
+  std::string shard = "1/1";
   bool no_progress = false;
 };
 
@@ -58,6 +62,9 @@ void runGenerate(GenerateArgs& a) {
   a.o.min_distance = a.distance.at(0);
   a.o.max_distance = a.distance.at(1);
   a.o.progress = !a.no_progress;
+  const sweep::Shard shard = sweep::parseShard(a.shard);
+  a.o.shard_index = shard.index;
+  a.o.shard_count = shard.count;
   const dataset::DatasetSummary s = dataset::generateDataset(a.o, a.root);
   const int made = s.images - s.resumed;
   if (made == 0) {
@@ -233,6 +240,10 @@ void addGenerateCommand(CLI::App* dataset) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   g->add_flag("--resume", o.resume, "go on with a dataset that was stopped");
+  g->add_option("--shard", gen->shard,
+                "K/N: make only the objects whose number is K-1 modulo N, into a folder of their "
+                "own (dataset merge joins the shards)")
+      ->capture_default_str();
   addCameraOptions(g, *gen);
   g->add_option("--upright", o.upright,
                 "share of the objects stood upright as made (a random turn about the vertical) "
@@ -342,6 +353,22 @@ void addDrawCommand(CLI::App* dataset) {
 
 }  // namespace
 
+void addMergeCommand(CLI::App* dataset) {
+  auto shards = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* merge = dataset->add_subcommand(
+      "merge", "Join the shards of a generated set (--shard K/N) into one: every image once");
+  merge->add_option("shards", *shards, "the shards' folders")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out", *out, "the merged set's folder")->required();
+  merge->callback([shards, out] {
+    const dataset::MergeSummary s = dataset::mergeDatasets(*shards, *out);
+    log().info("dataset merge: {} images of {} objects ({} files) from {} shards into {}", s.images,
+               s.objects, s.files, shards->size(), *out);
+  });
+}
+
 void addDatasetCommand(CLI::App& app) {
   CLI::App* dataset = app.add_subcommand("dataset", "Make grasp datasets in Jacquard's layout");
   dataset->require_subcommand(1, 1);
@@ -349,6 +376,7 @@ void addDatasetCommand(CLI::App& app) {
   addGenerateCommand(dataset);
   addDrawCommand(dataset);
   addConfirmCommand(dataset);
+  addMergeCommand(dataset);
 }
 
 }  // namespace orangesim::cli

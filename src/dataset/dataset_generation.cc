@@ -75,6 +75,9 @@ json contentOptions(const DatasetOptions& o) {
     j["min_margin"] = c.min_margin;
     j["finger_thickness"] = c.finger_thickness;
   }
+  // A shard records the whole set's size too: what its merge checks every image of.
+  if (o.shard_count > 1)
+    j["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}, {"images", o.images}};
   return j;
 }
 
@@ -130,6 +133,8 @@ void checkOptions(const DatasetOptions& o) {
     throw Error("dataset generate: --table must be a share within 0 and 1");
   if (!(o.candidates.antipodal_deg >= 0 && o.candidates.antipodal_deg <= 90))
     throw Error("dataset generate: --antipodal must be within 0 (off) and 90 degrees");
+  if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count)
+    throw Error("dataset generate: --shard must be K/N with 1 <= K <= N");
 }
 
 // The drops to make, each by its first image: those with an image without a grasps file (it is
@@ -140,6 +145,7 @@ std::vector<int> scenesToMake(const DatasetOptions& o, DatasetSummary& summary) 
   for (int i = 0; i < o.images; ++i) {
     const std::vector<int> scene = sceneImagesOf(o, i);
     if (scene[0] != i) continue;
+    if (slotOf(o, i).object % o.shard_count != o.shard_index - 1) continue;  // another shard's
     int done = 0;
     for (int j : scene)
       done += fs::exists(imageStem(o, j, objectNameOf(o, slotOf(o, j).object)) + "_grasps.txt");
@@ -178,7 +184,8 @@ int makeScenes(const DatasetOptions& o, const std::string& root, const std::vect
   }
   WorkerPool pool;
   pool.jobs = jobs;
-  pool.worker_of = [&](int i) { return slotOf(o, i).object; };
+  // A shard holds every Nth object: its own count of them shares them out evenly.
+  pool.worker_of = [&](int i) { return slotOf(o, i).object / o.shard_count; };
   try {
     runInWorkers(
         pool, todo,
@@ -211,7 +218,8 @@ DatasetSummary generateDataset(const DatasetOptions& o, const std::string& root)
   if (ec) throw Error(o.out + ": cannot create the dataset folder: " + ec.message());
   DatasetSummary summary;
   const std::vector<int> todo = scenesToMake(o, summary);
-  const int to_make = o.images - summary.resumed;
+  int to_make = 0;
+  for (int first : todo) to_make += int(sceneImagesOf(o, first).size());
   log().info("dataset: {} images ({} drops) to make in {} ({} done before), {} process{}", to_make,
              todo.size(), o.out, summary.resumed,
              std::min<std::size_t>(std::size_t(o.jobs), todo.size()), o.jobs > 1 ? "es" : "");

@@ -53,6 +53,10 @@ struct DatasetOptions {
   int first_object = 0;
   int jobs = 1;         // processes
   bool resume = false;  // skip the images that are done
+  // Shard K of N (1-based): only the objects whose number is K-1 modulo N, into a folder of the
+  // shard's own (generation.json records the shard); mergeDatasets (dataset_merge.h) joins the
+  // shards into the set an unsharded run makes.
+  int shard_index = 1, shard_count = 1;
   int image_size = 1024;
   double fov_deg = 40;                            // horizontal (and vertical: square images)
   double min_distance = 0.5, max_distance = 1.0;  // m from the camera to the object

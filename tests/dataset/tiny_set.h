@@ -9,8 +9,9 @@
 
 namespace orangesim::testing {
 
+// `shard` K of `shards` (dataset generate --shard K/N) makes only every Nth object.
 inline void makeTinySet(const std::string& out, const std::string& root, int centers,
-                        const std::vector<int>& jaws) {
+                        const std::vector<int>& jaws, int shard = 1, int shards = 1) {
   dataset::DatasetOptions o;
   o.out = out;
   o.images = 2;
@@ -21,6 +22,8 @@ inline void makeTinySet(const std::string& out, const std::string& root, int cen
   o.candidates.angles = 2;
   o.jaws = jaws;
   o.progress = false;
+  o.shard_index = shard;
+  o.shard_count = shards;
   dataset::generateDataset(o, root);
 }
 
