@@ -110,11 +110,12 @@ orangesim_test(cli_test
   LIBS orangesim::core)
 add_dependencies(cli_test orangesim)
 
-# The sweep's cluster path on a real one-node Slurm cluster (about 20 s; root).
-add_test(NAME Slurm.AShardedSweepOnAClusterEqualsTheLocalRun
+# The cluster path of sweeps and dataset generation on a real one-node Slurm cluster (about
+# 25 s; root).
+add_test(NAME Slurm.ShardedSweepsAndDatasetsEqualTheLocalRuns
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:orangesim>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(Slurm.AShardedSweepOnAClusterEqualsTheLocalRun
+set_tests_properties(Slurm.ShardedSweepsAndDatasetsEqualTheLocalRuns
                      PROPERTIES LABELS slow SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The layout rules of src/ (scripts/check_layout.py).
