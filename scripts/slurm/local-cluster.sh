@@ -75,7 +75,7 @@ PartitionName=local Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 CONF
   export SLURM_CONF="$dir/slurm.conf"
   slurmctld -f "$SLURM_CONF"
-  slurmd -f "$SLURM_CONF"
+  slurmd -f "$SLURM_CONF" -N localhost  # this node by the configuration's name, whatever the hostname
   for _ in $(seq 1 100); do
     if [ "$(sinfo -h -o %T 2>/dev/null | head -1)" = idle ]; then
       echo "export SLURM_CONF=$SLURM_CONF"
