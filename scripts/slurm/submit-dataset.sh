@@ -40,7 +40,7 @@ array=$(sbatch --parsable --export=ALL "${partition[@]}" --array="0-$((shards - 
   --cpus-per-task="$cpus" -o "$out/logs/shard-%a.out" -e "$out/logs/shard-%a.err" \
   "$here/dataset.sbatch")
 array="${array%%;*}"
-merge=$(sbatch --parsable --export=ALL "${partition[@]}" --dependency="afterok:$array" \
+merge=$(sbatch --parsable --export=ALL "${partition[@]}" --dependency="afterok:$array" --kill-on-invalid-dep=yes \
   --cpus-per-task=1 -o "$out/logs/merge.out" -e "$out/logs/merge.err" "$here/dataset-merge.sbatch")
 merge="${merge%%;*}"
 echo "array $array"

@@ -40,7 +40,7 @@ array=$(sbatch --parsable --export=ALL "${partition[@]}" --array="0-$((shards - 
   --cpus-per-task="$cpus" -o "$out/logs/shard-%a.out" -e "$out/logs/shard-%a.err" \
   "${extra[@]}" "$here/sweep.sbatch")
 array="${array%%;*}"
-merge=$(sbatch --parsable --export=ALL "${partition[@]}" --dependency="afterok:$array" \
+merge=$(sbatch --parsable --export=ALL "${partition[@]}" --dependency="afterok:$array" --kill-on-invalid-dep=yes \
   --cpus-per-task=1 -o "$out/logs/merge.out" -e "$out/logs/merge.err" "${extra[@]}" \
   "$here/merge.sbatch")
 merge="${merge%%;*}"

@@ -103,8 +103,9 @@ Config Config::withOverrides(const std::vector<ConfigOverride>& overrides) const
 bool Config::overridden(const std::string& key) const {
   if (!overrides_) return false;
   const std::string path = prefix_ + key;
+  // The key itself, or a key inside a mapping that an override set whole.
   for (const ConfigOverride& o : *overrides_)
-    if (o.key == path) return true;
+    if (path == o.key || path.compare(0, o.key.size() + 1, o.key + ".") == 0) return true;
   return false;
 }
 

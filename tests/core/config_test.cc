@@ -96,6 +96,10 @@ TEST(ConfigOverride, ErrorsNameTheOverrideAndTheNearestKey) {
               HasSubstr("'physics.time_step' is a value, not a section"));
   EXPECT_THAT(errorOf([&] { c.withOverrides({parseOverride("a=[1, 2")}); }),
               HasSubstr("not valid YAML"));
+  // A key inside a mapping set whole is the override's too.
+  const Config whole = c.withOverrides({parseOverride("judge={hold_time: soon}")});
+  EXPECT_THAT(errorOf([&] { whole.section("judge").number("hold_time"); }),
+              HasSubstr("--set 'judge.hold_time': expected a finite number"));
 }
 
 }  // namespace
