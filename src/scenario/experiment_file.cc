@@ -205,16 +205,18 @@ void readProposals(const Config& c, RobotExperiment& e) {
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root,
                                     const std::vector<ConfigOverride>& overrides) {
   const Config c = Config::load(path).withOverrides(overrides);
-  c.allowOnly({"name",     "objects",   "arms",      "trials",          "seed",
-               "model",    "placement", "table",     "object_friction", "settle_time",
-               "approach", "grasp",     "motion",    "planning",        "physics",
-               "hand",     "judge",     "proposals", "camera",          "paper"});
+  c.allowOnly({"name",        "objects",   "arms",  "trials",          "seed",
+               "model",       "placement", "table", "object_friction", "object_properties",
+               "settle_time", "approach",  "grasp", "motion",          "planning",
+               "physics",     "hand",      "judge", "proposals",       "camera",
+               "paper"});
   RobotExperiment e;
   readPlan(c, path, project_root, e);
   RobotTrialScenario base;
   const double toward_arm = readPlacement(c, base);
   base.table_height = robotTableHeight(c, base.table_height);
   base.object_friction = c.number("object_friction", -1.0);
+  base.object_properties = readObjectProperties(c.section("object_properties"));
   base.settle_time = c.number("settle_time", base.settle_time);
   base.camera_noise = readCamera(c);
   readGrasps(c, base);

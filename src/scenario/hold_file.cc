@@ -86,8 +86,9 @@ void readMotion(const Config& c, trial::HoldScenario& s) {
 }  // namespace
 
 trial::HoldScenario parseHoldScenario(const Config& c, const std::string& project_root) {
-  c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction", "contacts",
-               "effector", "grasp", "table", "motion", "physics", "judge", "hand", "camera"});
+  c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction",
+               "object_properties", "contacts", "effector", "grasp", "table", "motion", "physics",
+               "judge", "hand", "camera"});
   trial::HoldScenario s;
   s.name = scenarioName(c);
   s.effector = scene::parseEffector(c.text("effector"));
@@ -98,6 +99,7 @@ trial::HoldScenario parseHoldScenario(const Config& c, const std::string& projec
   s.object_pose.translate(Eigen::Vector3d(xy[0], xy[1], s.table_height + 0.001));
   s.object_pose.rotate(Eigen::AngleAxisd(c.number("object_yaw", 0.0), Eigen::Vector3d::UnitZ()));
   s.object_friction = c.number("object_friction", -1.0);
+  s.object_properties = readObjectProperties(c.section("object_properties"));
   readContacts(c, s);
   s.grasp = readGrasp(c, s.effector);
   readMotion(c, s);

@@ -91,6 +91,22 @@ trial::DisturbanceSettings readDisturbance(const Config& c) {
 
 }  // namespace
 
+sim::BodyProperties readObjectProperties(const Config& c) {
+  c.allowOnly({"rolling_friction", "spinning_friction", "mass", "mass_scale"});
+  sim::BodyProperties p;
+  p.rolling_friction = c.number("rolling_friction", p.rolling_friction);
+  p.spinning_friction = c.number("spinning_friction", p.spinning_friction);
+  p.mass = c.number("mass", p.mass);
+  p.mass_scale = c.number("mass_scale", p.mass_scale);
+  for (const char* key : {"rolling_friction", "spinning_friction"})
+    if (c.has(key) && !(c.number(key) >= 0)) throw Error(c.where(key) + ": must not be negative");
+  for (const char* key : {"mass", "mass_scale"})
+    if (c.has(key) && !(c.number(key) > 0)) throw Error(c.where(key) + ": must be positive");
+  if (c.has("mass") && c.has("mass_scale"))
+    throw Error(c.where("mass_scale") + ": give the mass or its scale, not both");
+  return p;
+}
+
 trial::JudgeSettings readJudge(const Config& c) {
   c.allowOnly({"hold_time", "margin", "slip_tolerance", "contact_grace", "disturbance"});
   trial::JudgeSettings j;

@@ -11,6 +11,7 @@
 #include "core/config.h"
 #include "render/camera.h"
 #include "sim/hand_controller.h"
+#include "sim/scene.h"
 #include "sim/world_settings.h"
 #include "trial/judge.h"
 
@@ -22,6 +23,10 @@ namespace orangesim::scenario {
 // keys the caller reads itself (an experiment's per-arm physics).
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings defaults = {},
                                const std::vector<std::string>& sections = {});
+
+// object_properties: {rolling_friction, spinning_friction, mass (kg) or mass_scale}: the
+// object's properties that object_friction (lateral) does not set; none keeps the URDF's.
+sim::BodyProperties readObjectProperties(const Config& c);
 
 // judge: {hold_time, margin, slip_tolerance, contact_grace, disturbance {enabled (true when the
 // section has any key), shake_amplitude, shake_angle, shake_frequency, shake_cycles, pull_rate,

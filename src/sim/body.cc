@@ -62,6 +62,16 @@ Eigen::Vector3d Body::centerOfMass(int index) const {
       .translation();
 }
 
+void Body::scaleMass(double factor) {
+  multibody_->setBaseMass(multibody_->getBaseMass() * btScalar(factor));
+  multibody_->setBaseInertia(multibody_->getBaseInertia() * btScalar(factor));
+  for (int i = 0; i < multibody_->getNumLinks(); ++i) {
+    btMultibodyLink& link = multibody_->getLink(i);
+    link.m_mass *= btScalar(factor);
+    link.m_inertiaLocal *= btScalar(factor);
+  }
+}
+
 Eigen::Matrix3d Body::baseInertia() const {
   // Bullet integrates the root in its own base frame, where this inertia is diagonal.
   const Eigen::Matrix3d r = toEigen(multibody_->getBaseWorldTransform()).rotation();

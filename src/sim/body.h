@@ -70,6 +70,8 @@ class Body {
   Eigen::Vector3d centerOfMass(int index) const;
   // Total mass (kg).
   double mass() const;
+  // Multiplies every link's mass and inertia by `factor` (> 0): the same shape, heavier.
+  void scaleMass(double factor);
   // The root link's inertia about its centre of mass, world frame (kg m^2).
   Eigen::Matrix3d baseInertia() const;
   // A force (N) and torque (N m) on the root link's centre of mass, world frame, for the next

@@ -50,6 +50,11 @@ Body& addSceneBody(World& world, const SceneBody& d, const UrdfFile& urdf) {
   }
   for (const auto& [link, c] : d.contacts)
     body.setFriction(link.empty() ? -1 : body.linkIndex(link), c.lateral, c.rolling, c.spinning);
+  const BodyProperties& p = d.properties;
+  for (int link = -1; link < int(body.linkNames().size()) - 1; ++link)
+    body.setFriction(link, -1, p.rolling_friction, p.spinning_friction);
+  if (p.mass > 0) body.scaleMass(p.mass / body.mass());
+  if (p.mass_scale > 0) body.scaleMass(p.mass_scale);
   for (const auto& [joint, q] : d.joints)
     if (!locked.count(joint)) body.resetJoint(joint, q);
   return body;

@@ -24,6 +24,14 @@ struct SceneBox {
   Eigen::Vector4f rgba = World::woodColour();  // for pictures
 };
 
+// A body's physical properties as a scenario overrides them (the sweeps' object keys); a negative
+// value keeps the URDF's. `mass` (kg) replaces the body's total mass and `mass_scale` multiplies
+// it, each link's mass and inertia scaled alike (the shape, and so the centre of mass, stay).
+struct BodyProperties {
+  double rolling_friction = -1, spinning_friction = -1;
+  double mass = -1, mass_scale = -1;
+};
+
 struct SceneBody {
   std::string name;
   std::string urdf;              // path
@@ -38,6 +46,7 @@ struct SceneBody {
   // Overrides of the URDF's <contact> coefficients by link name ("" = root), applied after
   // lateral_friction; a negative coefficient keeps the URDF's.
   std::map<std::string, LinkContact> contacts;
+  BodyProperties properties;  // applied after lateral_friction and contacts
   // The URDF parsed already (a robot model shared by many scenes); empty: parse `urdf`.
   std::shared_ptr<const UrdfFile> parsed;
 };

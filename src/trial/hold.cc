@@ -104,6 +104,7 @@ sim::SceneDescription holdScene(const HoldScenario& sc, const std::string& proje
   d.boxes.push_back(table);
   d.bodies.push_back(
       sim::sceneBody("object", sc.object_urdf, sc.object_pose, false, sc.object_friction));
+  d.bodies.back().properties = sc.object_properties;
   sim::SceneBody effector = sim::sceneBody("effector", em.urdf, Pose::Identity(), true);
   const auto q =
       scene::mountJoints(pregraspPose(sc, em),

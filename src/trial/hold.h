@@ -28,7 +28,8 @@ struct HoldScenario {
   Eigen::Vector2d table_center{0.8, 0.0};      // m, world x and y of the top's centre
   Eigen::Vector3d table_size{1.2, 0.8, 0.04};  // m
   double table_friction = 1.0;
-  double object_friction = -1;  // lateral, overrides the URDF's when >= 0
+  double object_friction = -1;            // lateral, overrides the URDF's when >= 0
+  sim::BodyProperties object_properties;  // rolling and spinning friction, mass
   // Per-link <contact> overrides of the object's and the end effector's URDFs, applied after
   // object_friction: body ("object" or "effector") -> link name -> coefficients.
   std::map<std::string, std::map<std::string, sim::LinkContact>> contacts;

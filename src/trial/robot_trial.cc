@@ -68,6 +68,7 @@ sim::SceneDescription trialScene(const scene::RobotModel& robot, const std::stri
   d.bodies.push_back(scene::objectOnTable(scene::objectUrdfPath(root, sc.object_id), draw.xy.x(),
                                           draw.xy.y(), draw.yaw, sc.table_height,
                                           sc.object_friction));
+  d.bodies.back().properties = sc.object_properties;
   return d;
 }
 

@@ -25,6 +25,7 @@
 #include "render/depth_noise.h"
 #include "scene/robot_model.h"
 #include "sim/hand_controller.h"
+#include "sim/scene.h"
 #include "sim/world_settings.h"
 #include "trial/arm_grasp.h"
 #include "trial/feasibility.h"
@@ -38,12 +39,13 @@ struct RobotTrialScenario {
   std::string object_id = "001_chips_can";          // a folder of objects/
   scene::Effector arm = scene::Effector::kGripper;  // the arm that executes (by its effector)
   Eigen::Vector2d object_position{0.6, 0.0};        // m on the table (world x, y), before the noise
-  double position_noise = 0.03;  // m: uniform within +- this along world x and y (seeded)
-  bool random_yaw = true;        // uniform over a full turn (seeded), else object_yaw
-  double object_yaw = 0;         // rad
-  double table_height = 0.72;    // m, top surface
-  double object_friction = -1;   // lateral, overrides the URDF's when >= 0
-  double settle_time = 0.5;      // s before the camera looks
+  double position_noise = 0.03;           // m: uniform within +- this along world x and y (seeded)
+  bool random_yaw = true;                 // uniform over a full turn (seeded), else object_yaw
+  double object_yaw = 0;                  // rad
+  double table_height = 0.72;             // m, top surface
+  double object_friction = -1;            // lateral, overrides the URDF's when >= 0
+  sim::BodyProperties object_properties;  // rolling and spinning friction, mass
+  double settle_time = 0.5;               // s before the camera looks
   // The head camera's sensor errors (a structured-light sensor's, as the paper's robot had), drawn
   // anew for every trial; nullopt: the perfect rendered depth.
   std::optional<render::DepthNoise> camera_noise = render::DepthNoise{};

@@ -54,6 +54,15 @@ TEST(Body, LinksJointsAndMassFromTheUrdf) {
   EXPECT_NEAR(b.linkPose("base").translation().z(), 1.0, 1e-6);
 }
 
+TEST(Body, ScalingTheMassScalesEveryLinkAndItsInertia) {
+  World world;
+  Body& b = world.addBody(armUrdf(), poseAt(0, 0, 1), false, "arm");
+  const double before = b.baseInertia().trace();
+  b.scaleMass(2.0);
+  EXPECT_NEAR(b.mass(), 3.0, 1e-6);
+  EXPECT_NEAR(b.baseInertia().trace(), 2 * before, 1e-9);
+}
+
 TEST(Body, AResetJointMovesTheLinkAndItsBounds) {
   World world;
   Body& b = world.addBody(armUrdf(), poseAt(0, 0, 1), true, "arm");

@@ -93,5 +93,23 @@ TEST(HoldPhysics, TorsionalWarmStartingConverges) {
   EXPECT_LT(warm.solver_iterations, 12);
 }
 
+// The object's mass as a sweep sets it (object_properties): the brick at friction 0.02 hangs on
+// (Coulomb: its 28 g need 0.009 under 32 N of grip); five times heavier it needs 0.043, and slips.
+TEST(ObjectProperties, AHeavierObjectSlipsWhereTheLightOneHolds) {
+  const std::string brick = kRoot + "/experiments/hold/foam_brick_gripper.yaml";
+  const std::vector<ConfigOverride> low = {{"object_friction", "0.02"}, {"judge.hold_time", "1"}};
+  EXPECT_TRUE(runHold(loadHoldScenario(brick, kRoot, low), kRoot).held);
+  std::vector<ConfigOverride> heavy = low;
+  heavy.push_back({"object_properties.mass_scale", "5"});
+  const HoldScenario s = loadHoldScenario(brick, kRoot, heavy);
+  EXPECT_DOUBLE_EQ(s.object_properties.mass_scale, 5.0);
+  const HoldRecord r = runHold(s, kRoot);
+  EXPECT_FALSE(r.held) << r.detail;
+  // The same mass given in kilograms.
+  std::vector<ConfigOverride> kg = low;
+  kg.push_back({"object_properties.mass", "0.14"});
+  EXPECT_FALSE(runHold(loadHoldScenario(brick, kRoot, kg), kRoot).held);
+}
+
 }  // namespace
 }  // namespace orangesim::trial
