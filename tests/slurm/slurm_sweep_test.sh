@@ -83,6 +83,7 @@ print(f"slurm_sweep_test: the cluster's {len(cluster)} merged records equal the 
 PY
 
 # The same two commands shard dataset generation: two shards of a two-object set, merged.
+# shellcheck disable=SC2054  # box,cylinder is one value
 generate=(--images 2 --views 1 --objects box,cylinder --size 128 --centers 4 --angles 2 --jaws 2)
 ids="$(ORANGESIM_ROOT="$root" "$root/scripts/slurm/submit-dataset.sh" "$tmp/set" 2 --cpus 1 \
   --binary "$binary" -- "${generate[@]}")"
