@@ -205,11 +205,28 @@ void readProposals(const Config& c, RobotExperiment& e) {
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root,
                                     const std::vector<ConfigOverride>& overrides) {
   const Config c = Config::load(path).withOverrides(overrides);
-  c.allowOnly({"name",        "objects",   "arms",  "trials",          "seed",
-               "model",       "placement", "table", "object_friction", "object_properties",
-               "settle_time", "approach",  "grasp", "motion",          "planning",
-               "physics",     "hand",      "judge", "proposals",       "camera",
-               "paper"});
+  c.allowOnly({"name",
+               "objects",
+               "arms",
+               "trials",
+               "seed",
+               "model",
+               "placement",
+               "table",
+               "object_friction",
+               "object_properties",
+               "settle_time",
+               "approach",
+               "grasp",
+               "motion",
+               "planning",
+               "physics",
+               "hand",
+               "judge",
+               "proposals",
+               "camera",
+               "paper",
+               "effector_friction"});
   RobotExperiment e;
   readPlan(c, path, project_root, e);
   RobotTrialScenario base;
@@ -217,6 +234,9 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   base.table_height = robotTableHeight(c, base.table_height);
   base.object_friction = c.number("object_friction", -1.0);
   base.object_properties = readObjectProperties(c.section("object_properties"));
+  base.effector_friction = c.number("effector_friction", -1.0);
+  if (c.has("effector_friction") && !(base.effector_friction >= 0))
+    throw Error(c.where("effector_friction") + ": must not be negative");
   base.settle_time = c.number("settle_time", base.settle_time);
   base.camera_noise = readCamera(c);
   readGrasps(c, base);

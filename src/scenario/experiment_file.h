@@ -36,7 +36,8 @@ struct RobotExperiment {
 // name, objects (ids under objects/), arms (left/gripper, right/hand), trials, seed, model (a
 // folder, relative to the file), placement {position [x, y], toward_arm, noise, yaw (rad, or
 // "random")}, table {height}, object_friction, object_properties {rolling_friction,
-// spinning_friction, mass or mass_scale}, settle_time, approach {along: ray, axis, normal
+// spinning_friction, mass or mass_scale}, effector_friction (the executing effector's grasping
+// links' lateral coefficient), settle_time, approach {along: ray, axis, normal
 // or side; speed}, grasp {left|right: {pregrasp, min_pregrasp, descent, pad_reach, clearance,
 // approach, opening_margin, side_clearance, side_height, side_centring, low_pitch, low_clearance,
 // low_from_above, palm_shift, thumb_shift, min_centre_height}}, motion {close_time, lift,

@@ -87,8 +87,8 @@ void readMotion(const Config& c, trial::HoldScenario& s) {
 
 trial::HoldScenario parseHoldScenario(const Config& c, const std::string& project_root) {
   c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction",
-               "object_properties", "contacts", "effector", "grasp", "table", "motion", "physics",
-               "judge", "hand", "camera"});
+               "object_properties", "effector_friction", "contacts", "effector", "grasp", "table",
+               "motion", "physics", "judge", "hand", "camera"});
   trial::HoldScenario s;
   s.name = scenarioName(c);
   s.effector = scene::parseEffector(c.text("effector"));
@@ -100,6 +100,9 @@ trial::HoldScenario parseHoldScenario(const Config& c, const std::string& projec
   s.object_pose.rotate(Eigen::AngleAxisd(c.number("object_yaw", 0.0), Eigen::Vector3d::UnitZ()));
   s.object_friction = c.number("object_friction", -1.0);
   s.object_properties = readObjectProperties(c.section("object_properties"));
+  s.effector_friction = c.number("effector_friction", -1.0);
+  if (c.has("effector_friction") && !(s.effector_friction >= 0))
+    throw Error(c.where("effector_friction") + ": must not be negative");
   readContacts(c, s);
   s.grasp = readGrasp(c, s.effector);
   readMotion(c, s);

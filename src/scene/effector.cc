@@ -33,4 +33,10 @@ bool isEffectorLink(Effector e, const std::string& link) {
              : link.rfind("hand_", 0) == 0;
 }
 
+void setEffectorFriction(Effector e, const std::vector<std::string>& links, double lateral,
+                         std::map<std::string, sim::LinkContact>& contacts) {
+  for (const std::string& link : links)
+    if (isEffectorLink(e, link)) contacts[link].lateral = lateral;
+}
+
 }  // namespace orangesim::scene

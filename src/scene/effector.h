@@ -4,9 +4,13 @@
 // arm and the underactuated hand on its right, so an Effector also names an arm.
 #pragma once
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include "sim/urdf_loader.h"
 
 namespace orangesim::scene {
 
@@ -33,5 +37,11 @@ Eigen::Vector3d approachAxis(Effector e);
 // Whether `link` is part of the effector that grasps: the gripper's fingers; the hand's palm,
 // thumb and fingers (a power grasp closes with the palm on the object).
 bool isEffectorLink(Effector e, const std::string& link);
+
+// Sets the lateral friction of every link of `links` that isEffectorLink(e, ...) says grasps, in
+// `contacts` (a SceneBody's per-link overrides), other coefficients kept: the pads' or the
+// phalanges' friction as a scenario sets it.
+void setEffectorFriction(Effector e, const std::vector<std::string>& links, double lateral,
+                         std::map<std::string, sim::LinkContact>& contacts);
 
 }  // namespace orangesim::scene

@@ -120,6 +120,12 @@ sim::SceneDescription holdScene(const HoldScenario& sc, const std::string& proje
     const auto it = sc.contacts.find(b.name);
     if (it != sc.contacts.end()) b.contacts = it->second;
   }
+  if (sc.effector_friction >= 0) {
+    const sim::UrdfFile urdf = sim::loadUrdf(em.urdf);  // kept alive while its links are read
+    std::vector<std::string> links;
+    for (const auto& [name, link] : urdf.model->links_) links.push_back(name);
+    scene::setEffectorFriction(sc.effector, links, sc.effector_friction, d.bodies.back().contacts);
+  }
   return d;
 }
 

@@ -30,6 +30,9 @@ struct HoldScenario {
   double table_friction = 1.0;
   double object_friction = -1;            // lateral, overrides the URDF's when >= 0
   sim::BodyProperties object_properties;  // rolling and spinning friction, mass
+  // The grasping links' lateral friction (pads; palm and phalanges), overriding the URDF's and
+  // `contacts` when >= 0. Bullet multiplies it with the object's.
+  double effector_friction = -1;
   // Per-link <contact> overrides of the object's and the end effector's URDFs, applied after
   // object_friction: body ("object" or "effector") -> link name -> coefficients.
   std::map<std::string, std::map<std::string, sim::LinkContact>> contacts;

@@ -69,6 +69,11 @@ sim::SceneDescription trialScene(const scene::RobotModel& robot, const std::stri
                                           draw.xy.y(), draw.yaw, sc.table_height,
                                           sc.object_friction));
   d.bodies.back().properties = sc.object_properties;
+  if (sc.effector_friction >= 0) {
+    std::vector<std::string> links;
+    for (const auto& [name, link] : robot.urdf().model->links_) links.push_back(name);
+    scene::setEffectorFriction(sc.arm, links, sc.effector_friction, d.bodies.front().contacts);
+  }
   return d;
 }
 

@@ -95,7 +95,7 @@ TEST(HoldPhysics, TorsionalWarmStartingConverges) {
 
 // The object's mass as a sweep sets it (object_properties): the brick at friction 0.02 hangs on
 // (Coulomb: its 28 g need 0.009 under 32 N of grip); five times heavier it needs 0.043, and slips.
-TEST(ObjectProperties, AHeavierObjectSlipsWhereTheLightOneHolds) {
+TEST(ObjectProperties, AHeavierObjectOrSlipperierPadsSlipWhereTheLightOneHolds) {
   const std::string brick = kRoot + "/experiments/hold/foam_brick_gripper.yaml";
   const std::vector<ConfigOverride> low = {{"object_friction", "0.02"}, {"judge.hold_time", "1"}};
   EXPECT_TRUE(runHold(loadHoldScenario(brick, kRoot, low), kRoot).held);
@@ -105,6 +105,10 @@ TEST(ObjectProperties, AHeavierObjectSlipsWhereTheLightOneHolds) {
   EXPECT_DOUBLE_EQ(s.object_properties.mass_scale, 5.0);
   const HoldRecord r = runHold(s, kRoot);
   EXPECT_FALSE(r.held) << r.detail;
+  // The pads' friction multiplies the object's: at 0.2 the contact's is 0.004, and it slips.
+  std::vector<ConfigOverride> pads = low;
+  pads.push_back({"effector_friction", "0.2"});
+  EXPECT_FALSE(runHold(loadHoldScenario(brick, kRoot, pads), kRoot).held);
   // The same mass given in kilograms.
   std::vector<ConfigOverride> kg = low;
   kg.push_back({"object_properties.mass", "0.14"});
