@@ -200,33 +200,37 @@ void readProposals(const Config& c, RobotExperiment& e) {
   if (p.border < 0) throw Error(section.where("border") + ": must be at least 0 pixels");
 }
 
+// The experiment file's top-level keys.
+const std::vector<std::string> kExperimentKeys = {"name",
+                                                  "objects",
+                                                  "arms",
+                                                  "trials",
+                                                  "seed",
+                                                  "model",
+                                                  "placement",
+                                                  "table",
+                                                  "object_friction",
+                                                  "object_properties",
+                                                  "settle_time",
+                                                  "approach",
+                                                  "grasp",
+                                                  "motion",
+                                                  "planning",
+                                                  "physics",
+                                                  "hand",
+                                                  "judge",
+                                                  "proposals",
+                                                  "camera",
+                                                  "paper",
+                                                  "effector_friction",
+                                                  "gripper_force"};
+
 }  // namespace
 
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root,
                                     const std::vector<ConfigOverride>& overrides) {
   const Config c = Config::load(path).withOverrides(overrides);
-  c.allowOnly({"name",
-               "objects",
-               "arms",
-               "trials",
-               "seed",
-               "model",
-               "placement",
-               "table",
-               "object_friction",
-               "object_properties",
-               "settle_time",
-               "approach",
-               "grasp",
-               "motion",
-               "planning",
-               "physics",
-               "hand",
-               "judge",
-               "proposals",
-               "camera",
-               "paper",
-               "effector_friction"});
+  c.allowOnly(kExperimentKeys);
   RobotExperiment e;
   readPlan(c, path, project_root, e);
   RobotTrialScenario base;
@@ -235,6 +239,9 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   base.object_friction = c.number("object_friction", -1.0);
   base.object_properties = readObjectProperties(c.section("object_properties"));
   base.effector_friction = c.number("effector_friction", -1.0);
+  base.gripper_force = c.number("gripper_force", -1.0);
+  if (c.has("gripper_force") && !(base.gripper_force > 0))
+    throw Error(c.where("gripper_force") + ": must be positive (N per finger)");
   if (c.has("effector_friction") && !(base.effector_friction >= 0))
     throw Error(c.where("effector_friction") + ": must not be negative");
   base.settle_time = c.number("settle_time", base.settle_time);

@@ -37,11 +37,11 @@ struct RobotExperiment {
 // folder, relative to the file), placement {position [x, y], toward_arm, noise, yaw (rad, or
 // "random")}, table {height}, object_friction, object_properties {rolling_friction,
 // spinning_friction, mass or mass_scale}, effector_friction (the executing effector's grasping
-// links' lateral coefficient), settle_time, approach {along: ray, axis, normal
-// or side; speed}, grasp {left|right: {pregrasp, min_pregrasp, descent, pad_reach, clearance,
-// approach, opening_margin, side_clearance, side_height, side_centring, low_pitch, low_clearance,
-// low_from_above, palm_shift, thumb_shift, min_centre_height}}, motion {close_time, lift,
-// lift_speed, speed_fraction}, planning {planner, time_limit, resolution, simplify, margin,
+// links' lateral coefficient), gripper_force (N per finger), settle_time, approach {along: ray,
+// axis, normal or side; speed}, grasp {left|right: {pregrasp, min_pregrasp, descent, pad_reach,
+// clearance, approach, opening_margin, side_clearance, side_height, side_centring, low_pitch,
+// low_clearance, low_from_above, palm_shift, thumb_shift, min_centre_height}}, motion {close_time,
+// lift, lift_speed, speed_fraction}, planning {planner, time_limit, resolution, simplify, margin,
 // other_arm, check_all}, physics (both arms, then under left: or right: one arm's own; the right
 // arm's step is 1 ms unless given), hand, judge, proposals {per_bin, min_distance, border
 // (network pixels)}, camera {noise (on unless false), baseline, disparity_sigma, disparity_step,

@@ -87,8 +87,8 @@ void readMotion(const Config& c, trial::HoldScenario& s) {
 
 trial::HoldScenario parseHoldScenario(const Config& c, const std::string& project_root) {
   c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction",
-               "object_properties", "effector_friction", "contacts", "effector", "grasp", "table",
-               "motion", "physics", "judge", "hand", "camera"});
+               "object_properties", "effector_friction", "gripper_force", "contacts", "effector",
+               "grasp", "table", "motion", "physics", "judge", "hand", "camera"});
   trial::HoldScenario s;
   s.name = scenarioName(c);
   s.effector = scene::parseEffector(c.text("effector"));
@@ -101,6 +101,9 @@ trial::HoldScenario parseHoldScenario(const Config& c, const std::string& projec
   s.object_friction = c.number("object_friction", -1.0);
   s.object_properties = readObjectProperties(c.section("object_properties"));
   s.effector_friction = c.number("effector_friction", -1.0);
+  s.gripper_force = c.number("gripper_force", -1.0);
+  if (c.has("gripper_force") && !(s.gripper_force > 0))
+    throw Error(c.where("gripper_force") + ": must be positive (N per finger)");
   if (c.has("effector_friction") && !(s.effector_friction >= 0))
     throw Error(c.where("effector_friction") + ": must not be negative");
   readContacts(c, s);

@@ -16,7 +16,7 @@ namespace orangesim::scenario {
 // A free end effector's hold: name, object (an id under project_root/objects/ or a path to a
 // URDF, relative to the file), object_position [x, y], object_yaw, object_friction,
 // object_properties {rolling_friction, spinning_friction, mass or mass_scale}, effector_friction
-// (the grasping links' lateral coefficient), contacts
+// (the grasping links' lateral coefficient), gripper_force (N per finger), contacts
 // {object/LINK or effector/LINK: {lateral, rolling, spinning}}, effector (gripper or hand),
 // grasp {position, approach, axis}, table {height, center, size, friction}, motion {pregrasp,
 // approach_speed, opening, close_time, lift, lift_speed}, physics, judge, hand. Throws Error

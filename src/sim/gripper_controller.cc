@@ -82,7 +82,7 @@ void ParallelGripperController::update(double dt) {
     const double v = closing_ ? -joints[k]->velocity
                               : std::clamp(kPositionGain * (target_ - q), -joints[k]->velocity,
                                            joints[k]->velocity);
-    motors_[k]->setTarget(v, joints[k]->effort * dt);
+    motors_[k]->setTarget(v, (force_limit_ > 0 ? force_limit_ : joints[k]->effort) * dt);
   }
 }
 

@@ -22,6 +22,9 @@ class ParallelGripperController {
   ParallelGripperController(const ParallelGripperController&) = delete;
   ParallelGripperController& operator=(const ParallelGripperController&) = delete;
 
+  // Each finger's motor pushes with at most `newtons` instead of its joint's URDF effort (a
+  // scenario's gripper_force); <= 0 goes back to the URDF's.
+  void setForceLimit(double newtons) { force_limit_ = newtons; }
   // Moves both fingers to `per_finger` metres from the centre (position control).
   void open(double per_finger);
   // Closes at the joints' velocity limit; once the fingers meet resistance each pushes with at
@@ -44,6 +47,7 @@ class ParallelGripperController {
   btMultiBodyGearConstraint* gear_;
   bool closing_ = false;
   double target_ = 0;
+  double force_limit_ = -1;  // N per finger; <= 0: the URDF's effort
   double last_dt_ = 0;
   int pre_step_ = -1;
 };

@@ -30,6 +30,7 @@ Fingers openFingers(const HoldScenario& sc, sim::World& world, sim::Body& effect
   if (sc.effector == Effector::kGripper) {
     f.gripper = std::make_unique<sim::ParallelGripperController>(
         world, effector, scene::kLeftFingerJoint, scene::kRightFingerJoint);
+    f.gripper->setForceLimit(sc.gripper_force);
     f.gripper->open(sc.gripper_opening);
   } else {
     f.hand = std::make_unique<sim::UnderactuatedHandController>(

@@ -33,6 +33,7 @@ struct HoldScenario {
   // The grasping links' lateral friction (pads; palm and phalanges), overriding the URDF's and
   // `contacts` when >= 0. Bullet multiplies it with the object's.
   double effector_friction = -1;
+  double gripper_force = -1;  // N per finger motor, over the URDF's effort when > 0
   // Per-link <contact> overrides of the object's and the end effector's URDFs, applied after
   // object_friction: body ("object" or "effector") -> link name -> coefficients.
   std::map<std::string, std::map<std::string, sim::LinkContact>> contacts;

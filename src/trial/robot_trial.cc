@@ -112,6 +112,7 @@ struct RobotTrials::Stages {
     std::optional<sim::ParallelGripperController> gripper;
     if (moves(Effector::kGripper))
       gripper.emplace(world, robot, scene::kLeftFingerJoint, scene::kRightFingerJoint);
+    if (gripper) gripper->setForceLimit(sc.gripper_force);
     world.stepFor(sc.settle_time);
   }
 
@@ -234,6 +235,7 @@ struct RobotTrials::Stages {
     const double per_finger = std::clamp(c.opening / 2, 0.0, scene::kGripperStroke);
     if (arm == Effector::kGripper)
       gripper.emplace(world, robot, scene::kLeftFingerJoint, scene::kRightFingerJoint);
+    if (gripper) gripper->setForceLimit(sc.gripper_force);
     // Under the left arm's trials the hand stays open (locked, or its springs hold it open).
     std::optional<sim::UnderactuatedHandController> hand;
     if (moves(Effector::kHand))

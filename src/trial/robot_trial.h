@@ -48,7 +48,8 @@ struct RobotTrialScenario {
   // The executing effector's grasping links' lateral friction (the pads; the palm and the
   // phalanges), overriding the URDF's when >= 0. Bullet multiplies it with the object's.
   double effector_friction = -1;
-  double settle_time = 0.5;  // s before the camera looks
+  double gripper_force = -1;  // N per finger motor of the gripper, over the URDF's when > 0
+  double settle_time = 0.5;   // s before the camera looks
   // The head camera's sensor errors (a structured-light sensor's, as the paper's robot had), drawn
   // anew for every trial; nullopt: the perfect rendered depth.
   std::optional<render::DepthNoise> camera_noise = render::DepthNoise{};

@@ -95,7 +95,7 @@ TEST(HoldPhysics, TorsionalWarmStartingConverges) {
 
 // The object's mass as a sweep sets it (object_properties): the brick at friction 0.02 hangs on
 // (Coulomb: its 28 g need 0.009 under 32 N of grip); five times heavier it needs 0.043, and slips.
-TEST(ObjectProperties, AHeavierObjectOrSlipperierPadsSlipWhereTheLightOneHolds) {
+TEST(ObjectProperties, AHeavierObjectSlipperierPadsOrAWeakerGripSlipWhereTheLightOneHolds) {
   const std::string brick = kRoot + "/experiments/hold/foam_brick_gripper.yaml";
   const std::vector<ConfigOverride> low = {{"object_friction", "0.02"}, {"judge.hold_time", "1"}};
   EXPECT_TRUE(runHold(loadHoldScenario(brick, kRoot, low), kRoot).held);
@@ -109,6 +109,11 @@ TEST(ObjectProperties, AHeavierObjectOrSlipperierPadsSlipWhereTheLightOneHolds) 
   std::vector<ConfigOverride> pads = low;
   pads.push_back({"effector_friction", "0.2"});
   EXPECT_FALSE(runHold(loadHoldScenario(brick, kRoot, pads), kRoot).held);
+  // A weaker grip: 2 N a finger at 0.05 carries 0.2 N against the brick's 0.27 N weight.
+  std::vector<ConfigOverride> weak = {{"object_friction", "0.05"}, {"judge.hold_time", "1"}};
+  EXPECT_TRUE(runHold(loadHoldScenario(brick, kRoot, weak), kRoot).held);
+  weak.push_back({"gripper_force", "2"});
+  EXPECT_FALSE(runHold(loadHoldScenario(brick, kRoot, weak), kRoot).held);
   // The same mass given in kilograms.
   std::vector<ConfigOverride> kg = low;
   kg.push_back({"object_properties.mass", "0.14"});
