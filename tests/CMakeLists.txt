@@ -21,6 +21,7 @@ orangesim_test(core_test
   SOURCES core/progress_test.cc core/table_test.cc core/rng_test.cc core/config_test.cc
           core/worker_pool_test.cc core/atomic_file_test.cc core/clock_test.cc core/error_test.cc
           core/log_test.cc core/pose_test.cc core/units_test.cc core/jsonl_test.cc
+          core/text_file_test.cc
   LIBS orangesim::core)
 
 orangesim_test(grasp_test
@@ -36,6 +37,7 @@ orangesim_test(sim_test
           sim/joint_controller_test.cc sim/gripper_controller_test.cc
           sim/hand_controller_test.cc sim/body_test.cc sim/bullet_convert_test.cc
           sim/scene_test.cc sim/world_settings_test.cc sim/ycb_object_test.cc sim/solver_rows_test.cc
+          sim/urdf_edit_test.cc
   LIBS orangesim::sim)
 
 orangesim_test(plan_test
@@ -64,7 +66,7 @@ orangesim_test(orange_training_test
 
 orangesim_test(scene_test
   SOURCES scene/robot_model_test.cc scene/robot_scene_test.cc scene/robot_view_test.cc
-          scene/effector_test.cc scene/free_effector_test.cc
+          scene/effector_test.cc scene/free_effector_test.cc scene/morphology_test.cc
   LIBS orangesim::scene orangesim::render
   LABEL slow)
 
@@ -73,7 +75,7 @@ orangesim_test(trial_test
           trial/placement_test.cc trial/arm_grasp_test.cc trial/arm_motion_test.cc
           trial/execution_test.cc trial/judge_test.cc trial/perception_test.cc
           trial/pictures_test.cc trial/feasibility_test.cc trial/grasp_quality_test.cc
-          trial/disturbance_test.cc
+          trial/disturbance_test.cc trial/variants_test.cc
   LIBS orangesim::trial orangesim::scenario orangesim::proposers
   LABEL slow)
 

@@ -10,6 +10,7 @@
 #include "scenario/hold_file.h"
 #include "scenario/records.h"
 #include "scene/robot_model.h"
+#include "trial/variants.h"
 
 namespace orangesim::cli {
 namespace {
@@ -20,6 +21,7 @@ struct HoldArgs {
   double friction = -1;
   double perturb = 0;
   bool trace = false;
+  std::string variants = "results/variants";
   OverrideFlags sets;
 };
 
@@ -45,6 +47,7 @@ void runHoldCommand(const HoldArgs& a) {
     trial::HoldScenario s = scenario::parseHoldScenario(c, a.root);
     if (a.friction >= 0) s.object_friction = a.friction;
     s.trace = a.trace;
+    trial::useVariants(s, a.root, a.variants);
     const std::vector<Pose> grasps =
         a.perturb > 0 ? trial::perturbedGrasps(s.grasp, a.perturb) : std::vector<Pose>{s.grasp};
     int held = 0;
@@ -56,6 +59,8 @@ void runHoldCommand(const HoldArgs& a) {
       nlohmann::json j = scenario::toJson(r);
       j["scenario"] = s.name;
       j["effector"] = scene::toString(s.effector);
+      if (!s.effector_variant.empty()) j["effector_urdf"] = s.effector_variant;
+      if (!s.object_variant.empty()) j["object_urdf"] = s.object_variant;
       const Eigen::Vector3d offset = grasp.translation() - s.grasp.translation();
       if (a.perturb > 0) j["grasp_offset_m"] = {offset.x(), offset.y(), offset.z()};
       std::cout << j.dump() << std::endl;
@@ -86,6 +91,9 @@ void addHoldCommand(CLI::App& app) {
                   "also run the grasp moved this far (m) along +-x, +-y, +-z: 7 holds, robustness")
       ->check(CLI::Range(0.0, 0.05));
   sub->add_flag("--trace", args->trace, "log each phase: object displacement and what touches it");
+  sub->add_option("--variants", args->variants,
+                  "folder for the URDFs that a morphology or an object scale make")
+      ->capture_default_str();
   args->sets.add(*sub);
   sub->callback([args] { runHoldCommand(*args); });
 }

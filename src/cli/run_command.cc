@@ -42,8 +42,8 @@ void runRunCommand(const RunArgs& a) {
   o.images = !a.no_images;
   o.trace = a.trace;
   log().info("run {}: model {}", e.name, model);
-  const experiment::RobotRunSummary s =
-      experiment::runRobotExperiment(e, a.root, o, [&] { return proposers::loadPerBinProposer(model, e.proposals); });
+  const experiment::RobotRunSummary s = experiment::runRobotExperiment(
+      e, a.root, o, [&] { return proposers::loadPerBinProposer(model, e.proposals); });
   const std::string md = experiment::summaryMarkdown(e, s);
   writeFileAtomically(o.out + "/summary.md", md);
   writeFileAtomically(o.out + "/summary.csv", experiment::summaryCsv(e, s));

@@ -1,4 +1,5 @@
 orangesim_library(core
-  SOURCES atomic_file.cc error.cc jsonl.cc log.cc progress.cc config.cc table.cc worker_pool.cc
+  SOURCES atomic_file.cc error.cc jsonl.cc log.cc progress.cc config.cc table.cc text_file.cc
+          worker_pool.cc
   PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads yaml-cpp
          nlohmann_json::nlohmann_json)

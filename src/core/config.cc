@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace orangesim {
 
@@ -25,13 +26,7 @@ Config Config::parse(const std::string& text, const std::string& origin) {
   return c;
 }
 
-Config Config::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw fileError(path, 0, "cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
-}
+Config Config::load(const std::string& path) { return parse(readTextFile(path), path); }
 
 ConfigOverride parseOverride(const std::string& text) {
   const std::size_t eq = text.find('=');

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/progress.h"
+#include "core/text_file.h"
 #include "core/units.h"
 #include "core/worker_pool.h"
 #include "dataset/annotation_trial.h"
@@ -228,9 +229,7 @@ grasp::GraspRect jitteredRect(const grasp::GraspRect& rect, double depth_m, doub
 }
 
 std::uint64_t imageSeed(std::uint64_t seed, const std::string& image) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : image) h = (h ^ c) * 1099511628211ull;
-  return h ^ (seed * 0x9E3779B97F4A7C15ull);
+  return fnv1a(image, 1469598103934665603ull) ^ (seed * 0x9E3779B97F4A7C15ull);
 }
 
 ConfirmSummary confirmDataset(const ConfirmOptions& o, const std::string& root) {

@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/jsonl.h"
+#include "core/text_file.h"
 
 namespace orangesim::dataset {
 
@@ -20,20 +21,13 @@ using json = nlohmann::json;
 
 namespace {
 
-std::string readWhole(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // A shard's options without its shard (and the whole set's image count, which it records).
 json shardOptions(const std::string& shard, int* images = nullptr) {
   const fs::path path = fs::path(shard) / "generation.json";
   if (!fs::exists(path)) throw Error(path.string() + ": no generation.json (not a generated set)");
   json j;
   try {
-    j = json::parse(readWhole(path));
+    j = json::parse(readTextFile(path));
   } catch (const json::exception& e) {
     throw Error(path.string() + ": unreadable (" + e.what() + ")");
   }
@@ -61,7 +55,7 @@ void planShard(const std::string& shard, Plan& plan) {
     const fs::path rel = fs::relative(entry.path(), shard);
     if (rel.parent_path().empty()) continue;  // generation.json, the log: merged below
     const auto [it, fresh] = plan.files.emplace(rel, entry.path());
-    if (!fresh && readWhole(it->second) != readWhole(entry.path()))
+    if (!fresh && readTextFile(it->second) != readTextFile(entry.path()))
       throw Error(fmt::format("dataset merge: {} differs between {} and {}", rel.string(),
                               it->second.string(), entry.path().string()));
   }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -18,6 +19,7 @@
 #include "grasp/image_io.h"
 #include "scene/robot_model.h"
 #include "trial/robot_trial.h"
+#include "trial/variants.h"
 
 namespace orangesim::experiment {
 
@@ -125,9 +127,13 @@ RobotRunSummary runRobotExperiment(const scenario::RobotExperiment& e, const std
 
   std::ofstream out(trials_path, std::ios::app);
   if (!out) throw Error(trials_path + ": cannot write");
-  // The robot model is parsed once, here; every worker inherits it. The proposer and the
-  // cameras are each worker's, made after the fork.
-  const auto robot = std::make_shared<const scene::RobotModel>(root);
+  // The robot model (the shipped one, or the variant of the experiment's morphology, written
+  // beside the results with the objects' scaled variants) is parsed once, here; every worker
+  // inherits it. The proposer and the cameras are each worker's, made after the fork.
+  const std::string variants = o.out + "/variants";
+  const auto robot = trial::robotVariant(e.morphology, root, variants);
+  std::map<Effector, trial::RobotTrialScenario> scenarios = e.scenarios;
+  for (auto& [arm, sc] : scenarios) trial::useObjectVariants(sc, e.objects, root, variants);
   std::unique_ptr<trial::RobotTrials> runner;
   WorkerPool pool;
   pool.jobs = summary.jobs;
@@ -136,7 +142,7 @@ RobotRunSummary runRobotExperiment(const scenario::RobotExperiment& e, const std
   };
   auto work = [&](int index) {
     const TrialSlot& s = slots[std::size_t(index)];
-    trial::RobotTrialScenario sc = e.scenarios.at(s.arm);
+    trial::RobotTrialScenario sc = scenarios.at(s.arm);
     sc.object_id = s.object;
     sc.trace = o.trace;
     trial::TrialImages images;

@@ -223,7 +223,8 @@ const std::vector<std::string> kExperimentKeys = {"name",
                                                   "camera",
                                                   "paper",
                                                   "effector_friction",
-                                                  "gripper_force"};
+                                                  "gripper_force",
+                                                  "morphology"};
 
 }  // namespace
 
@@ -237,7 +238,10 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   const double toward_arm = readPlacement(c, base);
   base.table_height = robotTableHeight(c, base.table_height);
   base.object_friction = c.number("object_friction", -1.0);
-  base.object_properties = readObjectProperties(c.section("object_properties"));
+  const ObjectProperties object = readObjectProperties(c.section("object_properties"));
+  base.object_properties = object.body;
+  base.object_scale = object.scale;
+  e.morphology = readMorphology(c.section("morphology"));
   base.effector_friction = c.number("effector_friction", -1.0);
   base.gripper_force = c.number("gripper_force", -1.0);
   if (c.has("gripper_force") && !(base.gripper_force > 0))

@@ -11,6 +11,7 @@
 #include "core/config.h"
 #include "grasp/decode.h"
 #include "scene/effector.h"
+#include "scene/morphology.h"
 #include "trial/robot_trial.h"
 
 namespace orangesim::scenario {
@@ -31,22 +32,26 @@ struct RobotExperiment {
   // The paper's successes per arm and object (in `objects` order), of paper_trials each.
   std::map<scene::Effector, std::vector<int>> paper;
   int paper_trials = 0;
+  // The effectors' morphology: the robot's URDF changed at run time (trial::robotVariant).
+  scene::Morphology morphology;
 };
 
 // name, objects (ids under objects/), arms (left/gripper, right/hand), trials, seed, model (a
 // folder, relative to the file), placement {position [x, y], toward_arm, noise, yaw (rad, or
 // "random")}, table {height}, object_friction, object_properties {rolling_friction,
-// spinning_friction, mass or mass_scale}, effector_friction (the executing effector's grasping
-// links' lateral coefficient), gripper_force (N per finger), settle_time, approach {along: ray,
-// axis, normal or side; speed}, grasp {left|right: {pregrasp, min_pregrasp, descent, pad_reach,
-// clearance, approach, opening_margin, side_clearance, side_height, side_centring, low_pitch,
-// low_clearance, low_from_above, palm_shift, thumb_shift, min_centre_height}}, motion {close_time,
-// lift, lift_speed, speed_fraction}, planning {planner, time_limit, resolution, simplify, margin,
-// other_arm, check_all}, physics (both arms, then under left: or right: one arm's own; the right
-// arm's step is 1 ms unless given), hand, judge, proposals {per_bin, min_distance, border
-// (network pixels)}, camera {noise (on unless false), baseline, disparity_sigma, disparity_step,
-// edge_jump, edge_width, dropout}, and paper {trials, left: [...], right: [...]} (successes per
-// object, in the objects' order). Throws Error naming file,
+// spinning_friction, mass or mass_scale, scale}, effector_friction (the executing effector's
+// grasping links' lateral coefficient), gripper_force (N per finger), settle_time, approach {along:
+// ray, axis, normal or side; speed}, grasp {left|right: {pregrasp, min_pregrasp, descent,
+// pad_reach, clearance, approach, opening_margin, side_clearance, side_height, side_centring,
+// low_pitch, low_clearance, low_from_above, palm_shift, thumb_shift, min_centre_height}}, motion
+// {close_time, lift, lift_speed, speed_fraction}, planning {planner, time_limit, resolution,
+// simplify, margin, other_arm, check_all}, physics (both arms, then under left: or right: one arm's
+// own; the right arm's step is 1 ms unless given), hand, judge, proposals {per_bin, min_distance,
+// border (network pixels)}, camera {noise (on unless false), baseline, disparity_sigma,
+// disparity_step, edge_jump, edge_width, dropout}, and paper {trials, left: [...], right: [...]}
+// (successes per object, in the objects' order), and morphology {gripper {pad_width, pad_length,
+// stroke}, hand {phalanx_scale, fingers, palm_width}}: the robot's URDF changed at run time (as
+// object_properties.scale changes the objects'; scenario/readers.h). Throws Error naming file,
 // line and key. `overrides` (run --set) replace or add values before anything is read, and are
 // checked like the file's own.
 RobotExperiment loadRobotExperiment(const std::string& path, const std::string& project_root,

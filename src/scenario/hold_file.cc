@@ -88,7 +88,7 @@ void readMotion(const Config& c, trial::HoldScenario& s) {
 trial::HoldScenario parseHoldScenario(const Config& c, const std::string& project_root) {
   c.allowOnly({"name", "object", "object_position", "object_yaw", "object_friction",
                "object_properties", "effector_friction", "gripper_force", "contacts", "effector",
-               "grasp", "table", "motion", "physics", "judge", "hand", "camera"});
+               "grasp", "table", "motion", "physics", "judge", "hand", "camera", "morphology"});
   trial::HoldScenario s;
   s.name = scenarioName(c);
   s.effector = scene::parseEffector(c.text("effector"));
@@ -99,7 +99,10 @@ trial::HoldScenario parseHoldScenario(const Config& c, const std::string& projec
   s.object_pose.translate(Eigen::Vector3d(xy[0], xy[1], s.table_height + 0.001));
   s.object_pose.rotate(Eigen::AngleAxisd(c.number("object_yaw", 0.0), Eigen::Vector3d::UnitZ()));
   s.object_friction = c.number("object_friction", -1.0);
-  s.object_properties = readObjectProperties(c.section("object_properties"));
+  const ObjectProperties object = readObjectProperties(c.section("object_properties"));
+  s.object_properties = object.body;
+  s.object_scale = object.scale;
+  s.morphology = readMorphology(c.section("morphology"));
   s.effector_friction = c.number("effector_friction", -1.0);
   s.gripper_force = c.number("gripper_force", -1.0);
   if (c.has("gripper_force") && !(s.gripper_force > 0))

@@ -18,9 +18,9 @@ namespace orangesim::scenario {
 // object_properties {rolling_friction, spinning_friction, mass or mass_scale}, effector_friction
 // (the grasping links' lateral coefficient), gripper_force (N per finger), contacts
 // {object/LINK or effector/LINK: {lateral, rolling, spinning}}, effector (gripper or hand),
-// grasp {position, approach, axis}, table {height, center, size, friction}, motion {pregrasp,
-// approach_speed, opening, close_time, lift, lift_speed}, physics, judge, hand. Throws Error
-// naming file, line and key (or the `--set` key of an override).
+// morphology (scenario/readers.h), grasp {position, approach, axis}, table {height, center, size,
+// friction}, motion {pregrasp, approach_speed, opening, close_time, lift, lift_speed}, physics,
+// judge, hand. Throws Error naming file, line and key (or the `--set` key of an override).
 trial::HoldScenario loadHoldScenario(const std::string& path, const std::string& project_root,
                                      const std::vector<ConfigOverride>& overrides = {});
 trial::HoldScenario parseHoldScenario(const Config& c, const std::string& project_root);

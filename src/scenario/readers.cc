@@ -91,9 +91,13 @@ trial::DisturbanceSettings readDisturbance(const Config& c) {
 
 }  // namespace
 
-sim::BodyProperties readObjectProperties(const Config& c) {
-  c.allowOnly({"rolling_friction", "spinning_friction", "mass", "mass_scale"});
-  sim::BodyProperties p;
+ObjectProperties readObjectProperties(const Config& c) {
+  c.allowOnly({"rolling_friction", "spinning_friction", "mass", "mass_scale", "scale"});
+  ObjectProperties out;
+  out.scale = c.number("scale", 1.0);
+  if (!(out.scale >= 0.2 && out.scale <= 5.0))
+    throw Error(c.where("scale") + ": must lie in [0.2, 5]");
+  sim::BodyProperties& p = out.body;
   p.rolling_friction = c.number("rolling_friction", p.rolling_friction);
   p.spinning_friction = c.number("spinning_friction", p.spinning_friction);
   p.mass = c.number("mass", p.mass);
@@ -104,7 +108,39 @@ sim::BodyProperties readObjectProperties(const Config& c) {
     if (c.has(key) && !(c.number(key) > 0)) throw Error(c.where(key) + ": must be positive");
   if (c.has("mass") && c.has("mass_scale"))
     throw Error(c.where("mass_scale") + ": give the mass or its scale, not both");
-  return p;
+  return out;
+}
+
+scene::Morphology readMorphology(const Config& c) {
+  c.allowOnly({"gripper", "hand"});
+  scene::Morphology m;
+  const Config g = c.section("gripper");
+  g.allowOnly({"pad_width", "pad_length", "stroke"});
+  const std::pair<const char*, std::optional<double>*> gripper[] = {
+      {"pad_width", &m.gripper.pad_width},
+      {"pad_length", &m.gripper.pad_length},
+      {"stroke", &m.gripper.stroke}};
+  for (const auto& [key, value] : gripper)
+    if (g.has(key)) *value = g.number(key);
+  const Config h = c.section("hand");
+  h.allowOnly({"phalanx_scale", "fingers", "palm_width"});
+  if (h.has("phalanx_scale") && h.node("phalanx_scale").IsMap()) {
+    const Config scales = h.section("phalanx_scale");
+    scales.allowOnly(scene::handFingers());
+    for (const std::string& finger : scales.keys())
+      m.hand.phalanx_scale[finger] = scales.number(finger);
+  } else if (h.has("phalanx_scale")) {
+    for (const std::string& finger : scene::handFingers())
+      m.hand.phalanx_scale[finger] = h.number("phalanx_scale");
+  }
+  m.hand.fingers = h.integer("fingers", m.hand.fingers);
+  if (h.has("palm_width")) m.hand.palm_width = h.number("palm_width");
+  try {
+    scene::checkMorphology(m);
+  } catch (const Error& e) {
+    throw Error(c.origin() + ": " + e.what());
+  }
+  return m;
 }
 
 trial::JudgeSettings readJudge(const Config& c) {
@@ -136,11 +172,24 @@ Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& a, int primary, const Eigen
 }
 
 sim::HandSettings readHand(const Config& c, sim::HandSettings h) {
-  c.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring"});
+  c.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring", "pulley_radii",
+               "pulley_scale"});
   h.max_tension = c.number("max_tension", h.max_tension);
   h.tendon_speed = c.number("tendon_speed", h.tendon_speed);
   h.tendon_stiffness = c.number("tendon_stiffness", h.tendon_stiffness);
   h.spring = c.number("spring", h.spring);
+  for (const char* key : {"max_tension", "tendon_speed", "tendon_stiffness"})
+    if (c.has(key) && !(c.number(key) > 0)) throw Error(c.where(key) + ": must be positive");
+  if (c.has("spring") && !(h.spring >= 0))
+    throw Error(c.where("spring") + ": must not be negative");
+  if (c.has("pulley_radii")) h.pulley_radii = c.numbers("pulley_radii", 3);
+  const double scale = c.number("pulley_scale", 1.0);
+  if (!(scale > 0)) throw Error(c.where("pulley_scale") + ": must be positive");
+  for (double& r : h.pulley_radii) {
+    if (!(r > 0 && r < 0.05))
+      throw Error(c.where("pulley_radii") + ": each radius must lie in (0, 0.05) m");
+    r *= scale;
+  }
   return h;
 }
 

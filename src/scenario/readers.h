@@ -10,6 +10,7 @@
 
 #include "core/config.h"
 #include "render/camera.h"
+#include "scene/morphology.h"
 #include "sim/hand_controller.h"
 #include "sim/scene.h"
 #include "sim/world_settings.h"
@@ -24,16 +25,28 @@ namespace orangesim::scenario {
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings defaults = {},
                                const std::vector<std::string>& sections = {});
 
-// object_properties: {rolling_friction, spinning_friction, mass (kg) or mass_scale}: the
-// object's properties that object_friction (lateral) does not set; none keeps the URDF's.
-sim::BodyProperties readObjectProperties(const Config& c);
+// object_properties: {rolling_friction, spinning_friction, mass (kg) or mass_scale, scale}: the
+// object's properties that object_friction (lateral) does not set; none keeps the URDF's. The
+// scale (0.2-5) makes the object bigger or smaller about its frame on the table, of the same
+// density (scene::scaledObjectVariant); a mass or mass_scale applies after it.
+struct ObjectProperties {
+  sim::BodyProperties body;
+  double scale = 1;
+};
+ObjectProperties readObjectProperties(const Config& c);
+
+// morphology: {gripper: {pad_width, pad_length, stroke (m)}, hand: {phalanx_scale (one number
+// for every finger, or {thumb, index, middle, ring, little}), fingers (2-5), palm_width (m)}}:
+// the effectors' URDFs changed at run time (scene/morphology.h).
+scene::Morphology readMorphology(const Config& c);
 
 // judge: {hold_time, margin, slip_tolerance, contact_grace, disturbance {enabled (true when the
 // section has any key), shake_amplitude, shake_angle, shake_frequency, shake_cycles, pull_rate,
 // pull_max}}
 trial::JudgeSettings readJudge(const Config& c);
 
-// hand: {max_tension, tendon_speed, tendon_stiffness, spring}, over `defaults`.
+// hand: {max_tension (N), tendon_speed (m/s), tendon_stiffness (N/m), spring (N*m/rad),
+// pulley_radii [proximal, middle, distal] (m), pulley_scale (multiplies them)}, over `defaults`.
 sim::HandSettings readHand(const Config& c, sim::HandSettings defaults);
 
 // A scenario's `camera` section: {width, height, fov_deg (horizontal) or fx, fy, cx, cy, near,

@@ -1,9 +1,12 @@
 #include "scene/robot_model.h"
 
 #include <algorithm>
+#include <utility>
 
 #include <fmt/format.h>
 #include <Eigen/QR>
+
+#include "core/error.h"
 
 namespace orangesim::scene {
 namespace {
@@ -51,10 +54,17 @@ std::string RobotModel::urdfPath(const std::string& project_root) {
 }
 
 RobotModel::RobotModel(const std::string& project_root)
-    : urdf_(sim::loadUrdf(urdfPath(project_root))),
+    : RobotModel(sim::loadUrdf(urdfPath(project_root))) {}
+
+RobotModel::RobotModel(sim::UrdfFile urdf)
+    : urdf_(std::move(urdf)),
       head_(plan::KinematicChain::fromUrdf(urdf_, robot::kRootLink, robot::kCameraLink)),
       home_(homeOf()),
       servoed_(servoedOf()) {
+  const auto finger = urdf_.model->getJoint(kLeftFingerJoint);
+  if (!finger || !finger->limits)
+    throw fileError(urdf_.path, 0, std::string("no joint '") + kLeftFingerJoint + "' with limits");
+  gripper_stroke_ = finger->limits->upper;
   for (Effector e : {Effector::kGripper, Effector::kHand}) {
     arms_.emplace(e, plan::KinematicChain::fromUrdf(urdf_, robot::kRootLink, tcpLink(e)));
     // The chain's first joint is the torso's; the arm's own start after it.

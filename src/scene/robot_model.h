@@ -33,11 +33,15 @@ class RobotModel {
   // Parses the robot's URDF under project_root/robots/ and builds its chains; throws Error for a
   // bad URDF or a chain it lacks.
   explicit RobotModel(const std::string& project_root);
+  // The robot of a parsed URDF: a morphology variant of the shipped one (scene/morphology.h).
+  explicit RobotModel(sim::UrdfFile urdf);
 
   // The robot's URDF under project_root/robots/.
   static std::string urdfPath(const std::string& project_root);
 
   const sim::UrdfFile& urdf() const { return urdf_; }
+  // The gripper's stroke per finger (m): its finger joints' upper limit.
+  double gripperStroke() const { return gripper_stroke_; }
   // Torso lift and the seven joints of the arm that carries `e`, from the base to its tool frame.
   const plan::KinematicChain& armChain(Effector e) const;
 
@@ -60,6 +64,7 @@ class RobotModel {
 
  private:
   sim::UrdfFile urdf_;
+  double gripper_stroke_ = 0;
   std::map<Effector, plan::KinematicChain> arms_;
   plan::KinematicChain head_;
   std::vector<std::pair<std::string, double>> home_;

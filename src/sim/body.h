@@ -57,6 +57,7 @@ class Body {
   int linkIndex(const std::string& link) const;
   const std::vector<std::string>& linkNames() const { return link_names_; }  // root first
   const Joint& joint(const std::string& name) const;
+  bool hasJoint(const std::string& name) const { return joint_index_.count(name) > 0; }
   // While a controller's velocity servo drives a joint, the servo's own velocity loop damps it,
   // so the joint's URDF damping row is left out of the solver: on the 39-DoF robot each such row
   // costs as much as the servo. Controllers set this when they take a joint and clear it after.

@@ -39,6 +39,28 @@ std::vector<HandActuator> UnderactuatedHandController::hey5Actuators(const std::
           {"middle_ring_little", {finger("middle", 3), finger("ring", 3), finger("little", 3)}}};
 }
 
+std::vector<HandActuator> UnderactuatedHandController::hey5ActuatorsOf(const Body& body,
+                                                                       const std::string& p) {
+  std::vector<HandActuator> out;
+  for (HandActuator& a : hey5Actuators(p)) {
+    HandActuator kept{a.name, {}};
+    for (auto& finger : a.fingers) {
+      const auto present = std::count_if(finger.begin(), finger.end(),
+                                         [&](const std::string& j) { return body.hasJoint(j); });
+      if (present == 0) continue;
+      if (std::size_t(present) != finger.size())
+        throw Error("hand actuator '" + a.name +
+                    "': the body has only some joints of the finger "
+                    "with '" +
+                    finger.front() + "'");
+      kept.fingers.push_back(std::move(finger));
+    }
+    if (!kept.fingers.empty()) out.push_back(std::move(kept));
+  }
+  if (out.empty()) throw Error("the body '" + body.name() + "' has no hand fingers");
+  return out;
+}
+
 void UnderactuatedHandController::close() { closing_ = true; }
 void UnderactuatedHandController::open() { closing_ = false; }
 

@@ -40,6 +40,10 @@ class UnderactuatedHandController {
 
   // The Hey5-like hand of robots/: thumb; index; middle + ring + little (joint prefix `prefix`).
   static std::vector<HandActuator> hey5Actuators(const std::string& prefix = "");
+  // The same with only the fingers `body` has (a variant may have fewer: scene/morphology.h);
+  // an actuator left without fingers goes. Throws Error for a finger with some of its joints.
+  static std::vector<HandActuator> hey5ActuatorsOf(const Body& body,
+                                                   const std::string& prefix = "");
 
   void close();  // wind the tendons until the motors stall at max tension
   void open();   // unwind; the springs open the fingers

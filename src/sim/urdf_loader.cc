@@ -11,6 +11,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "sim/bullet_convert.h"
 
 namespace orangesim::sim {
@@ -33,7 +34,9 @@ std::string trimmedMessage(std::string s) {
   return s;
 }
 
-std::string resolveMesh(const std::string& filename, const fs::path& dir) {
+}  // namespace
+
+std::string resolveMeshPath(const std::string& filename, const std::string& dir) {
   std::string f = filename;
   if (f.rfind("file://", 0) == 0) f = f.substr(7);
   if (f.rfind("package://", 0) == 0) {
@@ -42,8 +45,10 @@ std::string resolveMesh(const std::string& filename, const fs::path& dir) {
     f = slash == std::string::npos ? "" : f.substr(slash + 1);
   }
   const fs::path p(f);
-  return (p.is_absolute() ? p : dir / p).lexically_normal().string();
+  return (p.is_absolute() ? p : fs::path(dir) / p).lexically_normal().string();
 }
+
+namespace {
 
 void checkMeshes(const urdf::ModelInterface& model, const std::string& origin, UrdfFile& out) {
   const fs::path dir = fs::path(origin).parent_path();
@@ -54,7 +59,7 @@ void checkMeshes(const urdf::ModelInterface& model, const std::string& origin, U
     for (const auto& g : geometries) {
       if (!g || g->type != urdf::Geometry::MESH) continue;
       const auto& mesh = static_cast<const urdf::Mesh&>(*g);
-      const std::string resolved = resolveMesh(mesh.filename, dir);
+      const std::string resolved = resolveMeshPath(mesh.filename, dir.string());
       if (!fs::is_regular_file(resolved)) {
         throw fileError(origin, 0,
                         "link '" + name + "': mesh '" + mesh.filename + "' not found (looked for " +
@@ -148,12 +153,6 @@ Pose fixedTransform(const UrdfFile& urdf, const std::string& from, const std::st
   return t;
 }
 
-UrdfFile loadUrdf(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw fileError(path, 0, "cannot open URDF");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseUrdf(text.str(), path);
-}
+UrdfFile loadUrdf(const std::string& path) { return parseUrdf(readTextFile(path, "URDF"), path); }
 
 }  // namespace orangesim::sim

@@ -33,12 +33,16 @@ struct UrdfFile {
 // urdfdom's own message), missing meshes and moving links without a positive mass.
 UrdfFile loadUrdf(const std::string& path);
 
+// The same for a URDF held in a string; `origin` names it in messages and its folder resolves
+// relative mesh paths.
+UrdfFile parseUrdf(const std::string& xml, const std::string& origin);
+
 // The pose of link `to` in the frame of link `from` when `to` hangs below `from` on fixed joints
 // only (a tool frame on a hand, say); throws Error when it does not.
 Pose fixedTransform(const UrdfFile& urdf, const std::string& from, const std::string& to);
 
-// The same for a URDF held in a string; `origin` names it in messages and its folder resolves
-// relative mesh paths.
-UrdfFile parseUrdf(const std::string& xml, const std::string& origin);
+// The file a URDF's mesh filename names, relative to the URDF's folder `dir` ("file://" and
+// "package://NAME/" prefixes resolved against it too), as loadUrdf finds it.
+std::string resolveMeshPath(const std::string& filename, const std::string& dir);
 
 }  // namespace orangesim::sim

@@ -7,15 +7,16 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "core/text_file.h"
 #include "sim/mesh.h"
 
 namespace orangesim::sim {
 namespace fs = std::filesystem;
 
-UrdfFile loadObjectUrdf(const std::string& urdf_path) {
+std::string objectUrdfText(const std::string& urdf_path) {
   const fs::path folder = fs::path(urdf_path).parent_path();
   const fs::path spec = folder / "ycb.yaml";
-  if (!fs::exists(spec)) return loadUrdf(urdf_path);
+  if (!fs::exists(spec)) return readTextFile(urdf_path, "URDF");
 
   const Config c = Config::load(spec.string());
   c.allowOnly({"mesh_dir"});
@@ -28,7 +29,7 @@ UrdfFile loadObjectUrdf(const std::string& urdf_path) {
     const fs::path p = dir / candidate;
     tried += (tried.empty() ? "" : ", ") + p.string();
     if (fs::is_regular_file(p)) {
-      mesh = p.string();
+      mesh = fs::absolute(p).lexically_normal().string();
       break;
     }
   }
@@ -70,7 +71,11 @@ UrdfFile loadObjectUrdf(const std::string& urdf_path) {
       "filename='{11}'/></geometry></collision>{12}</link></robot>",
       root->name, p.center.x(), p.center.y(), p.center.z() + lift, mass, i(0, 0), i(0, 1), i(0, 2),
       i(1, 1), i(1, 2), i(2, 2), mesh, contact, lift);
-  return parseUrdf(xml, urdf_path);
+  return xml;
+}
+
+UrdfFile loadObjectUrdf(const std::string& urdf_path) {
+  return parseUrdf(objectUrdfText(urdf_path), urdf_path);
 }
 
 }  // namespace orangesim::sim

@@ -13,5 +13,7 @@ namespace orangesim::sim {
 // mesh (google_16k/, tsdf/ or poisson/textured.obj, or textured.obj, in mesh_dir) as its visual
 // and collision shape (the convex hull of each OBJ group). Throws Error naming the file at fault.
 UrdfFile loadObjectUrdf(const std::string& urdf_path);
+// The URDF text loadObjectUrdf reads: the file's, or the one made for the YCB mesh.
+std::string objectUrdfText(const std::string& urdf_path);
 
 }  // namespace orangesim::sim

@@ -200,8 +200,8 @@ void reportPoint(const json& point, const std::vector<std::string>& axes,
     for (const auto& [which, t] : by_case) {
       const auto [lo, hi] = wilsonInterval(t.held, t.n);
       out.csv += fmt::format("{},{}{},{},{},{},{:.4f},{:.4f},{:.4f},{},{}\n", p, values, arm,
-                             csvField(which), t.n, t.held, t.n ? double(t.held) / t.n : 0.0, lo,
-                             hi, mean(t.epsilon_sum, t.judged), mean(t.pull_sum, t.pulled));
+                             csvField(which), t.n, t.held, t.n ? double(t.held) / t.n : 0.0, lo, hi,
+                             mean(t.epsilon_sum, t.judged), mean(t.pull_sum, t.pulled));
     }
     const auto all = by_case.find("all");
     if (all == by_case.end()) {

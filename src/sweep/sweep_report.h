@@ -28,9 +28,9 @@ std::pair<double, double> wilsonInterval(int successes, int n);
 
 // report.md, report.csv (point, each axis's value, arm, object or "all", trials, held, rate and
 // its interval, the mean epsilon of the judged holds and the mean pull resisted by the disturbed
-// ones, empty where there are none) and outcomes.csv (point, values, arm, reason, count) into `folder`. A folder with
-// trials missing is reported with what it has, and the report says how many are missing.
-// Returns the Markdown.
+// ones, empty where there are none) and outcomes.csv (point, values, arm, reason, count) into
+// `folder`. A folder with trials missing is reported with what it has, and the report says how many
+// are missing. Returns the Markdown.
 std::string writeSweepReport(const std::string& folder);
 
 }  // namespace orangesim::sweep

@@ -17,13 +17,18 @@
 #include "core/jsonl.h"
 #include "core/log.h"
 #include "core/rng.h"
+#include "core/text_file.h"
 #include "core/worker_pool.h"
 #include "scenario/experiment_file.h"
 #include "scenario/hold_file.h"
 #include "scenario/records.h"
+#include "scene/morphology.h"
 #include "scene/robot_model.h"
+#include "sim/urdf_loader.h"
+#include "sweep/detail_prepared.h"
 #include "trial/hold.h"
 #include "trial/robot_trial.h"
+#include "trial/variants.h"
 
 namespace orangesim::sweep {
 
@@ -52,81 +57,16 @@ std::string trialKey(const json& r) {
 
 namespace {
 
-// The scenarios of every point, read (and so checked) before any trial runs.
-struct PreparedSweep {
-  std::vector<std::pair<std::string, Effector>> cases;  // (case, arm), in the sweep's order
-  std::vector<std::map<Effector, trial::RobotTrialScenario>> robot;  // per point, kRobot
-  std::vector<std::vector<trial::HoldScenario>> holds;  // per point, one per case, kHold
-};
-
-std::string pointError(const Sweep& s, const SweepPoint& p, const std::exception& e) {
-  return fmt::format("{}: point {} ({}): {}", s.path, p.index, describe(p), e.what());
-}
-
-PreparedSweep prepare(const Sweep& s, const std::string& root) {
-  PreparedSweep out;
-  for (const SweepPoint& p : s.points) {
-    try {
-      if (s.kind == SweepKind::kRobot) {
-        const scenario::RobotExperiment e =
-            scenario::loadRobotExperiment(s.experiment, root, p.overrides);
-        if (out.cases.empty())
-          for (Effector arm : e.arms)
-            for (const std::string& object : e.objects) out.cases.emplace_back(object, arm);
-        out.robot.push_back(e.scenarios);
-      } else {
-        std::vector<trial::HoldScenario> point;
-        for (const std::string& file : s.holds) {
-          const Config c = Config::load(file).withOverrides(p.overrides);
-          if (scenario::isRobotHoldScenario(c))
-            throw Error(file + ": a hold sweep runs free-effector holds, not the robot's");
-          point.push_back(scenario::parseHoldScenario(c, root));
-          if (out.cases.size() < s.holds.size())
-            out.cases.emplace_back(point.back().name, point.back().effector);
-        }
-        out.holds.push_back(std::move(point));
-      }
-    } catch (const Error& e) {
-      throw Error(pointError(s, p, e));
-    }
-  }
-  std::set<std::string> names;
-  for (const auto& [name, arm] : out.cases)
-    if (!names.insert(name + "/" + scene::armName(arm)).second)
-      throw Error(s.path + ": two hold files are both named '" + name + "'; name them apart");
-  return out;
-}
-
-std::vector<SweepTrial> allTrials(const Sweep& s, const PreparedSweep& prepared) {
-  std::vector<SweepTrial> out;
-  for (const SweepPoint& p : s.points)
-    for (const auto& [name, arm] : prepared.cases)
-      for (int k = 0; k < s.trials; ++k) out.push_back({p.index, name, arm, k});
-  return out;
-}
-
-std::string readWhole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// FNV-1a, 64 bits, as hex: the same text gives the same digest on every machine.
-std::string digestOf(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
-  return fmt::format("{:016x}", h);
-}
+using internal::PreparedSweep;
 
 std::string sweepDigest(const Sweep& s) {
   std::string text =
       fmt::format("{}|{}|{}|{}|{}|", int(s.kind), s.seed, s.trials, s.common_seeds, s.hold_jitter);
   for (const SweepPoint& p : s.points)
     for (const ConfigOverride& o : p.overrides) text += o.key + "=" + o.value + ";";
-  if (s.kind == SweepKind::kRobot) text += readWhole(s.experiment);
-  for (const std::string& h : s.holds) text += readWhole(h);
-  return digestOf(text);
+  if (s.kind == SweepKind::kRobot) text += readTextFile(s.experiment);
+  for (const std::string& h : s.holds) text += readTextFile(h);
+  return digestHex(text);
 }
 
 // The value of a point's setting as JSON: a number, true/false or text as YAML reads it.
@@ -187,7 +127,7 @@ void claimFolder(const std::string& out, const json& manifest) {
   if (fs::exists(path)) {
     json found;
     try {
-      found = json::parse(readWhole(path));
+      found = json::parse(readTextFile(path));
     } catch (const json::exception& e) {
       throw Error(path + ": not a sweep manifest (" + e.what() + ")");
     }
@@ -284,17 +224,22 @@ std::vector<int> runOrder(const std::vector<SweepTrial>& mine, const std::set<st
 }
 
 // Runs one trial of a sweep in a worker process: the robot's trial runner is made there (after
-// the fork) on its first robot trial.
+// the fork) on its first robot trial, and runs each point's trials on that point's robot.
 class TrialWorker {
  public:
   TrialWorker(const Sweep& s, const PreparedSweep& prepared, const std::string& root,
-              const experiment::ProposerFactory& make_proposer)
-      : sweep_(s), prepared_(prepared), root_(root), make_proposer_(make_proposer) {
+              const experiment::ProposerFactory& make_proposer,
+              std::vector<std::shared_ptr<const scene::RobotModel>> robots)
+      : sweep_(s),
+        prepared_(prepared),
+        root_(root),
+        make_proposer_(make_proposer),
+        robots_(std::move(robots)) {
     for (std::size_t i = 0; i < prepared.cases.size(); ++i) case_index_[caseName(i)] = i;
-    if (s.kind == SweepKind::kRobot) robot_ = std::make_shared<const scene::RobotModel>(root);
   }
   void init() {
-    if (robot_) runner_ = std::make_unique<trial::RobotTrials>(robot_, root_, make_proposer_());
+    if (!robots_.empty())
+      runner_ = std::make_unique<trial::RobotTrials>(robots_.front(), root_, make_proposer_());
   }
   json run(const SweepTrial& t) {
     const std::uint64_t seed = pointSeed(sweep_, t.point);
@@ -304,6 +249,7 @@ class TrialWorker {
     if (sweep_.kind == SweepKind::kRobot) {
       trial::RobotTrialScenario sc = prepared_.robot[std::size_t(t.point)].at(t.arm);
       sc.object_id = t.case_id;
+      runner_->useRobot(robots_[std::size_t(t.point)]);
       const trial::RobotTrialRecord r = runner_->run(sc, seed, t.trial);
       line["success"] = r.success;
       line["reason"] = r.reason;
@@ -332,7 +278,7 @@ class TrialWorker {
   std::string root_;
   experiment::ProposerFactory make_proposer_;
   std::map<std::string, std::size_t> case_index_;
-  std::shared_ptr<const scene::RobotModel> robot_;
+  std::vector<std::shared_ptr<const scene::RobotModel>> robots_;  // per point
   std::unique_ptr<trial::RobotTrials> runner_;
 };
 
@@ -342,8 +288,8 @@ SweepRunSummary runSweep(const Sweep& s, const std::string& root, const SweepRun
                          const experiment::ProposerFactory& make_proposer) {
   const auto start = std::chrono::steady_clock::now();
   if (o.out.empty()) throw Error("sweep: no results folder given");
-  const PreparedSweep prepared = prepare(s, root);
-  const std::vector<SweepTrial> all = allTrials(s, prepared);
+  PreparedSweep prepared = internal::prepare(s, root);
+  const std::vector<SweepTrial> all = internal::allTrials(s, prepared);
   std::vector<SweepTrial> mine;
   for (std::size_t i = 0; i < all.size(); ++i)
     if (int(i % std::size_t(o.shard.count)) == o.shard.index - 1) mine.push_back(all[i]);
@@ -368,7 +314,8 @@ SweepRunSummary runSweep(const Sweep& s, const std::string& root, const SweepRun
 
   std::ofstream out(trials_path, std::ios::app);
   if (!out) throw Error(trials_path + ": cannot write");
-  TrialWorker worker(s, prepared, root, make_proposer);
+  TrialWorker worker(s, prepared, root, make_proposer,
+                     internal::writeVariants(prepared, root, o.out + "/variants"));
   WorkerPool pool;
   pool.jobs = jobs;
   pool.init = [&] { worker.init(); };

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/error.h"
 #include "scene/free_effector.h"
 #include "sim/gripper_controller.h"
 #include "sim/world.h"
@@ -34,7 +35,7 @@ Fingers openFingers(const HoldScenario& sc, sim::World& world, sim::Body& effect
     f.gripper->open(sc.gripper_opening);
   } else {
     f.hand = std::make_unique<sim::UnderactuatedHandController>(
-        world, effector, sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
+        world, effector, sim::UnderactuatedHandController::hey5ActuatorsOf(effector), sc.hand);
   }
   return f;
 }
@@ -95,8 +96,30 @@ std::vector<Pose> perturbedGrasps(const Pose& grasp, double d) {
   return out;
 }
 
+namespace {
+
+// The effector's model: the shipped one, or the variant of the scenario's morphology.
+scene::EffectorModel holdEffector(const HoldScenario& sc, const std::string& project_root) {
+  scene::EffectorModel em = scene::effectorModel(sc.effector, project_root);
+  if (!sc.effector_variant.empty()) {
+    em.urdf = sc.effector_variant;
+  } else if (!sc.morphology.isDefault()) {
+    throw Error(sc.name + ": the hold changes the effector's morphology but has no variant of it");
+  }
+  return em;
+}
+
+std::string holdObject(const HoldScenario& sc) {
+  if (!sc.object_variant.empty()) return sc.object_variant;
+  if (sc.object_scale != 1.0)
+    throw Error(sc.name + ": the hold scales the object but has no variant of it");
+  return sc.object_urdf;
+}
+
+}  // namespace
+
 sim::SceneDescription holdScene(const HoldScenario& sc, const std::string& project_root) {
-  const scene::EffectorModel em = scene::effectorModel(sc.effector, project_root);
+  const scene::EffectorModel em = holdEffector(sc, project_root);
   sim::SceneDescription d;
   d.physics = sc.physics;
   sim::SceneBox table = sim::sceneBox("table", sc.table_size, Pose::Identity(), sc.table_friction);
@@ -104,7 +127,7 @@ sim::SceneDescription holdScene(const HoldScenario& sc, const std::string& proje
                                        sc.table_height - sc.table_size.z() / 2));
   d.boxes.push_back(table);
   d.bodies.push_back(
-      sim::sceneBody("object", sc.object_urdf, sc.object_pose, false, sc.object_friction));
+      sim::sceneBody("object", holdObject(sc), sc.object_pose, false, sc.object_friction));
   d.bodies.back().properties = sc.object_properties;
   sim::SceneBody effector = sim::sceneBody("effector", em.urdf, Pose::Identity(), true);
   const auto q =
@@ -132,7 +155,7 @@ sim::SceneDescription holdScene(const HoldScenario& sc, const std::string& proje
 
 HoldRecord runHold(const HoldScenario& sc, const std::string& project_root) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const scene::EffectorModel em = scene::effectorModel(sc.effector, project_root);
+  const scene::EffectorModel em = holdEffector(sc, project_root);
   const sim::SceneModel scene(holdScene(sc, project_root));
   const std::unique_ptr<sim::World> world = scene.build();
   return recordHold(*world, wall_start, [&] { return holdOnce(sc, em, scene, *world); });

@@ -8,6 +8,7 @@
 
 #include "core/pose.h"
 #include "scene/effector.h"
+#include "scene/morphology.h"
 #include "sim/hand_controller.h"
 #include "sim/scene.h"
 #include "sim/world_settings.h"
@@ -30,6 +31,11 @@ struct HoldScenario {
   double table_friction = 1.0;
   double object_friction = -1;            // lateral, overrides the URDF's when >= 0
   sim::BodyProperties object_properties;  // rolling and spinning friction, mass
+  double object_scale = 1;                // of the object's size, same density (a variant)
+  scene::Morphology morphology;           // of the effector (a variant of its URDF)
+  // The variants' URDFs when the scale or the morphology change the models (useVariants):
+  // a hold with either and no variant is refused.
+  std::string object_variant, effector_variant;
   // The grasping links' lateral friction (pads; palm and phalanges), overriding the URDF's and
   // `contacts` when >= 0. Bullet multiplies it with the object's.
   double effector_friction = -1;

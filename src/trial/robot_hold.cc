@@ -58,7 +58,7 @@ HoldRecord holdOnce(const RobotHoldScenario& sc, const scene::RobotModel& model,
                                          scene::kRightFingerJoint);
   gripper.open(kOpening);
   sim::UnderactuatedHandController hand(world, robot,
-                                        sim::UnderactuatedHandController::hey5Actuators());
+                                        sim::UnderactuatedHandController::hey5ActuatorsOf(robot));
   world.stepFor(0.5);  // the object settles
 
   GraspSequence g;

@@ -10,6 +10,7 @@
 #include "core/clock.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/text_file.h"
 #include "core/units.h"
 #include "plan/cartesian_path.h"
 #include "scene/robot_scene.h"
@@ -42,9 +43,9 @@ struct TrialDraw {
 TrialDraw drawTrial(const RobotTrialScenario& sc, std::uint64_t seed, int trial) {
   // The trial's random stream comes from its object, arm and number (FNV-1a of the names), so
   // adding objects or trials leaves the others' draws as they were.
-  std::uint64_t stream = 1469598103934665603ull;
-  for (char ch : sc.object_id + "/" + scene::armName(sc.arm))
-    stream = (stream ^ std::uint8_t(ch)) * 1099511628211ull;
+  // (Its starting value is not FNV's standard offset; kept, so that every seed draws as before.)
+  const std::uint64_t stream =
+      fnv1a(sc.object_id + "/" + scene::armName(sc.arm), 1469598103934665603ull);
   Rng rng = streamRng(seed, stream * 4096 + std::uint64_t(trial));
   TrialDraw d;
   d.xy = sc.object_position + Eigen::Vector2d(uniform(rng, -sc.position_noise, sc.position_noise),
@@ -65,9 +66,14 @@ sim::SceneDescription trialScene(const scene::RobotModel& robot, const std::stri
   if (!sc.other_arm)
     for (const std::string& j : robot.armAndEffectorJoints(otherArm(sc.arm)))
       d.bodies.front().locked_joints.insert(j);
-  d.bodies.push_back(scene::objectOnTable(scene::objectUrdfPath(root, sc.object_id), draw.xy.x(),
-                                          draw.xy.y(), draw.yaw, sc.table_height,
-                                          sc.object_friction));
+  std::string object = scene::objectUrdfPath(root, sc.object_id);
+  if (const auto it = sc.object_variants.find(sc.object_id); it != sc.object_variants.end()) {
+    object = it->second;
+  } else if (sc.object_scale != 1.0) {
+    throw Error(sc.object_id + ": the trial scales the object but has no variant of it");
+  }
+  d.bodies.push_back(scene::objectOnTable(object, draw.xy.x(), draw.xy.y(), draw.yaw,
+                                          sc.table_height, sc.object_friction));
   d.bodies.back().properties = sc.object_properties;
   if (sc.effector_friction >= 0) {
     std::vector<std::string> links;
@@ -232,14 +238,14 @@ struct RobotTrials::Stages {
     const plan::KinematicChain& chain = model.armChain(arm);
     sim::JointPositionController servos(world, robot, servoed());
     std::optional<sim::ParallelGripperController> gripper;
-    const double per_finger = std::clamp(c.opening / 2, 0.0, scene::kGripperStroke);
+    const double per_finger = std::clamp(c.opening / 2, 0.0, model.gripperStroke());
     if (arm == Effector::kGripper)
       gripper.emplace(world, robot, scene::kLeftFingerJoint, scene::kRightFingerJoint);
     if (gripper) gripper->setForceLimit(sc.gripper_force);
     // Under the left arm's trials the hand stays open (locked, or its springs hold it open).
     std::optional<sim::UnderactuatedHandController> hand;
     if (moves(Effector::kHand))
-      hand.emplace(world, robot, sim::UnderactuatedHandController::hey5Actuators(), sc.hand);
+      hand.emplace(world, robot, sim::UnderactuatedHandController::hey5ActuatorsOf(robot), sc.hand);
     // The gripper travels closed (as the planner saw it) and opens at the pre-grasp.
     followTrajectory(world, servos, chain, plan::timePath(chain, m.to_pregrasp, sc.speed_fraction),
                      1.0);

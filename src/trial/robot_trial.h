@@ -45,6 +45,10 @@ struct RobotTrialScenario {
   double table_height = 0.72;             // m, top surface
   double object_friction = -1;            // lateral, overrides the URDF's when >= 0
   sim::BodyProperties object_properties;  // rolling and spinning friction, mass
+  double object_scale = 1;                // of the objects' size, same density (variants)
+  // Object id -> its scaled variant's URDF (useObjectVariants); a scale without its object's
+  // variant is refused. The robot's morphology is its model's (RobotTrials::useRobot).
+  std::map<std::string, std::string> object_variants;
   // The executing effector's grasping links' lateral friction (the pads; the palm and the
   // phalanges), overriding the URDF's when >= 0. Bullet multiplies it with the object's.
   double effector_friction = -1;
@@ -145,6 +149,8 @@ class RobotTrials {
   // object, or for `images` without `pictures`. `images`, when given, receives the pictures.
   RobotTrialRecord run(const RobotTrialScenario& scenario, std::uint64_t seed, int trial,
                        TrialImages* images = nullptr);
+  // The robot the next trials run on (a morphology variant, say).
+  void useRobot(std::shared_ptr<const scene::RobotModel> robot) { robot_ = std::move(robot); }
 
  private:
   struct Stages;

@@ -79,3 +79,52 @@ TEST(Readers, AGraspFrameFromTwoDirectionsIsRightHanded) {
 
 }  // namespace
 }  // namespace orangesim::scenario
+
+namespace orangesim::scenario {
+namespace {
+
+TEST(Readers, MorphologyOneScaleForEveryFingerOrOneAFinger) {
+  const scene::Morphology all = readMorphology(
+      Config::parse("{gripper: {pad_width: 0.03, stroke: 0.04}, hand: {phalanx_scale: 1.2, "
+                    "fingers: 4, palm_width: 0.09}}",
+                    "m.yaml"));
+  EXPECT_DOUBLE_EQ(*all.gripper.pad_width, 0.03);
+  EXPECT_DOUBLE_EQ(*all.gripper.stroke, 0.04);
+  EXPECT_FALSE(all.gripper.pad_length);
+  EXPECT_EQ(all.hand.phalanx_scale.size(), 5u);
+  EXPECT_DOUBLE_EQ(all.hand.phalanx_scale.at("thumb"), 1.2);
+  EXPECT_EQ(all.hand.fingers, 4);
+  EXPECT_EQ(all.describe(),
+            "gripper.pad_width=0.03 gripper.stroke=0.04 hand.phalanx_scale.index=1.2 "
+            "hand.phalanx_scale.little=1.2 hand.phalanx_scale.middle=1.2 "
+            "hand.phalanx_scale.ring=1.2 hand.phalanx_scale.thumb=1.2 hand.fingers=4 "
+            "hand.palm_width=0.09");
+  const scene::Morphology one =
+      readMorphology(Config::parse("{hand: {phalanx_scale: {index: 0.8}}}", "m.yaml"));
+  EXPECT_EQ(one.hand.phalanx_scale.size(), 1u);
+  EXPECT_TRUE(readMorphology(Config::parse("{}", "m.yaml")).isDefault());
+  EXPECT_THAT(testing::errorOf([] {
+                readMorphology(Config::parse("{hand: {phalanx_scale: {pinky: 1}}}", "m.yaml"));
+              }),
+              HasSubstr("pinky"));
+  EXPECT_THAT(
+      testing::errorOf([] { readMorphology(Config::parse("{hand: {fingers: 6}}", "m.yaml")); }),
+      HasSubstr("m.yaml: morphology hand.fingers = 6 is outside [2, 5]"));
+  EXPECT_THAT(testing::errorOf(
+                  [] { readMorphology(Config::parse("{gripper: {pad_widht: 1}}", "m.yaml")); }),
+              HasSubstr("pad_widht"));
+}
+
+TEST(Readers, ObjectScaleAndPulleys) {
+  EXPECT_DOUBLE_EQ(readObjectProperties(Config::parse("{scale: 1.5}", "o.yaml")).scale, 1.5);
+  EXPECT_THROW(readObjectProperties(Config::parse("{scale: 0}", "o.yaml")), Error);
+  const sim::HandSettings h = readHand(
+      Config::parse("{pulley_radii: [0.01, 0.008, 0.006], pulley_scale: 0.5}", "h.yaml"), {});
+  EXPECT_DOUBLE_EQ(h.pulley_radii[0], 0.005);
+  EXPECT_DOUBLE_EQ(h.pulley_radii[2], 0.003);
+  EXPECT_THROW(readHand(Config::parse("{pulley_radii: [0.01, 0.008]}", "h.yaml"), {}), Error);
+  EXPECT_THROW(readHand(Config::parse("{max_tension: -1}", "h.yaml"), {}), Error);
+}
+
+}  // namespace
+}  // namespace orangesim::scenario

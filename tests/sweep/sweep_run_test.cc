@@ -124,6 +124,26 @@ TEST(SweepRun, APointWhoseScenarioDoesNotReadFailsBeforeAnyTrial) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out/trials.jsonl"));
 }
 
+// A morphology axis: each point's gripper is a URDF of its own under OUT/variants/, and the
+// physics sees it: pads opening 1 cm cannot take the 5 cm mug, as the shipped 4.5 cm stroke does.
+TEST(SweepRun, AMorphologyAxisRunsEachPointOnItsOwnVariant) {
+  TempDir dir;
+  writeFile(dir / "stroke.yaml",
+            "name: stroke\nholds: [" + kRoot +
+                "/experiments/hold/mug_gripper.yaml]\ntrials: 1\n"
+                "set: {judge.hold_time: 1}\naxes:\n"
+                "  - {key: morphology.gripper.stroke, values: [0.01, 0.045]}\n");
+  runSweep(loadSweep(dir / "stroke.yaml"), kRoot, into(dir / "out"), {});
+  const auto records = recordsOf(dir / "out");
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_FALSE(records.at("p0/mug_gripper/left/0").at("success").get<bool>());
+  EXPECT_TRUE(records.at("p1/mug_gripper/left/0").at("success").get<bool>());
+  int variants = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "out/variants"))
+    variants += e.path().extension() == ".urdf";
+  EXPECT_EQ(variants, 2);  // both strokes are written (0.045 names the shipped value, exactly)
+}
+
 TEST(SweepMerge, RefusesAMissingOrDuplicatedTrial) {
   TempDir dir;
   const Sweep s = smallHoldSweep(dir);

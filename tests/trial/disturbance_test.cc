@@ -13,11 +13,11 @@ const std::string kRoot = ORANGESIM_SOURCE_DIR;
 // The free gripper's hold of the foam brick (28 g, about 32 N of grip), held 1 s, then shaken
 // and pulled.
 HoldRecord disturbedBrick(double friction) {
-  const HoldScenario s = scenario::loadHoldScenario(
-      kRoot + "/experiments/hold/foam_brick_gripper.yaml", kRoot,
-      {{"object_friction", std::to_string(friction)},
-       {"judge.hold_time", "1"},
-       {"judge.disturbance.enabled", "true"}});
+  const HoldScenario s =
+      scenario::loadHoldScenario(kRoot + "/experiments/hold/foam_brick_gripper.yaml", kRoot,
+                                 {{"object_friction", std::to_string(friction)},
+                                  {"judge.hold_time", "1"},
+                                  {"judge.disturbance.enabled", "true"}});
   return runHold(s, kRoot);
 }
 
