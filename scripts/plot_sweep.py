@@ -7,7 +7,7 @@ Usage: plot_sweep.py DIR   ->   DIR/plots/*.png and *.svg (matplotlib, Debian's 
   as error bars (with other axes, one line per arm and value of the others);
 - success_<axis>_<arm>_objects: the same per object;
 - outcomes: the outcome mix of each point, per arm (stacked bars);
-- heatmap_<arm>: with two axes, the success rate over the grid;
+- heatmap_<arm>: with two axes on a grid (not zipped), the success rate over it;
 - epsilon_<axis>, pull_<axis>: the grasp margins (the mean Ferrari-Canny epsilon of the judged
   holds, the mean pull they resisted when the sweep disturbs them) against each swept value.
 """
@@ -54,10 +54,23 @@ def positions(values):
     return list(range(len(values))), values
 
 
+def zipped(rows, axes):
+    """Whether the axes were zipped (combine: zip): they all change together, point by point,
+    so a point has one value of each and there is no grid to group by or draw."""
+    points = {tuple(r[a] for a in axes) for r in rows}
+    return len(axes) > 1 and all(len(axis_values(rows, a)) == len(points) for a in axes)
+
+
+def grouping(rows, axes, axis):
+    """The axes whose values split the lines of a plot against `axis`: the others of a grid;
+    none when zipped."""
+    return [] if zipped(rows, axes) else [a for a in axes if a != axis]
+
+
 def success_plots(rows, axes, out, by_object):
     arms = sorted({r["arm"] for r in rows})
     for axis in axes:
-        others = [a for a in axes if a != axis]
+        others = grouping(rows, axes, axis)
         groups = sorted({tuple(r[a] for a in others) for r in rows})
         cases = sorted({r["case"] for r in rows if r["case"] != "all"}) if by_object else ["all"]
         for arm in arms if by_object else [None]:
@@ -138,7 +151,7 @@ def outcome_plot(outcomes, axes, out):
 
 
 def heatmaps(rows, axes, out):
-    if len(axes) != 2:
+    if len(axes) != 2 or zipped(rows, axes):
         return
     a, b = axes
     for arm in sorted({r["arm"] for r in rows}):
