@@ -9,7 +9,7 @@
 set -euo pipefail
 cmd="${1:-}"
 dir="${2:-}"
-[ -n "$cmd" ] && [ -n "$dir" ] || { sed -n '5,7p' "$0" >&2; exit 2; }
+if [ -z "$cmd" ] || [ -z "$dir" ]; then sed -n '5,7p' "$0" >&2; exit 2; fi
 
 stop() {
   for name in slurmd slurmctld munged; do

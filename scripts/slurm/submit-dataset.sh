@@ -8,11 +8,13 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
+# shellcheck source=scripts/slurm/submit-lib.sh
+source "$here/submit-lib.sh"
 [ $# -ge 2 ] || { sed -n '2,8p' "$0" >&2; exit 2; }
 out="$(realpath -m "$1")"
 shards="$2"
 shift 2
-[[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "submit-dataset.sh: N must be a positive number" >&2; exit 2; }
+require_shards submit-dataset.sh "$shards"
 cpus=2
 binary="$root/build/orangesim"
 partition=()
@@ -26,23 +28,14 @@ while [ $# -gt 0 ]; do
     *) echo "submit-dataset.sh: unknown option '$1' (dataset generate's options go after --)" >&2; exit 2 ;;
   esac
 done
-[ -x "$binary" ] || { echo "submit-dataset.sh: no orangesim binary at $binary (build it first)" >&2; exit 2; }
+require_binary submit-dataset.sh "$binary"
 for a in "${generate[@]}"; do
   case "$a" in
     --out|--shard|--jobs|--resume) echo "submit-dataset.sh: $a is set per shard; leave it out" >&2; exit 2 ;;
     *\ *) echo "submit-dataset.sh: option '$a' holds a space; not supported" >&2; exit 2 ;;
   esac
 done
-mkdir -p "$out/logs"
 export ORANGESIM="$binary" OUT="$out" SHARDS="$shards" GENERATE_ARGS="${generate[*]}"
 export ORANGESIM_ROOT="${ORANGESIM_ROOT:-$root}"
-array=$(sbatch --parsable --export=ALL "${partition[@]}" --array="0-$((shards - 1))" \
-  --cpus-per-task="$cpus" -o "$out/logs/shard-%a.out" -e "$out/logs/shard-%a.err" \
-  "$here/dataset.sbatch")
-array="${array%%;*}"
-merge=$(sbatch --parsable --export=ALL "${partition[@]}" --dependency="afterok:$array" --kill-on-invalid-dep=yes \
-  --cpus-per-task=1 -o "$out/logs/merge.out" -e "$out/logs/merge.err" "$here/dataset-merge.sbatch")
-merge="${merge%%;*}"
-echo "array $array"
-echo "merge $merge"
+submit_array_then_merge "$here/dataset.sbatch" "$here/dataset-merge.sbatch"
 echo "submit-dataset.sh: $shards shards into $out (merged: $out/merged)" >&2

@@ -8,11 +8,13 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
+# shellcheck source=scripts/slurm/submit-lib.sh
+source "$here/submit-lib.sh"
 [ $# -ge 2 ] || { sed -n '2,7p' "$0" >&2; exit 2; }
 sweep="$(realpath "$1")"
 shards="$2"
 shift 2
-[[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "submit-sweep.sh: N must be a positive number" >&2; exit 2; }
+require_shards submit-sweep.sh "$shards"
 [ -f "$sweep" ] || { echo "submit-sweep.sh: no sweep file $sweep" >&2; exit 2; }
 name="$(sed -n 's/^name: *\([A-Za-z0-9_.-]*\).*/\1/p' "$sweep" | head -1)"
 out="$root/results/sweeps/${name:-$(basename "$sweep" .yaml)}"
@@ -32,18 +34,8 @@ while [ $# -gt 0 ]; do
     *) echo "submit-sweep.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
-[ -x "$binary" ] || { echo "submit-sweep.sh: no orangesim binary at $binary (build it first)" >&2; exit 2; }
-mkdir -p "$out/logs"
+require_binary submit-sweep.sh "$binary"
 export ORANGESIM="$binary" SWEEP="$sweep" OUT="$out" SHARDS="$shards" NO_PLOTS="$no_plots"
 export ORANGESIM_ROOT="${ORANGESIM_ROOT:-$root}"
-array=$(sbatch --parsable --export=ALL "${partition[@]}" --array="0-$((shards - 1))" \
-  --cpus-per-task="$cpus" -o "$out/logs/shard-%a.out" -e "$out/logs/shard-%a.err" \
-  "${extra[@]}" "$here/sweep.sbatch")
-array="${array%%;*}"
-merge=$(sbatch --parsable --export=ALL "${partition[@]}" --dependency="afterok:$array" --kill-on-invalid-dep=yes \
-  --cpus-per-task=1 -o "$out/logs/merge.out" -e "$out/logs/merge.err" "${extra[@]}" \
-  "$here/merge.sbatch")
-merge="${merge%%;*}"
-echo "array $array"
-echo "merge $merge"
+submit_array_then_merge "$here/sweep.sbatch" "$here/merge.sbatch" "${extra[@]}"
 echo "submit-sweep.sh: $shards shards of $sweep into $out (merged: $out/merged)" >&2
