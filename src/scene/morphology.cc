@@ -85,7 +85,10 @@ std::string writeChecked(std::string xml, const std::string& dir, const std::str
   if (ec) throw Error(dir + ": cannot create the variants' folder: " + ec.message());
   if (!fs::exists(path) || readTextFile(path.string()) != xml) {
     const std::string tmp = fmt::format("{}.tmp{}", path.string(), ::getpid());
-    std::ofstream(tmp, std::ios::binary) << xml;
+    std::ofstream out(tmp, std::ios::binary);
+    out << xml;
+    out.close();
+    if (!out) throw Error(tmp + ": cannot write the variant");
     fs::rename(tmp, path, ec);
     if (ec) throw Error(path.string() + ": cannot write the variant: " + ec.message());
   }
@@ -131,12 +134,13 @@ void applyMorphology(const Morphology& m, sim::UrdfEditor& urdf) {
 std::string morphologyVariant(const std::string& urdf_path, const Morphology& m,
                               const std::string& dir) {
   if (m.isDefault()) return urdf_path;
-  sim::UrdfEditor urdf = sim::UrdfEditor::fromFile(urdf_path);
   try {
-    applyMorphology(m, urdf);
+    checkMorphology(m);
   } catch (const Error& e) {
     throw Error(urdf_path + ": " + e.what());
   }
+  sim::UrdfEditor urdf = sim::UrdfEditor::fromFile(urdf_path);
+  applyMorphology(m, urdf);  // the editor's errors name the file
   return writeChecked(urdf.xml(), dir, fs::path(urdf_path).stem().string(),
                       "made by orangesim from " + urdf_path + " with morphology " + m.describe());
 }

@@ -1,5 +1,6 @@
 #include "trial/variants.h"
 
+#include "core/log.h"
 #include "scene/free_effector.h"
 #include "scene/robot_scene.h"
 #include "sim/urdf_loader.h"
@@ -28,6 +29,7 @@ std::shared_ptr<const scene::RobotModel> robotVariant(const scene::Morphology& m
                                                       const std::string& dir) {
   if (m.isDefault()) return std::make_shared<const scene::RobotModel>(root);
   const std::string path = scene::morphologyVariant(scene::RobotModel::urdfPath(root), m, dir);
+  log().info("robot: morphology {}: {}", m.describe(), path);
   return std::make_shared<const scene::RobotModel>(sim::loadUrdf(path));
 }
 
