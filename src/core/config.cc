@@ -274,8 +274,10 @@ void Config::allowOnly(const std::vector<std::string>& allowed) const {
     std::string list;
     for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
     const std::string closest = closestKey(key, allowed);
+    // A key that --set made (a section for a deeper key gets no place in the file) is --set's.
+    const bool made_by_set = overridden(key) || kv.first.Mark().line < 0;
     const std::string place =
-        overridden(key) ? "--set" : origin_ + ":" + std::to_string(kv.first.Mark().line + 1) + ":";
+        made_by_set ? "--set" : origin_ + ":" + std::to_string(kv.first.Mark().line + 1) + ":";
     throw Error(place + " unknown key '" + prefix_ + key + "' (" +
                 (closest.empty() ? "" : "did you mean '" + prefix_ + closest + "'? ") +
                 "known: " + list + ")");

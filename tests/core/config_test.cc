@@ -92,6 +92,12 @@ TEST(ConfigOverride, ErrorsNameTheOverrideAndTheNearestKey) {
                         "'physics.solver_iterations'?"));
   EXPECT_THAT(errorOf([&] { c.section("physics").number("time_step"); }),
               HasSubstr("--set 'physics.time_step': expected a finite number"));
+  // A section that only --set made is --set's, not line 0 of the file.
+  EXPECT_THAT(errorOf([&] {
+                c.withOverrides({parseOverride("morphologyy.hand.fingers=3")})
+                    .allowOnly({"physics", "morphology"});
+              }),
+              HasSubstr("--set unknown key 'morphologyy' (did you mean 'morphology'?"));
   EXPECT_THAT(errorOf([&] { c.withOverrides({parseOverride("physics.time_step.x=1")}); }),
               HasSubstr("'physics.time_step' is a value, not a section"));
   EXPECT_THAT(errorOf([&] { c.withOverrides({parseOverride("a=[1, 2")}); }),
