@@ -41,6 +41,7 @@ void runRunCommand(const RunArgs& a) {
   o.jobs = a.jobs;
   o.images = !a.no_images;
   o.trace = a.trace;
+  o.manifest = experiment::runManifest(a.experiment, a.sets.overrides(), model, e.seed);
   log().info("run {}: model {}", e.name, model);
   const experiment::RobotRunSummary s = experiment::runRobotExperiment(
       e, a.root, o, [&] { return proposers::loadPerBinProposer(model, e.proposals); });

@@ -13,8 +13,10 @@
 
 #include "core/clock.h"
 #include "core/error.h"
+#include "core/folder_claim.h"
 #include "core/jsonl.h"
 #include "core/log.h"
+#include "core/text_file.h"
 #include "core/worker_pool.h"
 #include "grasp/image_io.h"
 #include "scene/robot_model.h"
@@ -80,6 +82,21 @@ void writeImages(const std::string& stem, const trial::TrialImages& images) {
 
 }  // namespace
 
+json runManifest(const std::string& path, const std::vector<ConfigOverride>& overrides,
+                 const std::string& model_folder, std::uint64_t seed) {
+  std::string settings = readTextFile(path, "experiment file");
+  for (const ConfigOverride& o : overrides) settings += "\n--set " + o.key + "=" + o.value;
+  std::string model;
+  for (const char* file : {"card.json", "model.pt"})
+    model += readTextFile((fs::path(model_folder) / file).string(), "model file");
+  return {{"experiment", fs::path(path).stem().string()},
+          {"file", path},
+          {"digest", digestHex(settings)},
+          {"model", fs::path(model_folder).lexically_normal().string()},
+          {"model_digest", digestHex(model)},
+          {"seed", seed}};
+}
+
 std::string trialName(const std::string& object, Effector arm, int trial) {
   return fmt::format("{}_{}_{}", object, scene::armName(arm), trial);
 }
@@ -116,6 +133,17 @@ RobotRunSummary runRobotExperiment(const scenario::RobotExperiment& e, const std
   const std::uint64_t seed = o.seed ? *o.seed : e.seed;
   const int trials = o.trials > 0 ? o.trials : e.trials;
   const std::string trials_path = o.out + "/trials.jsonl";
+  if (!o.manifest.is_null()) {
+    json manifest = o.manifest;
+    manifest["seed"] = seed;
+    // A folder with trials and no manifest was made by an older orangesim: not known to match.
+    if (!fs::exists(o.out + "/run.json") && fs::exists(trials_path) && fs::file_size(trials_path))
+      throw Error(o.out +
+                  ": holds trials but no run.json saying what made them; choose another "
+                  "folder");
+    claimFolder(o.out + "/run.json", manifest, {"experiment", "digest", "model_digest", "seed"},
+                "run");
+  }
   RobotRunSummary summary;
   const std::set<std::string> done = trialsDone(trials_path, seed, o.resume, summary);
 

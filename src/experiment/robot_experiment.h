@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "scenario/experiment_file.h"
 #include "scenario/records.h"
 #include "trial/perception.h"
@@ -26,7 +28,18 @@ struct RobotRunOptions {
   bool images = true;    // images/<trial>_grasps.png and _final.png
   bool progress = true;  // a line per trial on the log
   bool trace = false;    // each trial's execution phase by phase on the log (RobotTrialScenario)
+  // What made the folder, written to OUT/run.json by the first run and checked by every later
+  // one: a run into a folder of another experiment, settings, model or seed is refused. Its
+  // keys "experiment", "digest", "model_digest" and "seed" are compared (runManifest makes
+  // them; the seed is the run's). Null: no manifest (library callers that own their folder).
+  nlohmann::json manifest;
 };
+
+// The manifest of a run of the experiment file at `path` with `overrides` (its name, a digest of
+// the file's text and the overrides), the model folder and a digest of its card and weights, and
+// the seed.
+nlohmann::json runManifest(const std::string& path, const std::vector<ConfigOverride>& overrides,
+                           const std::string& model_folder, std::uint64_t seed);
 
 struct RobotRunSummary {
   std::vector<scenario::TrialResult> results;  // every trial in the folder, resumed ones included

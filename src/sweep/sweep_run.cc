@@ -14,6 +14,7 @@
 #include "core/atomic_file.h"
 #include "core/clock.h"
 #include "core/error.h"
+#include "core/folder_claim.h"
 #include "core/jsonl.h"
 #include "core/log.h"
 #include "core/rng.h"
@@ -120,28 +121,6 @@ std::vector<SweepTrial> manifestTrials(const json& m) {
 }
 
 namespace {
-
-// The folder's manifest must be this sweep's and this shard's; writes it when there is none.
-void claimFolder(const std::string& out, const json& manifest) {
-  const std::string path = out + "/sweep.json";
-  if (fs::exists(path)) {
-    json found;
-    try {
-      found = json::parse(readTextFile(path));
-    } catch (const json::exception& e) {
-      throw Error(path + ": not a sweep manifest (" + e.what() + ")");
-    }
-    if (found.value("digest", "") != manifest.at("digest"))
-      throw Error(path +
-                  ": holds another sweep (or the sweep file or its base scenario changed "
-                  "since); choose another folder");
-    if (found.value("shard", json()) != manifest.at("shard"))
-      throw Error(fmt::format("{}: holds shard {} of this sweep, not {}", path,
-                              found.value("shard", json()).dump(), manifest.at("shard").dump()));
-    return;
-  }
-  writeFileAtomically(path, manifest.dump(2) + "\n");
-}
 
 // Moves a hold's grasp by up to `jitter` along world x, y and z, from the trial's own stream.
 Pose jitteredGrasp(const Pose& grasp, double jitter, std::uint64_t seed, std::size_t case_index,
@@ -297,7 +276,8 @@ SweepRunSummary runSweep(const Sweep& s, const std::string& root, const SweepRun
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) throw Error(o.out + ": cannot create the results folder: " + ec.message());
-  claimFolder(o.out, sweepManifest(s, all, o.shard));
+  // The folder's manifest must be this sweep's (its settings and base files) and this shard's.
+  claimFolder(o.out + "/sweep.json", sweepManifest(s, all, o.shard), {"digest", "shard"}, "sweep");
   const std::string trials_path = o.out + "/trials.jsonl";
   std::set<std::string> done;
   const std::vector<json> before = recordsBefore(trials_path, mine, o.resume, done);

@@ -470,7 +470,17 @@ TEST(Cli, RunOneObjectPerArmWritesTrialsAndResumes) {
   EXPECT_EQ(lines(readFile(out + "/trials.jsonl")), 2);
   r = run(cmd + " --resume --seed 9");
   EXPECT_NE(r.status, 0);
-  EXPECT_THAT(r.out, HasSubstr("seed"));
+  EXPECT_THAT(r.out, HasSubstr("run.json: made by another run: seed is 1 there, 9 here"));
+  // Another experiment, or the same with other settings, is refused too, and writes nothing.
+  r = run("run " + std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ci/unreachable.yaml --out " +
+          out + " --resume");
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.out, HasSubstr("made by another run: experiment is \"one_object\" there, "
+                               "\"unreachable\" here"));
+  r = run(cmd + " --resume --set object_friction=0.2");
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.out, HasSubstr("made by another run: digest is"));
+  EXPECT_EQ(lines(readFile(out + "/trials.jsonl")), 2);
 }
 
 // experiments/ci/unreachable.yaml: the object beyond both arms' reach.

@@ -112,7 +112,7 @@ TEST(SweepRun, ResumesAfterAStopWithNothingLostOrTwice) {
   EXPECT_EQ(recordsOf(dir / "stopped"), recordsOf(dir / "whole"));
   // Another sweep in the same folder is refused.
   EXPECT_THAT(errorOf([&] { runSweep(smallHoldSweep(dir, "judge.hold_time"), kRoot, o, {}); }),
-              HasSubstr("holds another sweep"));
+              HasSubstr("sweep.json: made by another sweep: digest is"));
 }
 
 TEST(SweepRun, APointWhoseScenarioDoesNotReadFailsBeforeAnyTrial) {
