@@ -72,6 +72,20 @@ std::set<std::string> trialsDone(const std::string& trials_path, std::uint64_t s
   return done;
 }
 
+// The folder must be this run's (OUT/run.json); a folder of trials without one was made by an
+// older orangesim and is not known to match.
+void claimRunFolder(const RobotRunOptions& o, std::uint64_t seed, const std::string& trials_path) {
+  if (o.manifest.is_null()) return;
+  json manifest = o.manifest;
+  manifest["seed"] = seed;
+  if (!fs::exists(o.out + "/run.json") && fs::exists(trials_path) && fs::file_size(trials_path))
+    throw Error(o.out +
+                ": holds trials but no run.json saying what made them; choose another "
+                "folder");
+  claimFolder(o.out + "/run.json", manifest, {"experiment", "digest", "model_digest", "seed"},
+              "run");
+}
+
 void writeImages(const std::string& stem, const trial::TrialImages& images) {
   if (!images.grasps.empty()) grasp::writeImage(stem + "_grasps.png", images.grasps);
   if (!images.head_depth.empty()) grasp::writeDepthTiff(stem + "_depth.tiff", images.head_depth);
@@ -133,17 +147,7 @@ RobotRunSummary runRobotExperiment(const scenario::RobotExperiment& e, const std
   const std::uint64_t seed = o.seed ? *o.seed : e.seed;
   const int trials = o.trials > 0 ? o.trials : e.trials;
   const std::string trials_path = o.out + "/trials.jsonl";
-  if (!o.manifest.is_null()) {
-    json manifest = o.manifest;
-    manifest["seed"] = seed;
-    // A folder with trials and no manifest was made by an older orangesim: not known to match.
-    if (!fs::exists(o.out + "/run.json") && fs::exists(trials_path) && fs::file_size(trials_path))
-      throw Error(o.out +
-                  ": holds trials but no run.json saying what made them; choose another "
-                  "folder");
-    claimFolder(o.out + "/run.json", manifest, {"experiment", "digest", "model_digest", "seed"},
-                "run");
-  }
+  claimRunFolder(o, seed, trials_path);
   RobotRunSummary summary;
   const std::set<std::string> done = trialsDone(trials_path, seed, o.resume, summary);
 
