@@ -208,4 +208,9 @@ Trajectory timePath(const KinematicChain& chain, const std::vector<JointVector>&
   return t;
 }
 
+const std::vector<std::string>& plannerNames() {
+  static const std::vector<std::string> names{"rrtconnect", "rrt", "kpiece", "prm"};
+  return names;
+}
+
 }  // namespace orangesim::plan

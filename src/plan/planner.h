@@ -14,7 +14,7 @@
 namespace orangesim::plan {
 
 struct PlanOptions {
-  std::string planner = "rrtconnect";  // rrtconnect, rrt, kpiece or prm (OMPL's)
+  std::string planner = "rrtconnect";  // one of plannerNames() (OMPL's)
   double time_limit = 1.0;             // s of planning, then "timeout"
   double resolution = 0.02;  // rad (or m): the largest joint step between collision checks
   bool simplify = true;      // shortcut the path (greedily, deterministic)
@@ -60,5 +60,8 @@ struct Trajectory {
 };
 Trajectory timePath(const KinematicChain& chain, const std::vector<JointVector>& path,
                     double speed_fraction = 0.5);
+
+// The planners PlanOptions::planner may name: rrtconnect, rrt, kpiece, prm.
+const std::vector<std::string>& plannerNames();
 
 }  // namespace orangesim::plan

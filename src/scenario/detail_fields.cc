@@ -1,5 +1,7 @@
 #include "scenario/detail_fields.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 
 #include "core/error.h"
@@ -12,6 +14,14 @@ namespace fs = std::filesystem;
 double nonNegative(const Config& c, const std::string& key, double fallback) {
   const double v = c.number(key, fallback);
   if (!(v >= 0)) throw Error(c.where(key) + ": must be >= 0");
+  return v;
+}
+
+double inRange(const Config& c, const std::string& key, double fallback, double lo, double hi,
+               const std::string& unit) {
+  const double v = c.number(key, fallback);
+  if (!(v >= lo && v <= hi))
+    throw Error(fmt::format("{}: {} is outside [{}, {}] {}", c.where(key), v, lo, hi, unit));
   return v;
 }
 

@@ -10,6 +10,10 @@ namespace orangesim::scenario::internal {
 
 double nonNegative(const Config& c, const std::string& key, double fallback);
 double fraction(const Config& c, const std::string& key, double fallback);  // in [0, 1]
+// A number within [lo, hi]; the error names the key, the value and the range with its `unit`.
+// What keeps a scenario from running without end (a lift at 1 nm/s) or silently wrong.
+double inRange(const Config& c, const std::string& key, double fallback, double lo, double hi,
+               const std::string& unit);
 // The scenario's `name`, by default its file name without the extension.
 std::string scenarioName(const Config& c);
 // The scenario's `table`, where only its height may be set (the robot's scenes).

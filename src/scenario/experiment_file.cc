@@ -1,10 +1,12 @@
 #include "scenario/experiment_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
 
 #include "core/error.h"
+#include "plan/planner.h"
 #include "scenario/detail_fields.h"
 #include "scenario/readers.h"
 #include "scene/robot_scene.h"
@@ -61,6 +63,19 @@ ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
 }
 
 // name, objects, arms, trials, seed and model.
+// seed: a whole number from 0 to 2^62 (as --seed), read from its digits (a double would round
+// seeds above 2^53).
+std::uint64_t readSeed(const Config& c) {
+  if (!c.has("seed")) return 1;
+  const std::string t = c.text("seed");
+  const std::string range = ": must be a whole number from 0 to 4611686018427387904";
+  if (t.empty() || t.size() > 19 || t.find_first_not_of("0123456789") != std::string::npos)
+    throw Error(c.where("seed") + range + " (got '" + t + "')");
+  const std::uint64_t v = std::stoull(t);
+  if (v > 4611686018427387904ull) throw Error(c.where("seed") + range);
+  return v;
+}
+
 void readPlan(const Config& c, const std::string& path, const std::string& project_root,
               RobotExperiment& e) {
   e.name = scenarioName(c);
@@ -69,6 +84,9 @@ void readPlan(const Config& c, const std::string& path, const std::string& proje
   for (const std::string& id : e.objects)
     if (!fs::exists(scene::objectUrdfPath(project_root, id)))
       throw Error(c.where("objects") + ": no URDF at " + scene::objectUrdfPath(project_root, id));
+  for (std::size_t i = 0; i < e.objects.size(); ++i)
+    if (std::count(e.objects.begin(), e.objects.end(), e.objects[i]) > 1)
+      throw Error(c.where("objects") + ": '" + e.objects[i] + "' is there twice");
   if (c.has("arms")) {
     e.arms.clear();
     for (const std::string& a : c.texts("arms")) {
@@ -77,11 +95,15 @@ void readPlan(const Config& c, const std::string& path, const std::string& proje
       } catch (const Error& err) {
         throw Error(c.where("arms") + ": " + err.what());
       }
+      if (std::count(e.arms.begin(), e.arms.end(), e.arms.back()) > 1)
+        throw Error(c.where("arms") + ": the " + a + " arm is there twice");
     }
+    if (e.arms.empty()) throw Error(c.where("arms") + ": needs at least one arm");
   }
-  e.trials = c.integer("trials", e.trials);
-  if (e.trials < 1) throw Error(c.where("trials") + ": must be at least 1");
-  e.seed = std::uint64_t(c.integer("seed", 1));
+  e.trials = int(inRange(c, "trials", e.trials, 1, 100000, "trials per object and arm"));
+  if (c.has("trials") && c.number("trials") != e.trials)
+    throw Error(c.where("trials") + ": must be a whole number");
+  e.seed = readSeed(c);
   if (c.has("model")) {
     const fs::path m = c.text("model");
     e.model = (m.is_absolute() ? m : fs::path(path).parent_path() / m).string();
@@ -130,18 +152,20 @@ void readGrasps(const Config& c, RobotTrialScenario& base) {
 void readMotionAndPlanning(const Config& c, RobotTrialScenario& base) {
   const Config motion = c.section("motion");
   motion.allowOnly({"close_time", "lift", "lift_speed", "speed_fraction"});
-  base.close_time = motion.number("close_time", base.close_time);
-  base.lift = motion.number("lift", base.lift);
-  base.lift_speed = motion.number("lift_speed", base.lift_speed);
+  base.close_time = inRange(motion, "close_time", base.close_time, 0.01, 10, "s");
+  base.lift = inRange(motion, "lift", base.lift, 0, 1.0, "m");
+  base.lift_speed = inRange(motion, "lift_speed", base.lift_speed, 0.001, 1.0, "m/s");
   base.speed_fraction = motion.number("speed_fraction", base.speed_fraction);
-  if (!(base.approach_speed > 0) || !(base.lift_speed > 0))
-    throw Error(c.where("motion") + ": approach and lift speeds must be positive");
   if (!(base.speed_fraction > 0 && base.speed_fraction <= 1))
     throw Error(motion.where("speed_fraction") + ": must be in (0, 1]");
   const Config planning = c.section("planning");
   planning.allowOnly(
       {"planner", "time_limit", "resolution", "simplify", "margin", "other_arm", "check_all"});
   base.planning.planner = planning.text("planner", base.planning.planner);
+  const auto& planners = plan::plannerNames();
+  if (std::find(planners.begin(), planners.end(), base.planning.planner) == planners.end())
+    throw Error(planning.where("planner") + ": unknown planner '" + base.planning.planner +
+                "' (rrtconnect, rrt, kpiece or prm)");
   base.planning.time_limit = planning.number("time_limit", base.planning.time_limit);
   base.planning.resolution = planning.number("resolution", base.planning.resolution);
   base.planning.simplify = planning.flag("simplify", base.planning.simplify);
@@ -237,7 +261,9 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   RobotTrialScenario base;
   const double toward_arm = readPlacement(c, base);
   base.table_height = robotTableHeight(c, base.table_height);
-  base.object_friction = c.number("object_friction", -1.0);
+  base.object_friction = c.has("object_friction")
+                             ? inRange(c, "object_friction", 0, 0, 10, "(friction coefficient)")
+                             : -1.0;
   const ObjectProperties object = readObjectProperties(c.section("object_properties"));
   base.object_properties = object.body;
   base.object_scale = object.scale;

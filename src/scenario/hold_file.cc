@@ -73,14 +73,13 @@ Pose readGrasp(const Config& c, Effector effector) {
 void readMotion(const Config& c, trial::HoldScenario& s) {
   const Config motion = c.section("motion");
   motion.allowOnly({"pregrasp", "approach_speed", "opening", "close_time", "lift", "lift_speed"});
-  s.pregrasp = motion.number("pregrasp", s.effector == Effector::kGripper ? 0.15 : 0.10);
-  s.approach_speed = motion.number("approach_speed", s.approach_speed);
-  s.gripper_opening = motion.number("opening", s.gripper_opening);
-  s.close_time = motion.number("close_time", s.close_time);
-  s.lift = motion.number("lift", s.lift);
-  s.lift_speed = motion.number("lift_speed", s.lift_speed);
-  if (s.approach_speed <= 0 || s.lift_speed <= 0)
-    throw Error(motion.where("approach_speed") + ": speeds must be positive");
+  s.pregrasp =
+      inRange(motion, "pregrasp", s.effector == Effector::kGripper ? 0.15 : 0.10, 0, 0.5, "m");
+  s.approach_speed = inRange(motion, "approach_speed", s.approach_speed, 0.001, 1.0, "m/s");
+  s.gripper_opening = inRange(motion, "opening", s.gripper_opening, 0, 0.1, "m per finger");
+  s.close_time = inRange(motion, "close_time", s.close_time, 0.01, 10, "s");
+  s.lift = inRange(motion, "lift", s.lift, 0, 1.0, "m");
+  s.lift_speed = inRange(motion, "lift_speed", s.lift_speed, 0.001, 1.0, "m/s");
 }
 
 }  // namespace
@@ -98,7 +97,9 @@ trial::HoldScenario parseHoldScenario(const Config& c, const std::string& projec
   s.object_pose = Pose::Identity();
   s.object_pose.translate(Eigen::Vector3d(xy[0], xy[1], s.table_height + 0.001));
   s.object_pose.rotate(Eigen::AngleAxisd(c.number("object_yaw", 0.0), Eigen::Vector3d::UnitZ()));
-  s.object_friction = c.number("object_friction", -1.0);
+  s.object_friction = c.has("object_friction")
+                          ? inRange(c, "object_friction", 0, 0, 10, "(friction coefficient)")
+                          : -1.0;
   const ObjectProperties object = readObjectProperties(c.section("object_properties"));
   s.object_properties = object.body;
   s.object_scale = object.scale;

@@ -7,6 +7,7 @@
 namespace orangesim::scenario {
 
 using internal::fraction;
+using internal::inRange;
 using internal::nonNegative;
 
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s,
@@ -58,10 +59,11 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s,
   s.max_linear_speed = c.number("max_linear_speed", s.max_linear_speed);
   s.max_angular_speed = c.number("max_angular_speed", s.max_angular_speed);
   s.max_penetration = c.number("max_penetration", s.max_penetration);
-  if (!(s.time_step > 0 && s.time_step <= 0.1))
-    throw Error(c.where("time_step") + ": must be in (0, 0.1] s");
-  if (s.substeps < 1) throw Error(c.where("substeps") + ": must be at least 1");
-  if (s.solver_iterations < 1) throw Error(c.where("solver_iterations") + ": must be at least 1");
+  // Bounds that keep a trial's work finite: at most 100 substeps of at least 10 us, 1000
+  // iterations a step.
+  inRange(c, "time_step", s.time_step, 1e-5, 0.1, "s");
+  inRange(c, "substeps", s.substeps, 1, 100, "Bullet steps a time step");
+  inRange(c, "solver_iterations", s.solver_iterations, 1, 1000, "iterations a step");
   return s;
 }
 

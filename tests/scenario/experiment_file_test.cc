@@ -116,6 +116,41 @@ TEST(ExperimentFile, BadExperimentFilesNameTheirMistake) {
               ::testing::ThrowsMessage<Error>(HasSubstr("other_arm")));
 }
 
+// Values that YAML accepts but the experiment cannot mean are refused when the file is read,
+// naming file, line, key, value and range: repeated arms or objects, no arm, a negative seed or
+// friction, an unknown planner, and settings that would run without end.
+TEST(ExperimentFile, ValuesOutOfTheirRangeAreRefusedAtLoadTime) {
+  testing::TempDir dir;
+  auto error = [&](const std::string& text) {
+    const std::string path = dir / "e.yaml";
+    std::ofstream(path) << "objects: [016_pear]\n" << text << "\n";
+    try {
+      loadRobotExperiment(path, ORANGESIM_SOURCE_DIR);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string at = dir / "e.yaml:2: key ";
+  EXPECT_THAT(error("arms: [left, left]"), HasSubstr(at + "'arms': the left arm is there twice"));
+  EXPECT_THAT(error("arms: []"), HasSubstr("'arms': needs at least one arm"));
+  EXPECT_THAT(error("seed: -3"), HasSubstr("'seed': must be a whole number from 0 to"));
+  std::ofstream(dir / "s.yaml") << "objects: [016_pear, 025_mug]\nseed: 4611686018427387903\n";
+  // Read from its digits, not rounded through a double.
+  EXPECT_EQ(loadRobotExperiment(dir / "s.yaml", ORANGESIM_SOURCE_DIR).seed, 4611686018427387903ull);
+  std::ofstream(dir / "s.yaml") << "objects: [016_pear, 016_pear]\n";
+  EXPECT_THAT([&] { loadRobotExperiment(dir / "s.yaml", ORANGESIM_SOURCE_DIR); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("'016_pear' is there twice")));
+  EXPECT_THAT(error("object_friction: -7"),
+              HasSubstr(at + "'object_friction': -7 is outside [0, 10]"));
+  EXPECT_THAT(error("planning: {planner: rrtstar}"), HasSubstr("unknown planner 'rrtstar'"));
+  EXPECT_THAT(error("trials: 100000000"), HasSubstr("100000000 is outside [1, 100000]"));
+  EXPECT_THAT(error("motion: {lift_speed: 1.0e-9}"),
+              HasSubstr("'motion.lift_speed': 1e-09 is outside [0.001, 1] m/s"));
+  EXPECT_THAT(error("physics: {substeps: 100000000}"),
+              HasSubstr("'physics.substeps': 100000000 is outside [1, 100]"));
+}
+
 // physics for both arms, then under an arm's name its own; the hand's step stays 1 ms unless
 // given.
 TEST(ExperimentFile, EachArmMayHaveItsOwnPhysics) {

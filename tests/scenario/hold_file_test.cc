@@ -74,6 +74,21 @@ TEST(HoldScenarioFile, ErrorsNameTheKey) {
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("parallel"));
   }
+  // Values that would run without end or silently fall back are refused, with their range.
+  const std::string hold = kRoot + "/experiments/hold/pear_gripper.yaml";
+  auto error = [&](const std::string& set) {
+    try {
+      loadHoldScenario(hold, kRoot, {parseOverride(set)});
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error("motion.lift_speed=1e-9"),
+              ::testing::HasSubstr("--set 'motion.lift_speed': 1e-09 is outside [0.001, 1] m/s"));
+  EXPECT_THAT(error("physics.substeps=100000000"),
+              ::testing::HasSubstr("100000000 is outside [1, 100]"));
+  EXPECT_THAT(error("object_friction=-7"), ::testing::HasSubstr("-7 is outside [0, 10]"));
 }
 
 TEST(RobotHoldScenarioFile, ParsesTheShippedScenarioAndNamesBadKeys) {
