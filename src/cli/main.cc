@@ -35,8 +35,9 @@ int main(int argc, char** argv) {
     std::cerr << "orangesim: error: " << e.what() << " (see orangesim --help)\n";
     return 2;
   } catch (const orangesim::Error& e) {
+    // Bad input, or a refusal (a folder of another run): the same exit code as a bad flag.
     std::cerr << "orangesim: error: " << e.what() << "\n";
-    return 1;
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "orangesim: internal error: " << e.what() << "\n";
     return 3;

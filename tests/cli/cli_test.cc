@@ -130,7 +130,7 @@ TEST(Cli, MalformedAnnotationIsOneLineErrorNamingFileAndLine) {
   }
   std::ofstream(grasps, std::ios::app) << "12;oops;3;4;5\n";
   const CommandResult r = run("maps --dataset " + data + " --no-progress");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr(grasps + ":"));
   EXPECT_THAT(r.out, HasSubstr("'oops'"));
@@ -152,7 +152,7 @@ TEST(Cli, BrokenHoldScenarioIsOneLineErrorNamingTheKey) {
       "object: 061_foam_brick\nobject_position: [0.6, 0]\neffector: gripper\n"
       "grasp: {position: [0.6, 0, 0.8], approach: [0, 0, -1]}\n");
   const CommandResult r = run("hold " + (dir / "s.yaml"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("s.yaml:4: key 'grasp.axis' is required"));
 }
@@ -172,7 +172,7 @@ TEST(Cli, RenderWithoutARobotHasNoHeadCamera) {
   TempDir dir;
   const std::string hold = std::string(ORANGESIM_SOURCE_DIR) + "/experiments/hold/mug_gripper.yaml";
   CommandResult r = run("render " + hold + " --out " + (dir / "v"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("no robot in this scenario, so no head camera"));
   r = run("render " + hold + " --out " + (dir / "v") + " --camera top");
@@ -186,7 +186,7 @@ TEST(Cli, RenderWithoutEglIsOneLineError) {
   const CommandResult r = run(std::string("render ") + ORANGESIM_SOURCE_DIR +
                                   "/experiments/render/mug_view.yaml --out " + (dir / "v"),
                               "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("no headless OpenGL 3.3 context through EGL"));
 }
@@ -206,7 +206,7 @@ TEST(Cli, TrainEvalPredictAndAblationEndToEnd) {
   EXPECT_THAT(r.out, HasSubstr("1 epochs run (1 epochs done)"));
   EXPECT_TRUE(std::filesystem::exists(model + "/train_log.jsonl"));
   r = run(train);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("already holds a model; pass --resume"));
 
@@ -218,13 +218,13 @@ TEST(Cli, TrainEvalPredictAndAblationEndToEnd) {
                           std::filesystem::directory_iterator{}),
             5);
   r = run("eval --dataset " + data + " --model " + model + " --predictions " + (dir / "pred"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("give either --model"));
 
   // Without --model, the shipped models/default of the project root; a clear error without one.
   const std::string root = dir / "root";
   r = run("eval --dataset " + data, "ORANGESIM_ROOT=" + root);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out,
               HasSubstr("no --model given and no shipped model at " + root + "/models/default"));
@@ -255,7 +255,7 @@ TEST(Cli, TrainEvalPredictAndAblationEndToEnd) {
   orangesim::testing::writeFile(dir / "bad.yaml",
                                 "dataset: x\nout: y\nvariants:\n  a: {binz: 3}\n");
   r = run("ablation " + (dir / "bad.yaml"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("binz"));
 }
 
@@ -273,7 +273,7 @@ TEST(Cli, GenerateRecordsItsTrialPhysics) {
   EXPECT_THAT(generation, HasSubstr("\"solver_iterations\": 30"));
   EXPECT_THAT(generation, HasSubstr("\"time_step\": 0.00833333"));
   r = run(made + " --images 2 --resume");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("solver_iterations"));
   r = run(made + " --images 1 --trial-rate 10");
   EXPECT_NE(r.status, 0);
@@ -300,7 +300,7 @@ TEST(Cli, DrawPicturesTheCandidatesOfTheirLog) {
   EXPECT_TRUE(std::filesystem::exists(pictures + "/0_00000_box_candidates.png"));
   std::ofstream(log, std::ios::app) << "{\"angle_rad\": 0.1}\n";
   r = run("dataset draw --candidates --dataset " + data + " --out " + pictures);
-  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_THAT(r.out, HasSubstr("0_00000_box_candidates.jsonl:"));
   std::filesystem::remove(log);
   r = run("dataset draw --candidates --dataset " + data + " --out " + pictures);
@@ -320,7 +320,7 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   EXPECT_THAT(r.out, HasSubstr("executed grasps"));
   EXPECT_THAT(r.out, HasSubstr("per core-minute (2 processes)"));
   r = run("dataset generate --out " + data + " --images 4 --no-progress");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("pass --resume"));
   r = run("dataset generate --out " + data +
           " --images 4 --views 1 --objects box,cylinder --size 128 --centers 4 --angles 2 "
@@ -328,7 +328,7 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("complete already (4 images of 4 objects)"));
   r = run("dataset generate --out " + data + " --images 4 --objects box,cube --no-progress");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("unknown object family 'cube'"));
   r = run("dataset generate --out " + (dir / "other") + " --images 1 --approach sideways");
@@ -360,7 +360,7 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   EXPECT_THAT(r.out, HasSubstr("| model "));
   EXPECT_THAT(r.out, HasSubstr("1 images of the test split"));
   r = run("sgt --dataset " + data + " --oracle --model " + model);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("at most one of --model, --predictions and --oracle"));
   // A comparison plan with the SGT: two seeds of one model, their spread, the oracle beside them;
   // a second run reuses every result.
@@ -383,7 +383,7 @@ TEST(Cli, GenerateTrainAndSgtEndToEnd) {
   EXPECT_THAT(r.out, HasSubstr("SGT of " + (dir / "compare/oracle") + " done already"));
   // No method: the shipped model (here a project root without one).
   r = run("sgt --dataset " + data, "ORANGESIM_ROOT=" + (dir / "root"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("no --model given and no shipped model"));
 }
 
@@ -469,7 +469,7 @@ TEST(Cli, RunOneObjectPerArmWritesTrialsAndResumes) {
   EXPECT_THAT(r.out, HasSubstr("0 trials to run"));
   EXPECT_EQ(lines(readFile(out + "/trials.jsonl")), 2);
   r = run(cmd + " --resume --seed 9");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);  // a refusal, as bad input
   EXPECT_THAT(r.out, HasSubstr("run.json: made by another run: seed is 1 there, 9 here"));
   // Another experiment, or the same with other settings, is refused too, and writes nothing.
   r = run("run " + std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ci/unreachable.yaml --out " +
