@@ -8,6 +8,6 @@ out="${1:-$here/results/render}"
 mkdir -p "$here/docs/images"
 for f in "$here"/experiments/render/*_view.yaml; do
   name="$(basename "$f" _view.yaml)"
-  "$here/build/orangesim" render "$f" --out "$out/$name" --preview 240
+  "$here/build/orangesim" render "$f" --out "$out/$name" --preview 240 --overwrite
   cp "$out/$name/preview.png" "$here/docs/images/view_$name.png"
 done

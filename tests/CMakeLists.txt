@@ -21,7 +21,7 @@ orangesim_test(core_test
   SOURCES core/progress_test.cc core/table_test.cc core/rng_test.cc core/config_test.cc
           core/worker_pool_test.cc core/atomic_file_test.cc core/clock_test.cc core/error_test.cc
           core/log_test.cc core/pose_test.cc core/units_test.cc core/jsonl_test.cc
-          core/text_file_test.cc core/folder_claim_test.cc
+          core/text_file_test.cc core/folder_claim_test.cc core/output_folder_test.cc
   LIBS orangesim::core)
 
 orangesim_test(grasp_test

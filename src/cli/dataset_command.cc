@@ -14,6 +14,7 @@
 #include "cli/options.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/output_folder.h"
 #include "dataset/dataset_generation.h"
 #include "dataset/dataset_merge.h"
 #include "grasp/dataset.h"
@@ -27,11 +28,12 @@ namespace {
 
 struct SynthArgs {
   std::string out;
-  bool no_progress = false;
+  bool no_progress = false, overwrite = false;
   grasp::SynthOptions options;
 };
 
 void runSynth(const SynthArgs& a) {
+  prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
   const auto s = grasp::writeSyntheticDataset(a.out, a.options, !a.no_progress);
   std::cout << fmt::format("wrote {} images, {} grasp lines ({:.1f} per image) to {} in {:.1f} s\n",
                            s.images, s.grasps, double(s.grasps) / s.images, a.out, s.seconds);
@@ -108,6 +110,9 @@ void addSynthCommand(CLI::App* dataset) {
   synth->add_flag("--stereo", args->options.stereo,
                   "also write _stereo_depth.tiff (depth + noise)");
   synth->add_flag("--no-progress", args->no_progress, "no progress bar");
+  synth->add_flag("--overwrite", args->overwrite,
+                  "replace what the --out folder holds (it is emptied first); without it a "
+                  "folder that holds anything is refused");
   synth->callback([args] { runSynth(*args); });
 }
 

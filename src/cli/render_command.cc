@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/log.h"
+#include "core/output_folder.h"
 #include "experiment/render_scene.h"
 
 namespace orangesim::cli {
@@ -17,7 +18,7 @@ void addRenderCommand(CLI::App& app) {
     std::string scenario, out, camera = "head";
     int preview = 0;
     std::int64_t noise_seed = -1;
-    bool links = false;
+    bool links = false, overwrite = false;
     std::string root = defaultProjectRoot();
   };
   auto args = std::make_shared<Args>();
@@ -43,10 +44,16 @@ void addRenderCommand(CLI::App& app) {
                   "(Jacquard's stereo image), seeded with this number")
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--segment-links", args->links, "one segmentation id per link, not per body");
+  sub->add_flag("--overwrite", args->overwrite,
+                "replace what the --out folder holds (it is emptied first); without it a folder "
+                "that holds anything is refused");
   sub->add_option("--root", args->root, "project folder holding robots/ and objects/")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
   sub->callback([args] {
+    // Before the scene is built: a used folder is refused (or emptied) up front.
+    prepareOutputFolder(args->out,
+                        args->overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
     const experiment::SceneView view = experiment::renderScenario(
         args->scenario, args->root, experiment::parseCameraChoice(args->camera),
         args->noise_seed >= 0 ? std::optional<std::uint64_t>(std::uint64_t(args->noise_seed))

@@ -136,6 +136,28 @@ TEST(Cli, MalformedAnnotationIsOneLineErrorNamingFileAndLine) {
   EXPECT_THAT(r.out, HasSubstr("'oops'"));
 }
 
+// A used output folder is refused, losing nothing; --overwrite replaces it whole, so that no
+// image of another seed stays beside the new ones.
+TEST(Cli, SynthIntoAUsedFolderIsRefusedUnlessOverwriting) {
+  TempDir dir;
+  const std::string data = dir / "data";
+  const std::string synth = "dataset synth --out " + data + " --size 128 --no-progress";
+  ASSERT_EQ(run(synth + " --images 3 --seed 1").status, 0);
+  std::ofstream(data + "/stale.txt") << "from before";
+  CommandResult r = run(synth + " --images 2 --seed 2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr(data + ": holds"));
+  EXPECT_THAT(r.out, HasSubstr("pass --overwrite"));
+  EXPECT_TRUE(std::filesystem::exists(data + "/stale.txt"));
+  r = run(synth + " --images 2 --seed 2 --overwrite");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(data + "/stale.txt"));
+  int grasps = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(data))
+    grasps += e.path().string().find("_grasps.txt") != std::string::npos;
+  EXPECT_EQ(grasps, 2);
+}
+
 TEST(Cli, HoldPrintsTheJudgesRecordAsJson) {
   const CommandResult r = run(std::string("hold ") + ORANGESIM_SOURCE_DIR +
                               "/experiments/hold/foam_brick_gripper.yaml");
@@ -175,6 +197,7 @@ TEST(Cli, RenderWithoutARobotHasNoHeadCamera) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_THAT(r.out, HasSubstr("no robot in this scenario, so no head camera"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "v"));  // a failed render writes nothing
   r = run("render " + hold + " --out " + (dir / "v") + " --camera top");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(std::filesystem::exists(dir / "v/depth.tiff"));

@@ -1,0 +1,42 @@
+#include "core/output_folder.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "core/error.h"
+
+namespace orangesim {
+namespace fs = std::filesystem;
+
+void prepareOutputFolder(const std::string& dir, ExistingOutput existing, const std::string& flag) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw Error(dir + ": is a file, not a folder");
+  if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec)) {
+    if (existing == ExistingOutput::kRefuse) {
+      const auto entries = std::distance(fs::directory_iterator(dir), fs::directory_iterator());
+      throw Error(fmt::format(
+          "{}: holds {} entries already; pass {} to replace them, or choose another folder", dir,
+          entries, flag));
+    }
+    for (const auto& e : fs::directory_iterator(dir)) {
+      fs::remove_all(e.path(), ec);
+      if (ec) throw Error(e.path().string() + ": cannot remove it: " + ec.message());
+    }
+  }
+  const bool made = !fs::exists(dir, ec);
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir + ": cannot create the folder: " + ec.message());
+  const std::string probe = fmt::format("{}/.orangesim-write-test-{}", dir, ::getpid());
+  const bool writable = bool(std::ofstream(probe));
+  fs::remove(probe, ec);
+  // A folder made only to be checked goes again: a command that fails later leaves nothing.
+  if (made) fs::remove(dir, ec);
+  if (!writable) throw Error(dir + ": cannot write in the folder");
+}
+
+}  // namespace orangesim
