@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/text_file.h"
 #include "orange/detail_model.h"
 
 namespace orangesim::orange {
@@ -42,6 +43,7 @@ nlohmann::json ModelCard::toJson() const {
           {"input_extent_m", input_extent},
           {"input_depth", grasp::toString(input_depth)},
           {"width_scale", width_scale},
+          {"weights_fnv1a", weights_digest},
           {"decode_sigma", decode_sigma},
           {"soft_quality", soft_quality},
           {"jaw", grasp::toString(jaw)},
@@ -75,7 +77,12 @@ ModelCard ModelCard::fromJson(const nlohmann::json& j, const std::string& origin
       throw Error("input_extent_m must be 0 (a pixel crop) or a side in metres");
     c.input_depth = grasp::parseDepthSource(j.value("input_depth", std::string("perfect")));
     c.width_scale = j.value("width_scale", c.width_scale);
+    if (!(c.width_scale > 0 && c.width_scale <= 1e4))
+      throw Error("width_scale must be in (0, 10000] map pixels for W = 1");
     c.decode_sigma = j.value("decode_sigma", c.decode_sigma);
+    if (!(c.decode_sigma >= 0 && c.decode_sigma <= 100))
+      throw Error("decode_sigma must be in [0, 100] pixels");
+    c.weights_digest = j.value("weights_fnv1a", std::string());
     c.soft_quality = j.value("soft_quality", c.soft_quality);
     c.jaw = grasp::parseJawChoice(j.value("jaw", std::string("smallest")));
     const nlohmann::json loss = j.value("loss", nlohmann::json::object());
@@ -117,12 +124,7 @@ void Model::save(const std::string& dir) const {
   fs::create_directories(dir, ec);
   if (ec) throw Error(dir + ": cannot create the model folder: " + ec.message());
   // Each file is written beside its final name and renamed over it, so an interrupted save
-  // leaves the previous model whole.
-  {
-    std::ofstream card(dir + "/card.json.tmp");
-    card << card_.toJson().dump(2) << "\n";
-    if (!card) throw Error(dir + "/card.json: cannot write");
-  }
+  // leaves the previous model whole. The weights go first: the card carries their checksum.
   // One flat archive of dotted names ("encoder.0.weight"), which load() checks one by one.
   // NCHW whatever layout the network trains in, so that the files do not depend on it.
   torch::NoGradGuard no_grad;
@@ -135,6 +137,13 @@ void Model::save(const std::string& dir) const {
     archive.save_to(dir + "/model.pt.tmp");
   } catch (const c10::Error& e) {
     throw Error(dir + "/model.pt: cannot write: " + e.what_without_backtrace());
+  }
+  ModelCard card = card_;
+  card.weights_digest = digestHex(readTextFile(dir + "/model.pt.tmp", "weights"));
+  {
+    std::ofstream out(dir + "/card.json.tmp");
+    out << card.toJson().dump(2) << "\n";
+    if (!out) throw Error(dir + "/card.json: cannot write");
   }
   moveIntoPlace(dir + "/model.pt.tmp", dir + "/model.pt");
   moveIntoPlace(dir + "/card.json.tmp", dir + "/card.json");
@@ -151,9 +160,16 @@ std::string shapeOf(const torch::Tensor& t) {
 // Reads DIR/model.pt and copies every parameter and buffer of `network` from it, after checking
 // names and shapes, so a mismatch says what differs instead of failing inside torch. `what`
 // names the network for the message.
-void copyWeights(const std::string& dir, internal::NetworkImpl& network, const std::string& what) {
+void copyWeights(const std::string& dir, internal::NetworkImpl& network, const std::string& what,
+                 const std::string& digest) {
   const std::string weights = dir + "/model.pt";
   if (!fs::exists(weights)) throw Error(weights + ": no weights beside the card");
+  if (!digest.empty()) {
+    const std::string found = digestHex(readTextFile(weights, "weights"));
+    if (found != digest)
+      throw Error(weights + ": its checksum " + found + " is not the card's " + digest +
+                  " (the file is damaged, or not this card's weights)");
+  }
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(weights);
@@ -196,13 +212,14 @@ ModelCard readCard(const std::string& dir) {
 
 Model Model::load(const std::string& dir) {
   Model model(readCard(dir));
-  copyWeights(dir, *model.impl_->network, "the card " + describe(model.card_));
+  copyWeights(dir, *model.impl_->network, "the card " + describe(model.card_),
+              model.card_.weights_digest);
   return model;
 }
 
 void Model::loadWeights(const std::string& dir) {
-  readCard(dir);  // a clear error when DIR is not a model folder
-  copyWeights(dir, *impl_->network, "this model " + describe(card_));
+  const ModelCard stored = readCard(dir);  // a clear error when DIR is not a model folder
+  copyWeights(dir, *impl_->network, "this model " + describe(card_), stored.weights_digest);
 }
 
 }  // namespace orangesim::orange

@@ -41,6 +41,9 @@ struct ModelCard {
   grasp::JawChoice jaw = grasp::JawChoice::kSmallest;
   LossSwitches loss;
   std::string training_data;  // what it was trained on (free text: dataset folder, split)
+  // FNV-1a 64 of model.pt as 16 hex digits, written by Model::save and checked by Model::load
+  // (damaged or swapped weights are an error); "" in a card written before it: not checked.
+  std::string weights_digest;
   nlohmann::json scores = nlohmann::json::object();   // e.g. {"iou_0.25": 0.89}
   nlohmann::json options = nlohmann::json::object();  // training options, as given
 

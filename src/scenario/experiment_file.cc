@@ -261,19 +261,13 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   RobotTrialScenario base;
   const double toward_arm = readPlacement(c, base);
   base.table_height = robotTableHeight(c, base.table_height);
-  base.object_friction = c.has("object_friction")
-                             ? inRange(c, "object_friction", 0, 0, 10, "(friction coefficient)")
-                             : -1.0;
-  const ObjectProperties object = readObjectProperties(c.section("object_properties"));
-  base.object_properties = object.body;
-  base.object_scale = object.scale;
-  e.morphology = readMorphology(c.section("morphology"));
-  base.effector_friction = c.number("effector_friction", -1.0);
-  base.gripper_force = c.number("gripper_force", -1.0);
-  if (c.has("gripper_force") && !(base.gripper_force > 0))
-    throw Error(c.where("gripper_force") + ": must be positive (N per finger)");
-  if (c.has("effector_friction") && !(base.effector_friction >= 0))
-    throw Error(c.where("effector_friction") + ": must not be negative");
+  const ObjectAndEffector keys = readObjectAndEffector(c);
+  base.object_friction = keys.object_friction;
+  base.object_properties = keys.object.body;
+  base.object_scale = keys.object.scale;
+  e.morphology = keys.morphology;
+  base.effector_friction = keys.effector_friction;
+  base.gripper_force = keys.gripper_force;
   base.settle_time = c.number("settle_time", base.settle_time);
   base.camera_noise = readCamera(c);
   readGrasps(c, base);

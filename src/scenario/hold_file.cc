@@ -97,19 +97,13 @@ trial::HoldScenario parseHoldScenario(const Config& c, const std::string& projec
   s.object_pose = Pose::Identity();
   s.object_pose.translate(Eigen::Vector3d(xy[0], xy[1], s.table_height + 0.001));
   s.object_pose.rotate(Eigen::AngleAxisd(c.number("object_yaw", 0.0), Eigen::Vector3d::UnitZ()));
-  s.object_friction = c.has("object_friction")
-                          ? inRange(c, "object_friction", 0, 0, 10, "(friction coefficient)")
-                          : -1.0;
-  const ObjectProperties object = readObjectProperties(c.section("object_properties"));
-  s.object_properties = object.body;
-  s.object_scale = object.scale;
-  s.morphology = readMorphology(c.section("morphology"));
-  s.effector_friction = c.number("effector_friction", -1.0);
-  s.gripper_force = c.number("gripper_force", -1.0);
-  if (c.has("gripper_force") && !(s.gripper_force > 0))
-    throw Error(c.where("gripper_force") + ": must be positive (N per finger)");
-  if (c.has("effector_friction") && !(s.effector_friction >= 0))
-    throw Error(c.where("effector_friction") + ": must not be negative");
+  const ObjectAndEffector keys = readObjectAndEffector(c);
+  s.object_friction = keys.object_friction;
+  s.object_properties = keys.object.body;
+  s.object_scale = keys.object.scale;
+  s.morphology = keys.morphology;
+  s.effector_friction = keys.effector_friction;
+  s.gripper_force = keys.gripper_force;
   readContacts(c, s);
   s.grasp = readGrasp(c, s.effector);
   readMotion(c, s);

@@ -113,6 +113,21 @@ ObjectProperties readObjectProperties(const Config& c) {
   return out;
 }
 
+ObjectAndEffector readObjectAndEffector(const Config& c) {
+  ObjectAndEffector r;
+  if (c.has("object_friction"))
+    r.object_friction = inRange(c, "object_friction", 0, 0, 10, "(friction coefficient)");
+  r.object = readObjectProperties(c.section("object_properties"));
+  r.morphology = readMorphology(c.section("morphology"));
+  r.effector_friction = c.number("effector_friction", -1.0);
+  r.gripper_force = c.number("gripper_force", -1.0);
+  if (c.has("gripper_force") && !(r.gripper_force > 0))
+    throw Error(c.where("gripper_force") + ": must be positive (N per finger)");
+  if (c.has("effector_friction") && !(r.effector_friction >= 0))
+    throw Error(c.where("effector_friction") + ": must not be negative");
+  return r;
+}
+
 scene::Morphology readMorphology(const Config& c) {
   c.allowOnly({"gripper", "hand"});
   scene::Morphology m;

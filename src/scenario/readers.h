@@ -35,6 +35,17 @@ struct ObjectProperties {
 };
 ObjectProperties readObjectProperties(const Config& c);
 
+// The keys of the object and the effector that hold files and the experiment file share:
+// object_friction (0-10; -1 when not given: the URDF's), object_properties, morphology,
+// effector_friction (>= 0; -1: the URDF's) and gripper_force (N per finger, > 0; -1: the URDF's).
+struct ObjectAndEffector {
+  double object_friction = -1;
+  ObjectProperties object;
+  scene::Morphology morphology;
+  double effector_friction = -1, gripper_force = -1;
+};
+ObjectAndEffector readObjectAndEffector(const Config& c);
+
 // morphology: {gripper: {pad_width, pad_length, stroke (m)}, hand: {phalanx_scale (one number
 // for every finger, or {thumb, index, middle, ring, little}), fingers (2-5), palm_width (m)}}:
 // the effectors' URDFs changed at run time (scene/morphology.h).

@@ -40,7 +40,11 @@ TEST(Model, SaveAndLoadRoundTripBitExactly) {
       original.impl().network->forward(torch::randn({2, 1, 64, 64}));
       original.save(dir / "m");
       const Model loaded = Model::load(dir / "m");
-      EXPECT_EQ(loaded.card().toJson(), original.card().toJson());
+      // The saved card is the model's, with the weights' checksum added.
+      nlohmann::json expected = original.card().toJson();
+      expected["weights_fnv1a"] = loaded.card().weights_digest;
+      EXPECT_EQ(loaded.card().toJson(), expected);
+      EXPECT_EQ(loaded.card().weights_digest.size(), 16u);
       EXPECT_TRUE(loaded.card().loss.masked_geometry);
       EXPECT_DOUBLE_EQ(loaded.card().input_extent, 0.25);
       auto a = original.impl().network->named_parameters();
@@ -94,10 +98,39 @@ TEST(Model, CardThatDoesNotFitTheWeightsIsNamed) {
               ::testing::HasSubstr("card.json: the model card has no 'bins'"));
   EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "nothing"); }),
               ::testing::HasSubstr("no model card"));
+  // A scale that would give negative openings is refused by name.
+  j = nlohmann::json();
+  Model(card(Backbone::kGgCnn2, 3)).save(dir / "w");
+  std::ifstream(dir / "w/card.json") >> j;
+  j["width_scale"] = -1;
+  std::ofstream(dir / "w/card.json") << j.dump();
+  EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "w"); }),
+              ::testing::HasSubstr("card.json: width_scale must be in (0, 10000]"));
   ModelCard odd = card(Backbone::kUNet, 3);
   odd.input_size = 100;
   EXPECT_THAT(testing::errorOf([&] { Model m(odd); }),
               ::testing::HasSubstr("input size 100 px must be a multiple of 16 for unet"));
+}
+
+// The card carries the weights' checksum: flipped bytes in model.pt are an error naming the
+// file, not a model that loads and scores half as well.
+TEST(Model, DamagedWeightsAreRefusedByTheirChecksum) {
+  testing::TempDir dir;
+  Model(card(Backbone::kGgCnn2, 3)).save(dir / "m");
+  nlohmann::json j;
+  std::ifstream(dir / "m/card.json") >> j;
+  ASSERT_EQ(j.at("weights_fnv1a").get<std::string>().size(), 16u);
+  EXPECT_NO_THROW(Model::load(dir / "m"));
+  std::fstream weights(dir / "m/model.pt", std::ios::in | std::ios::out | std::ios::binary);
+  weights.seekp(-200, std::ios::end);
+  for (int i = 0; i < 200; ++i) weights.put(char(0x5a));
+  weights.close();
+  EXPECT_THAT(testing::errorOf([&] { Model::load(dir / "m"); }),
+              ::testing::HasSubstr("model.pt: its checksum"));
+  // The shipped models carry theirs.
+  for (const char* shipped : {"default", "robot_table"})
+    EXPECT_NO_THROW(Model::load(std::string(ORANGESIM_SOURCE_DIR) + "/models/" + shipped))
+        << shipped;
 }
 
 }  // namespace
