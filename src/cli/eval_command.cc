@@ -11,6 +11,7 @@
 #include "cli/options.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/output_folder.h"
 #include "core/table.h"
 #include "grasp/evaluation.h"
 #include "grasp/jacquard.h"
@@ -28,7 +29,7 @@ struct EvalArgs {
   std::string write_predictions;
   int threads = 0;
   std::string precision = "fp32";
-  bool no_progress = false;
+  bool no_progress = false, overwrite = false;
   std::string per_image;
   double iou = 0.25;
   MetricFlags metric;
@@ -69,7 +70,14 @@ void runModelEval(const EvalArgs& a) {
   options.threads = a.threads;
   options.precision = orange::parsePrecision(a.precision);
   options.progress = !a.no_progress;
+  // Where the predictions go is checked before any image is scored.
+  if (!a.write_predictions.empty())
+    prepareOutputFolder(a.write_predictions,
+                        a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
   const orange::ModelEvaluation e = orange::evaluateModel(model, dataset, indices, options);
+  if (e.accuracy.images == 0)
+    throw Error(fmt::format("{}: no annotated image in the {} split to score ({} without grasps)",
+                            a.dataset.folder, a.split, e.unannotated));
   long custom_hits = 0;
   for (const orange::ImageResult& r : e.images)
     custom_hits += grasp::isHit(r.match.best_iou, a.iou, a.metric.hitRule()) ? 1 : 0;
@@ -102,6 +110,12 @@ void runEval(const EvalArgs& a) {
   const grasp::Predictions predictions = grasp::readPredictions(a.predictions);
   const auto r = grasp::evaluatePredictions(dataset, predictions, a.metric.matchOptions(),
                                             a.metric.hitRule(), a.iou);
+  if (r.accuracy.images == 0)
+    throw Error(a.dataset.folder + ": no annotated image to score the predictions against");
+  if (r.missing == std::size_t(r.accuracy.images))
+    throw Error(fmt::format(
+        "{}: none of its {} images has a prediction in {}{}", a.dataset.folder, r.accuracy.images,
+        a.predictions, r.unknown.empty() ? "" : " (first predicted: " + r.unknown.front() + ")"));
   std::cout << accuracyTable(r.accuracy, a.iou, r.hits_at_custom).toText()
             << fmt::format("{} images; angle within 30 deg of any ground truth, IoU {}\n",
                            r.accuracy.images, a.metric.hit);
@@ -136,7 +150,9 @@ void addEvalCommand(CLI::App& app) {
       ->check(CLI::IsMember({"test", "val", "train", "all"}))
       ->capture_default_str();
   sub->add_option("--write-predictions", args->write_predictions,
-                  "with --model: write each image's best grasp here (<image>_grasps.txt)");
+                  "with --model: write each image's best grasp here (<image>_grasps.txt); a "
+                  "folder that holds anything is refused unless --overwrite");
+  sub->add_flag("--overwrite", args->overwrite, "with --write-predictions: empty its folder first");
   sub->add_option("--threads", args->threads, "with --model: torch threads (0: default)");
   sub->add_option("--precision", args->precision, "with --model: fp32 or bf16 arithmetic")
       ->check(CLI::IsMember({"fp32", "bf16"}))

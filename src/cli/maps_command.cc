@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "core/error.h"
 #include "core/table.h"
 #include "grasp/reconstruction.h"
 
@@ -48,6 +49,9 @@ void runMaps(MapsArgs& a) {
   }
 
   const grasp::ReconstructionResult r = grasp::reconstructDataset(dataset, o);
+  if (r.images == 0)
+    throw Error(fmt::format("{}: no image with an annotated grasp to reconstruct ({} without)",
+                            a.dataset.folder, r.no_grasps));
   const std::string summary = fmt::format(
       "{} images ({} format, {} annotation lines), S = {}, N = {}: {:.1f} s, {:.0f} images/s",
       r.images, grasp::toString(dataset.format()), r.rectangles, o.maps.size, o.maps.bins,

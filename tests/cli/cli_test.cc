@@ -158,6 +158,31 @@ TEST(Cli, SynthIntoAUsedFolderIsRefusedUnlessOverwriting) {
   EXPECT_EQ(grasps, 2);
 }
 
+// Nothing to score is an error, not 0 %: a set whose grasp files are all empty, and predictions
+// of which none is one of the set's images.
+TEST(Cli, NothingToScoreIsAnError) {
+  TempDir dir;
+  const std::string data = dir / "data";
+  ASSERT_EQ(run("dataset synth --out " + data + " --images 2 --size 128 --no-progress").status, 0);
+  std::vector<std::string> grasps;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(data))
+    if (e.path().string().find("_grasps.txt") != std::string::npos)
+      grasps.push_back(e.path().string());
+  const std::string predictions = dir / "predictions";
+  std::filesystem::create_directories(predictions);
+  std::ofstream(predictions + "/nothing_like_it_grasps.txt") << "10;10;0;20;10\n";
+  CommandResult r = run("eval --dataset " + data + " --predictions " + predictions);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("none of its 2 images has a prediction in " + predictions));
+  for (const std::string& g : grasps) std::ofstream(g, std::ios::trunc);
+  r = run("maps --dataset " + data + " --no-progress");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("no image with an annotated grasp to reconstruct (2 without)"));
+  r = run("eval --dataset " + data + " --split all --no-progress");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("no annotated image in the all split to score"));
+}
+
 TEST(Cli, HoldPrintsTheJudgesRecordAsJson) {
   const CommandResult r = run(std::string("hold ") + ORANGESIM_SOURCE_DIR +
                               "/experiments/hold/foam_brick_gripper.yaml");
@@ -243,6 +268,14 @@ TEST(Cli, TrainEvalPredictAndAblationEndToEnd) {
   r = run("eval --dataset " + data + " --model " + model + " --predictions " + (dir / "pred"));
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.out, HasSubstr("give either --model"));
+  // The predictions' folder holds the last ones: refused before any image is scored, unless
+  // --overwrite.
+  const std::string write = "eval --dataset " + data + " --model " + model +
+                            " --no-progress --write-predictions " + (dir / "pred");
+  r = run(write);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("holds 5 entries already; pass --overwrite"));
+  EXPECT_EQ(run(write + " --overwrite").status, 0);
 
   // Without --model, the shipped models/default of the project root; a clear error without one.
   const std::string root = dir / "root";
