@@ -1,5 +1,6 @@
 #include "core/output_folder.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -23,6 +24,14 @@ void prepareOutputFolder(const std::string& dir, ExistingOutput existing, const 
           "{}: holds {} entries already; pass {} to replace them, or choose another folder", dir,
           entries, flag));
     }
+    // --overwrite empties a results folder, never a home, the root or a repository.
+    const fs::path canonical = fs::weakly_canonical(dir, ec);
+    const char* home = std::getenv("HOME");
+    if (canonical == canonical.root_path() ||
+        (home && canonical == fs::weakly_canonical(home, ec)) || fs::exists(canonical / ".git"))
+      throw Error(dir +
+                  ": will not empty it (the root, a home or a repository folder); choose "
+                  "a folder of its own for the output");
     for (const auto& e : fs::directory_iterator(dir)) {
       fs::remove_all(e.path(), ec);
       if (ec) throw Error(e.path().string() + ": cannot remove it: " + ec.message());

@@ -34,6 +34,10 @@ TEST(OutputFolder, AUsedFolderIsRefusedOrEmptied) {
   EXPECT_TRUE(fs::exists(out + "/b.txt"));  // a refusal loses nothing
   prepareOutputFolder(out, ExistingOutput::kOverwrite);
   EXPECT_TRUE(fs::is_empty(out));
+  fs::create_directories(out + "/.git");
+  EXPECT_THAT(testing::errorOf([&] { prepareOutputFolder(out, ExistingOutput::kOverwrite); }),
+              HasSubstr("will not empty it"));
+  EXPECT_TRUE(fs::exists(out + "/.git"));
   std::ofstream(dir / "file") << "x";
   EXPECT_THAT(
       testing::errorOf([&] { prepareOutputFolder(dir / "file", ExistingOutput::kOverwrite); }),
