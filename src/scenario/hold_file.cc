@@ -65,8 +65,11 @@ Pose readGrasp(const Config& c, Effector effector) {
   Pose p = Pose::Identity();
   p.translate(grasp.vector3("position"));
   const bool gripper = effector == Effector::kGripper;
-  p.rotate(frameFromAxes(grasp.vector3("approach"), gripper ? 0 : 1, grasp.vector3("axis"),
-                         gripper ? 1 : 0, grasp.where("axis")));
+  // Each vector's own key in the message: a zero approach is the approach's fault.
+  const Eigen::Vector3d approach = grasp.vector3("approach"), axis = grasp.vector3("axis");
+  if (approach.norm() < 1e-9) throw Error(grasp.where("approach") + ": is zero");
+  if (axis.norm() < 1e-9) throw Error(grasp.where("axis") + ": is zero");
+  p.rotate(frameFromAxes(approach, gripper ? 0 : 1, axis, gripper ? 1 : 0, grasp.where("axis")));
   return p;
 }
 
@@ -90,7 +93,11 @@ trial::HoldScenario parseHoldScenario(const Config& c, const std::string& projec
                "grasp", "table", "motion", "physics", "judge", "hand", "camera", "morphology"});
   trial::HoldScenario s;
   s.name = scenarioName(c);
-  s.effector = scene::parseEffector(c.text("effector"));
+  try {
+    s.effector = scene::parseEffector(c.text("effector"));
+  } catch (const Error& e) {
+    throw Error(c.where("effector") + ": " + e.what());
+  }
   s.object_urdf = holdObjectUrdf(c, project_root);
   readTable(c, s);
   const auto xy = c.numbers("object_position", 2);

@@ -57,7 +57,8 @@ TEST(HoldScenarioFile, ErrorsNameTheKey) {
     loadHoldScenario(dir / "bad.yaml", kRoot);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("unknown end effector 'claw'"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("bad.yaml:3: key 'effector': unknown end effector "
+                                               "'claw'"));
   }
   testing::writeFile(dir / "bad2.yaml",
                      "object: 999_nothing\nobject_position: [0.6, 0]\neffector: gripper\ngrasp: "
@@ -89,6 +90,8 @@ TEST(HoldScenarioFile, ErrorsNameTheKey) {
   EXPECT_THAT(error("physics.substeps=100000000"),
               ::testing::HasSubstr("100000000 is outside [1, 100]"));
   EXPECT_THAT(error("object_friction=-7"), ::testing::HasSubstr("-7 is outside [0, 10]"));
+  EXPECT_THAT(error("grasp.approach=[0, 0, 0]"),
+              ::testing::HasSubstr("--set 'grasp.approach': is zero"));  // not grasp.axis
 }
 
 TEST(RobotHoldScenarioFile, ParsesTheShippedScenarioAndNamesBadKeys) {
