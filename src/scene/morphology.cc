@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/text_file.h"
 #include "sim/urdf_loader.h"
@@ -89,8 +90,7 @@ std::string writeChecked(std::string xml, const std::string& dir, const std::str
     out << xml;
     out.close();
     if (!out) throw Error(tmp + ": cannot write the variant");
-    fs::rename(tmp, path, ec);
-    if (ec) throw Error(path.string() + ": cannot write the variant: " + ec.message());
+    moveIntoPlace(tmp, path.string());
   }
   sim::loadUrdf(path.string());
   return path.string();

@@ -8,7 +8,6 @@
 #include "core/error.h"
 #include "scenario/experiment_file.h"
 #include "scenario/hold_file.h"
-#include "sim/urdf_loader.h"
 #include "trial/variants.h"
 
 namespace orangesim::sweep::internal {
@@ -71,12 +70,11 @@ std::vector<std::shared_ptr<const scene::RobotModel>> writeVariants(PreparedSwee
                                                                     const std::string& root,
                                                                     const std::string& dir) {
   std::vector<std::shared_ptr<const scene::RobotModel>> robots;
-  std::map<std::string, std::shared_ptr<const scene::RobotModel>> by_urdf;
+  // Points of equal morphology (equal values make equal URDFs) share one model.
+  std::map<std::string, std::shared_ptr<const scene::RobotModel>> by_morphology;
   for (std::size_t i = 0; i < p.robot.size(); ++i) {
-    const std::string urdf =
-        scene::morphologyVariant(scene::RobotModel::urdfPath(root), p.morphology[i], dir);
-    auto& robot = by_urdf[urdf];
-    if (!robot) robot = std::make_shared<const scene::RobotModel>(sim::loadUrdf(urdf));
+    auto& robot = by_morphology[p.morphology[i].isDefault() ? "" : p.morphology[i].describe()];
+    if (!robot) robot = trial::robotVariant(p.morphology[i], root, dir);
     robots.push_back(robot);
     for (auto& [arm, sc] : p.robot[i]) trial::useObjectVariants(sc, p.objects, root, dir);
   }
