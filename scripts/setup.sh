@@ -38,6 +38,8 @@ packages=(
   libdnnl-dev
   # tests and benchmarks (python3: the layout check and the golden records' script)
   libgtest-dev libgmock-dev libbenchmark-dev python3
+  # tests: the depth TIFFs open in the Python readers Jacquard users have (Debian's, no imagecodecs)
+  python3-numpy python3-tifffile python3-imageio python3-pil python3-opencv
   # sweep report: the plots (scripts/plot_sweep.py)
   python3-matplotlib
   # sweeps on a cluster (scripts/slurm/), and the one-node cluster its test starts

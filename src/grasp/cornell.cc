@@ -46,9 +46,12 @@ CornellGrasps readCornellGrasps(const std::string& path) {
     corners[filled++] = {y, x};
     if (filled == 4) {
       if (has_nan) {
-        ++out.skipped_nan;
+        ++out.skipped_nan;  // Cornell's convention for a rectangle left out: NaN corners
       } else {
-        out.rects.push_back(GraspRect::fromCorners(corners));
+        const GraspRect g = GraspRect::fromCorners(corners);
+        const std::string problem = graspRectProblem(g);
+        if (!problem.empty()) throw fileError(path, first_line, problem);
+        out.rects.push_back(g);
       }
       filled = 0;
       has_nan = false;

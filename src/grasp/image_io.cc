@@ -83,9 +83,10 @@ cv::Mat readDepth(const std::string& path) {
 
 void writeDepthTiff(const std::string& path, const cv::Mat& depth) {
   if (depth.type() != CV_32F) throw Error("depth for " + path + " must be CV_32F metres");
-  // libtiff directly: OpenCV 4.6 writes float TIFFs uncompressed (4 MB at 1024 x 1024); deflate
-  // with the floating-point predictor shrinks piecewise-smooth depth many times, and every TIFF
-  // reader (OpenCV, PIL, tifffile) decodes it.
+  // libtiff directly: OpenCV 4.6 writes float TIFFs uncompressed (4 MB at 1024 x 1024). Deflate
+  // without a predictor: the floating-point predictor (3) would shrink depth further, but
+  // tifffile (and imageio through it) decode it only with the imagecodecs package, which Debian
+  // does not have, and GG-CNN's loader reads Jacquard depth with them.
   TIFF* tif = TIFFOpen(path.c_str(), "w");
   if (!tif) throw fileError(path, 0, "cannot write depth image");
   const cv::Mat d = depth.isContinuous() ? depth : depth.clone();
@@ -97,11 +98,10 @@ void writeDepthTiff(const std::string& path, const cv::Mat& depth) {
   TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, std::uint16_t(PHOTOMETRIC_MINISBLACK));
   TIFFSetField(tif, TIFFTAG_PLANARCONFIG, std::uint16_t(PLANARCONFIG_CONTIG));
   TIFFSetField(tif, TIFFTAG_COMPRESSION, std::uint16_t(COMPRESSION_ADOBE_DEFLATE));
-  TIFFSetField(tif, TIFFTAG_PREDICTOR, std::uint16_t(PREDICTOR_FLOATINGPOINT));
   TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, TIFFDefaultStripSize(tif, 0));
   bool ok = true;
-  // libtiff's floating-point predictor rewrites the buffer it is given, so each row goes through
-  // a copy: the caller's image stays as it was.
+  // libtiff may encode in place in the buffer it is given, so each row goes through a copy: the
+  // caller's image stays as it was.
   std::vector<float> row(std::size_t(d.cols));
   for (int r = 0; r < d.rows && ok; ++r) {
     std::copy(d.ptr<float>(r), d.ptr<float>(r) + d.cols, row.begin());

@@ -40,10 +40,10 @@ GraspRect parseJacquardLine(const std::string& line, const std::string& path, in
     throw fileError(path, line_number,
                     "expected 5 fields 'x;y;theta;opening;jaw', got " + std::to_string(count));
   }
-  if (v[3] <= 0 || v[4] <= 0) {
-    throw fileError(path, line_number, "opening and jaw must be positive");
-  }
-  return fromJacquard(v[0], v[1], v[2], v[3], v[4]);
+  const GraspRect g = fromJacquard(v[0], v[1], v[2], v[3], v[4]);
+  const std::string problem = graspRectProblem(g);
+  if (!problem.empty()) throw fileError(path, line_number, problem);
+  return g;
 }
 
 std::vector<GraspRect> readJacquardGrasps(const std::string& path) {

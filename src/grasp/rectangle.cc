@@ -40,6 +40,17 @@ GraspRect GraspRect::fromCorners(const Corners& p) {
   return g;
 }
 
+std::string graspRectProblem(const GraspRect& g) {
+  if (!std::isfinite(g.center.row) || !std::isfinite(g.center.col) || !std::isfinite(g.angle) ||
+      !std::isfinite(g.opening) || !std::isfinite(g.jaw)) {
+    return "the rectangle is not finite (an infinite corner or field)";
+  }
+  if (!(g.opening > 0) || !(g.jaw > 0)) {
+    return "the rectangle is collapsed (opening and jaw must be positive)";
+  }
+  return "";
+}
+
 GraspRect withTruncatedCorners(const GraspRect& g) {
   Corners c = g.corners();
   for (auto& p : c) p = {std::trunc(p.row), std::trunc(p.col)};

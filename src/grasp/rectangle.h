@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "core/units.h"
 
@@ -37,6 +38,11 @@ struct GraspRect {
   // opening = |p1 - p0|, jaw = |p2 - p1|.
   static GraspRect fromCorners(const Corners& corners);
 };
+
+// Why a rectangle read from a file is not a grasp ("" when it is one): a centre or angle that is
+// not a finite number, or an opening or jaw that is not positive (a rectangle collapsed to a
+// line or a point). The Jacquard and Cornell readers share it, so both formats refuse the same.
+std::string graspRectProblem(const GraspRect& g);
 
 // The rectangle through its corners truncated to integers, as GG-CNN's code stores them.
 GraspRect withTruncatedCorners(const GraspRect& g);

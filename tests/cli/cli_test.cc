@@ -1,6 +1,4 @@
 // The orangesim program end to end: exit codes, one-line errors, and the commands' outputs.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "testutil/command.h"
 #include "testutil/temp_dir.h"
 
 namespace {
@@ -19,20 +18,12 @@ using orangesim::testing::TempDir;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-struct CommandResult {
-  int status;
-  std::string out;  // stdout and stderr together
-};
+using orangesim::testing::CommandResult;
 
 // `env` is put before the command ("NAME=value ..."), for the environment a test needs.
 CommandResult run(const std::string& args, const std::string& env = "") {
   const std::string cmd = env + " " + std::string(ORANGESIM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return orangesim::testing::runCommand(cmd);  // stdout and stderr together
 }
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }

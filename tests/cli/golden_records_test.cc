@@ -4,11 +4,7 @@
 // to change what the simulator does reruns that script and says so; any other change must leave
 // these tests passing. The robot's records are per class of CPU (AVX-512 or AVX2), which rounds
 // the network's floats its own way.
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "orange/precision.h"
+#include "testutil/command.h"
 #include "testutil/temp_dir.h"
 
 namespace {
@@ -32,13 +29,9 @@ const std::string kRoot = ORANGESIM_SOURCE_DIR;
 
 std::string runProgram(const std::string& args, int* status) {
   const std::string cmd = std::string(ORANGESIM_BINARY) + " " + args + " 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int s = pclose(pipe);
-  *status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return out;
+  const orangesim::testing::CommandResult r = orangesim::testing::runCommand(cmd);
+  *status = r.status;
+  return r.out;
 }
 
 // Wall-clock fields differ run to run; everything else must not.

@@ -59,6 +59,22 @@ TEST(CornellFile, BadCornersNameFileAndLine) {
               HasSubstr(":5: rectangle has only 2 of 4 corners"));
 }
 
+// The Jacquard reader's checks, shared: an infinite corner or a rectangle collapsed to a point
+// or a line is an error at the rectangle's first line (NaN stays Cornell's "left out").
+TEST(CornellFile, InfiniteOrCollapsedRectanglesAreRefusedAsJacquardsAre) {
+  TempDir dir;
+  const std::string path = dir / "pcd0102cpos.txt";
+  writeFile(path, "10 10\n60 10\n60 30\n10 30\n5 5\ninf 5\n9 9\n5 9\n");
+  EXPECT_THAT(errorOf([&] { readCornellGrasps(path); }),
+              HasSubstr("pcd0102cpos.txt:5: the rectangle is not finite"));
+  writeFile(path, "7 7\n7 7\n7 7\n7 7\n");
+  EXPECT_THAT(errorOf([&] { readCornellGrasps(path); }),
+              HasSubstr(":1: the rectangle is collapsed"));
+  writeFile(path, "10 10\n60 10\n60 10\n10 10\n");  // no jaw: a line
+  EXPECT_THAT(errorOf([&] { readCornellGrasps(path); }),
+              HasSubstr(":1: the rectangle is collapsed"));
+}
+
 TEST(CornellPointCloud, DepthRoundTripAndInpainting) {
   TempDir dir;
   cv::Mat depth(kCornellRows, kCornellCols, CV_32F, cv::Scalar(0.7f));

@@ -2,11 +2,13 @@
 #include "grasp/image_io.h"
 
 #include <cmath>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "testutil/command.h"
 #include "testutil/error_of.h"
 #include "testutil/temp_dir.h"
 
@@ -14,6 +16,7 @@ namespace orangesim::grasp {
 namespace {
 
 using orangesim::testing::errorOf;
+using orangesim::testing::runCommand;
 using orangesim::testing::TempDir;
 using orangesim::testing::writeFile;
 using ::testing::HasSubstr;
@@ -33,8 +36,8 @@ TEST(ImageIo, SizesFromHeadersAndDepthChecks) {
   EXPECT_THAT(errorOf([&] { readImageSize(dir / "absent.png"); }), HasSubstr("cannot open"));
 }
 
-// libtiff's floating-point predictor rewrites the rows it is handed: the writer must not let it
-// rewrite the caller's image (a dataset generator goes on using the depth it has just written).
+// libtiff may encode in the rows it is handed: the writer must not let it rewrite the caller's
+// image (a dataset generator goes on using the depth it has just written).
 TEST(ImageIo, WritingADepthLeavesTheImageAsItWas) {
   TempDir dir;
   cv::Mat depth(20, 30, CV_32F);
@@ -43,6 +46,31 @@ TEST(ImageIo, WritingADepthLeavesTheImageAsItWas) {
   writeDepthTiff(dir / "d.tiff", depth);
   EXPECT_EQ(cv::norm(depth, before, cv::NORM_INF), 0.0);
   EXPECT_EQ(cv::norm(readDepth(dir / "d.tiff"), before, cv::NORM_INF), 0.0);
+}
+
+// A Jacquard-format set must open in the tools its users have: GG-CNN's loader reads depth with
+// imageio/tifffile, others use Pillow or OpenCV. Debian's python3-tifffile has no imagecodecs, so
+// a predictor it cannot undo would fail here (it did, with the floating-point predictor).
+TEST(ImageIo, DepthTiffsOpenInDebiansPythonReaders) {
+  TempDir dir;
+  cv::Mat depth(24, 40, CV_32F);
+  cv::randu(depth, 0.4, 1.2);
+  depth.at<float>(5, 7) = 0.75f;
+  writeDepthTiff(dir / "d.tiff", depth);
+  const std::string script =
+      "import sys, numpy, tifffile, imageio, cv2\n"
+      "from PIL import Image\n"
+      "f = sys.argv[1]\n"
+      "for name, read in [('tifffile', tifffile.imread), ('imageio', imageio.imread),\n"
+      "                   ('pillow', lambda p: numpy.array(Image.open(p))),\n"
+      "                   ('opencv', lambda p: cv2.imread(p, cv2.IMREAD_UNCHANGED))]:\n"
+      "    a = read(f)\n"
+      "    print(name, a.dtype, a.shape, '%.4f' % a[5, 7])\n";
+  writeFile(dir / "read.py", script);
+  const std::string out =
+      runCommand("/usr/bin/python3 " + (dir / "read.py") + " " + (dir / "d.tiff") + " 2>&1").out;
+  for (const char* reader : {"tifffile", "imageio", "pillow", "opencv"})
+    EXPECT_THAT(out, HasSubstr(std::string(reader) + " float32 (24, 40) 0.7500")) << out;
 }
 
 }  // namespace

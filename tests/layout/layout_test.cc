@@ -1,34 +1,23 @@
 // The layout rules of src/ (docs/ARCHITECTURE.md "Layout rules"): scripts/check_layout.py holds
 // the tree to them, and finds each kind of breach in a tree made to break it.
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "testutil/command.h"
 #include "testutil/temp_dir.h"
 
 namespace {
 
 using ::testing::HasSubstr;
 
-struct Result {
-  int status;
-  std::string out;
-};
+using Result = orangesim::testing::CommandResult;
 
 Result checkLayout(const std::string& root, const std::string& only) {
   const std::string cmd = "python3 " + std::string(ORANGESIM_SOURCE_DIR) +
                           "/scripts/check_layout.py --root " + root + " --only " + only + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int s = pclose(pipe);
-  return {WIFEXITED(s) ? WEXITSTATUS(s) : -1, out};
+  return orangesim::testing::runCommand(cmd);
 }
 
 TEST(Layout, SourceFollowsTheRules) {
