@@ -89,7 +89,7 @@ orangesim_test(dataset_test
 
 orangesim_test(scenario_test
   SOURCES scenario/hold_file_test.cc scenario/experiment_file_test.cc scenario/readers_test.cc
-          scenario/records_test.cc
+          scenario/records_test.cc scenario/settings_doc_test.cc
   LIBS orangesim::scenario)
 
 orangesim_test(proposers_test
@@ -111,6 +111,12 @@ orangesim_test(cli_test
   SOURCES cli/cli_test.cc
   LIBS orangesim::core)
 add_dependencies(cli_test orangesim)
+
+# The bad-input corpus (tests/bad-input/cases.yaml), one test a case.
+orangesim_test(bad_input_test
+  SOURCES cli/bad_input_test.cc
+  LIBS orangesim::core)
+add_dependencies(bad_input_test orangesim)
 
 # The cluster path of sweeps and dataset generation on a real one-node Slurm cluster (about
 # 25 s; root).

@@ -1,5 +1,6 @@
 // cli: the orangesim entry point — wires the subcommands, turns every error into one line on
 // stderr and a non-zero exit status.
+#include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -37,6 +38,11 @@ int main(int argc, char** argv) {
   } catch (const orangesim::Error& e) {
     // Bad input, or a refusal (a folder of another run): the same exit code as a bad flag.
     std::cerr << "orangesim: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path given that cannot be made, read or written: bad input, said with the path and why.
+    std::cerr << "orangesim: error: " << e.path1().string() << ": " << e.code().message() << " ("
+              << e.what() << ")\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "orangesim: internal error: " << e.what() << "\n";

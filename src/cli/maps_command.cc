@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/error.h"
+#include "core/output_folder.h"
 #include "core/table.h"
 #include "grasp/reconstruction.h"
 
@@ -21,6 +22,7 @@ struct MapsArgs {
   bool binary_q = false;
   bool max_jaw = false;
   bool no_progress = false;
+  bool overwrite = false;
   bool compat_zero_angle = false;
   bool compat_blur_raw_angle = false;
   bool compat_exclude_border = false;
@@ -43,7 +45,8 @@ void runMaps(MapsArgs& a) {
   o.rule = a.metric.hitRule();
   o.progress = !a.no_progress;
   if (!a.out.empty()) {
-    std::filesystem::create_directories(a.out);
+    // Before any work: a used folder is refused (or emptied); the writers below make it.
+    prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
     o.pictures = a.pictures;
     o.picture_dir = (std::filesystem::path(a.out) / "pictures").string();
   }
@@ -62,6 +65,7 @@ void runMaps(MapsArgs& a) {
     std::cout << r.skipped_nan << " Cornell rectangles with NaN corners skipped\n";
   if (!a.out.empty()) {
     const std::filesystem::path out(a.out);
+    std::filesystem::create_directories(out);
     writeTextFile((out / "reconstruction.csv").string(), grasp::reconstructionCsvTable(r).toCsv());
     writeTextFile((out / "reconstruction.md").string(),
                   "# Map reconstruction\n\n" + grasp::reconstructionReportTable(r).toMarkdown() +
@@ -101,6 +105,9 @@ void addMapsCommand(CLI::App& app) {
   sub->add_option("--limit", args->options.limit, "only the first N images (0: all)");
   sub->add_option("--out", args->out,
                   "write reconstruction.md, reconstruction.csv and pictures/ here");
+  sub->add_flag("--overwrite", args->overwrite,
+                "replace what the --out folder holds (it is emptied first); without it a folder "
+                "that holds anything is refused");
   sub->add_option("--pictures", args->pictures, "map pictures for the first N images (with --out)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

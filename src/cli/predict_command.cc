@@ -40,13 +40,34 @@ nlohmann::json toJson(const grasp::DecodedGrasp& g) {
           {"jaw_px", g.rect.jaw}};
 }
 
+// The intermediate maps, in the network's pixels (ORANGE models with a grasp), as OUT/maps.png.
+void writeMapsPicture(const std::filesystem::path& out, const cv::Mat& depth,
+                      const orange::Prediction& p) {
+  grasp::OrangeDecoding d;
+  d.best = *p.best;
+  d.best.rect = p.view.toMap(p.best->rect);
+  for (const grasp::DecodedGrasp& g : p.per_bin) {
+    grasp::DecodedGrasp in_map = g;
+    in_map.rect = p.view.toMap(g.rect);
+    d.per_bin.push_back(in_map);
+  }
+  const cv::Mat network_depth = p.view.apply(depth, cv::INTER_NEAREST);
+  grasp::writeImage((out / "maps.png").string(),
+                    grasp::orangeStages(grasp::depthToBgr(network_depth), p.maps, d));
+}
+
 void runPredict(const PredictArgs& a) {
   const cv::Mat depth = grasp::readDepth(a.depth);
   const std::string model_folder = modelFolderOrDefault(a.model);
   orange::Model model = orange::Model::load(model_folder);
   a.decode.apply(model.card());
   const orange::Predictor predictor(model, a.threads, orange::parsePrecision(a.precision));
-  const orange::Prediction p = predictor.predict(depth, a.crop, a.fx);
+  orange::Prediction p;
+  try {
+    p = predictor.predict(depth, a.crop, a.fx);
+  } catch (const Error& e) {  // the image's name, which the predictor does not know
+    throw aboutFile(a.depth, e);
+  }
   std::filesystem::create_directories(a.out);
   const std::filesystem::path out(a.out);
 
@@ -57,20 +78,8 @@ void runPredict(const PredictArgs& a) {
   if (p.best) grasp::drawGrasp(image, p.best->rect, cv::Scalar(0, 0, 255));
   grasp::writeImage((out / "grasps.png").string(), image);
 
-  // The intermediate maps, in the network's pixels (ORANGE models only).
-  if (model.card().network.heads == orange::Heads::kOrange) {
-    grasp::OrangeDecoding d;
-    d.best = *p.best;
-    d.best.rect = p.view.toMap(p.best->rect);
-    for (const grasp::DecodedGrasp& g : p.per_bin) {
-      grasp::DecodedGrasp in_map = g;
-      in_map.rect = p.view.toMap(g.rect);
-      d.per_bin.push_back(in_map);
-    }
-    const cv::Mat network_depth = p.view.apply(depth, cv::INTER_NEAREST);
-    grasp::writeImage((out / "maps.png").string(),
-                      grasp::orangeStages(grasp::depthToBgr(network_depth), p.maps, d));
-  }
+  const bool maps = model.card().network.heads == orange::Heads::kOrange && p.best;
+  if (maps) writeMapsPicture(out, depth, p);
 
   nlohmann::json j = {{"depth", a.depth},
                       {"model", model_folder},
@@ -94,9 +103,8 @@ void runPredict(const PredictArgs& a) {
   } else {
     std::cout << "no grasp found\n";
   }
-  std::cout << "wrote grasps.png, grasps.json"
-            << (model.card().network.heads == orange::Heads::kOrange ? ", maps.png" : "") << " to "
-            << a.out << "\n";
+  std::cout << "wrote grasps.png, grasps.json" << (maps ? ", maps.png" : "") << " to " << a.out
+            << "\n";
 }
 
 }  // namespace

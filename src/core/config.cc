@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
@@ -13,6 +14,27 @@ namespace orangesim {
 Config::Config(YAML::Node node, std::string origin, std::string prefix)
     : node_(std::move(node)), origin_(std::move(origin)), prefix_(std::move(prefix)) {}
 
+namespace {
+
+// yaml-cpp keeps a mapping's repeated key and answers lookups with its first value; a file
+// that says `object_friction` twice means one of them, so it is an error at the second.
+void refuseRepeatedKeys(const YAML::Node& node, const std::string& origin) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) refuseRepeatedKeys(item, origin);
+  } else if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& pair : node) {
+      const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "";
+      if (pair.first.IsScalar() && !seen.insert(key).second)
+        throw fileError(origin, pair.first.Mark().line + 1,
+                        "key '" + key + "' is there twice in one mapping");
+      refuseRepeatedKeys(pair.second, origin);
+    }
+  }
+}
+
+}  // namespace
+
 Config Config::parse(const std::string& text, const std::string& origin) {
   YAML::Node root;
   try {
@@ -21,6 +43,7 @@ Config Config::parse(const std::string& text, const std::string& origin) {
     throw fileError(origin, e.mark.line + 1, "not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw fileError(origin, 1, "expected a mapping of keys to values at the top");
+  refuseRepeatedKeys(root, origin);
   Config c(root, origin, "");
   c.source_ = std::make_shared<const std::string>(text);
   return c;

@@ -7,4 +7,10 @@ Error fileError(const std::string& path, int line, const std::string& message) {
   return Error(path + ": " + message);
 }
 
+Error aboutFile(const std::string& path, const std::exception& e) {
+  const std::string message = e.what();
+  if (message.rfind(path, 0) == 0) return Error(message);
+  return Error(path + ": " + message);
+}
+
 }  // namespace orangesim

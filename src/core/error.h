@@ -17,4 +17,8 @@ class Error : public std::runtime_error {
 // "FILE:LINE: MESSAGE" (line 0 leaves the line out), the form compilers use, so editors jump there.
 Error fileError(const std::string& path, int line, const std::string& message);
 
+// `e` said of `path` ("PATH: MESSAGE"), unless its message names the path already: for callers
+// that know which file a failure was about when the code that failed did not.
+Error aboutFile(const std::string& path, const std::exception& e);
+
 }  // namespace orangesim

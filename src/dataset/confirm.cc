@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/jsonl.h"
 #include "core/log.h"
 #include "core/progress.h"
 #include "core/text_file.h"
@@ -74,21 +75,17 @@ json outputOptions(const ConfirmOptions& o) {
   return j;
 }
 
-// The images OUT's log holds already, by name, with their records.
+// The images OUT's log holds already, by name, with their records. A last line cut short by a
+// stop is dropped (that image is confirmed again); any other line that is not a record is an
+// error, never taken for one cut short.
 std::map<std::string, json> loggedImages(const std::string& log_path) {
   std::map<std::string, json> done;
-  std::ifstream in(log_path);
-  int number = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++number;
+  const std::vector<json> lines = readJsonLines(log_path);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
     try {
-      const json j = json::parse(line);
-      const std::string image = j.at("image").get<std::string>();
-      done[image] = j;
+      done[lines[i].at("image").get<std::string>()] = lines[i];
     } catch (const json::exception& e) {
-      // A line cut short by a stop: that image is confirmed again.
-      log().warn("{}:{}: not a record (cut short?: {}); its image is confirmed again", log_path,
-                 number, e.what());
+      throw Error(fmt::format("{}:{}: not a confirmation record ({})", log_path, i + 1, e.what()));
     }
   }
   return done;

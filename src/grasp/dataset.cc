@@ -6,6 +6,7 @@
 #include <fstream>
 #include <regex>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -134,7 +135,20 @@ cv::Mat Dataset::depth(std::size_t i) const {
   const Sample& s = samples_.at(i);
   if (s.depth.empty()) throw Error("sample " + s.name + " has no depth image next to " + s.grasps);
   if (format_ == DatasetFormat::kCornell) return inpaintDepth(readCornellPointCloudDepth(s.depth));
-  return readDepth(depth_source_ == DepthSource::kStereo ? s.stereo_depth : s.depth);
+  if (depth_source_ != DepthSource::kStereo) return readDepth(s.depth);
+  // The grasps were drawn on the perfect depth's pixels: a stereo depth of another size would
+  // pair them with other pixels.
+  cv::Mat stereo = readDepth(s.stereo_depth);
+  const cv::Size perfect = readImageSize(s.depth);
+  if (stereo.size() != perfect)
+    throw Error(fmt::format("{}: is {}x{}, but its perfect depth {} is {}x{}", s.stereo_depth,
+                            stereo.cols, stereo.rows, s.depth, perfect.width, perfect.height));
+  return stereo;
+}
+
+const std::string& Dataset::depthFile(std::size_t i) const {
+  const Sample& s = samples_.at(i);
+  return depth_source_ == DepthSource::kStereo ? s.stereo_depth : s.depth;
 }
 
 Dataset& Dataset::useDepth(DepthSource source) {

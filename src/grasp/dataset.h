@@ -57,6 +57,8 @@ class Dataset {
   // Depth in metres, from the source useDepth chose (the perfect depth unless told); Cornell
   // point clouds are inpainted as the reference pipelines do.
   cv::Mat depth(std::size_t i) const;
+  // The file depth(i) reads (for messages about that image).
+  const std::string& depthFile(std::size_t i) const;
   // Reads `source` from now on. Throws Error for the stereo depth of a Cornell set, or naming the
   // first image that has no such file.
   Dataset& useDepth(DepthSource source);

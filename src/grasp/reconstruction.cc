@@ -155,7 +155,8 @@ ReconstructionResult reconstructDataset(const Dataset& dataset,
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  if (o.pictures > 0 && !o.picture_dir.empty()) {
+  // None when nothing was scored: the caller reports that as an error and leaves no folder.
+  if (o.pictures > 0 && !o.picture_dir.empty() && r.images > 0) {
     std::filesystem::create_directories(o.picture_dir);
     for (std::size_t i = 0; i < std::min<std::size_t>(n, std::size_t(o.pictures)); ++i)
       writePictures(dataset, i, o);

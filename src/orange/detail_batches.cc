@@ -36,7 +36,7 @@ PreparedImage ImageCache::prepare(int index) const {
     NetworkInput in = prepareDepth(depth, size_, crop);
     return {in.depth, in.view, dataset_.grasps(std::size_t(index))};
   } catch (const Error& e) {
-    throw Error(dataset_.samples()[std::size_t(index)].depth + ": " + e.what());
+    throw aboutFile(dataset_.depthFile(std::size_t(index)), e);
   }
 }
 

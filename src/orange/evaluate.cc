@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "core/error.h"
 #include "core/progress.h"
 
 namespace orangesim::orange {
@@ -19,7 +20,12 @@ ModelEvaluation evaluateModel(const Model& model, const grasp::Dataset& dataset,
   for (int i : indices) {
     // A metric model needs each image's focal length (its scene file or the set's camera.json).
     const double fx = model.card().input_extent > 0 ? dataset.focalLength(std::size_t(i)) : 0;
-    const Prediction p = predictor.predict(dataset.depth(std::size_t(i)), -1, fx);
+    Prediction p;
+    try {
+      p = predictor.predict(dataset.depth(std::size_t(i)), -1, fx);
+    } catch (const Error& e) {  // the image's name, which the predictor does not know
+      throw aboutFile(dataset.depthFile(std::size_t(i)), e);
+    }
     ImageResult r;
     r.index = i;
     const std::vector<grasp::GraspRect>& truth = dataset.grasps(std::size_t(i));

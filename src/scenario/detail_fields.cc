@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
@@ -25,6 +26,20 @@ double inRange(const Config& c, const std::string& key, double fallback, double 
   return v;
 }
 
+int wholeInRange(const Config& c, const std::string& key, int fallback, int lo, int hi,
+                 const std::string& unit) {
+  const double v = inRange(c, key, fallback, lo, hi, unit);
+  if (v != std::floor(v)) throw Error(fmt::format("{}: {} is not a whole number", c.where(key), v));
+  return int(v);
+}
+
+void checkPhaseTime(const Config& c, const std::string& key, double seconds,
+                    const std::string& what) {
+  if (!(seconds <= kMaxPhaseTime))
+    throw Error(fmt::format("{}: {} would take {:.4g} s of simulated time, more than {} s",
+                            c.where(key), what, seconds, kMaxPhaseTime));
+}
+
 double fraction(const Config& c, const std::string& key, double fallback) {
   const double v = c.number(key, fallback);
   if (!(v >= 0 && v <= 1)) throw Error(c.where(key) + ": must be in [0, 1]");
@@ -38,7 +53,7 @@ std::string scenarioName(const Config& c) {
 double robotTableHeight(const Config& c, double fallback) {
   const Config table = c.section("table");
   table.allowOnly({"height"});
-  return table.number("height", fallback);
+  return inRange(table, "height", fallback, 0.2, 1.5, "m (the robot's table top)");
 }
 
 std::string objectId(const Config& c, const std::string& project_root) {

@@ -14,6 +14,14 @@ double fraction(const Config& c, const std::string& key, double fallback);  // i
 // What keeps a scenario from running without end (a lift at 1 nm/s) or silently wrong.
 double inRange(const Config& c, const std::string& key, double fallback, double lo, double hi,
                const std::string& unit);
+// Throws when a phase would take more than kMaxPhaseTime of simulated time (a lift of 1 m at
+// 1 mm/s): `what` names the phase and the keys it comes from.
+constexpr double kMaxPhaseTime = 120.0;  // s
+void checkPhaseTime(const Config& c, const std::string& key, double seconds,
+                    const std::string& what);
+// A whole number within [lo, hi] (a count: steps, iterations, cycles, pixels).
+int wholeInRange(const Config& c, const std::string& key, int fallback, int lo, int hi,
+                 const std::string& unit);
 // The scenario's `name`, by default its file name without the extension.
 std::string scenarioName(const Config& c);
 // The scenario's `table`, where only its height may be set (the robot's scenes).

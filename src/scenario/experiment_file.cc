@@ -33,30 +33,24 @@ ArmGraspSettings readArmGrasp(const Config& c, ArmGraspSettings g) {
                "opening_margin", "side_clearance", "side_height", "side_centring", "low_pitch",
                "low_clearance", "low_from_above", "palm_shift", "thumb_shift",
                "min_centre_height"});
-  g.pregrasp = c.number("pregrasp", g.pregrasp);
-  g.min_pregrasp = c.number("min_pregrasp", g.min_pregrasp);
-  g.placement.descent = c.number("descent", g.placement.descent);
-  g.placement.pad_reach = c.number("pad_reach", g.placement.pad_reach);
-  g.placement.plane_clearance = c.number("clearance", g.placement.plane_clearance);
+  g.pregrasp = inRange(c, "pregrasp", g.pregrasp, 0.001, 0.5, "m");
+  g.min_pregrasp = inRange(c, "min_pregrasp", g.min_pregrasp, 0.001, 0.5, "m");
+  g.placement.descent = inRange(c, "descent", g.placement.descent, 0, 0.2, "m");
+  g.placement.pad_reach = inRange(c, "pad_reach", g.placement.pad_reach, 0, 0.2, "m");
+  g.placement.plane_clearance = inRange(c, "clearance", g.placement.plane_clearance, 0, 0.1, "m");
   if (c.has("approach")) g.aim.approach = parseApproachAxis(c, "approach");
-  g.aim.opening_margin = c.number("opening_margin", g.aim.opening_margin);
-  g.aim.side_clearance = c.number("side_clearance", g.aim.side_clearance);
-  g.aim.side_height = c.number("side_height", g.aim.side_height);
+  g.aim.opening_margin = inRange(c, "opening_margin", g.aim.opening_margin, 0, 0.1, "m");
+  g.aim.side_clearance = inRange(c, "side_clearance", g.aim.side_clearance, 0, 0.2, "m");
+  g.aim.side_height = inRange(c, "side_height", g.aim.side_height, 0, 1, "(of the height)");
   g.aim.side_centring = c.flag("side_centring", g.aim.side_centring);
-  if (!(g.aim.side_height >= 0 && g.aim.side_height <= 1))
-    throw Error(c.where("side_height") + ": must be a fraction of the height, 0 to 1");
   g.aim.low_pitch = c.number("low_pitch", g.aim.low_pitch);
-  g.aim.low_clearance = c.number("low_clearance", g.aim.low_clearance);
+  g.aim.low_clearance = inRange(c, "low_clearance", g.aim.low_clearance, 0, 0.2, "m");
   g.aim.low_from_above = c.flag("low_from_above", g.aim.low_from_above);
-  g.palm_shift = c.number("palm_shift", g.palm_shift);
-  g.thumb_shift = c.number("thumb_shift", g.thumb_shift);
+  g.palm_shift = inRange(c, "palm_shift", g.palm_shift, -0.2, 0.2, "m");
+  g.thumb_shift = inRange(c, "thumb_shift", g.thumb_shift, -0.2, 0.2, "m");
   g.min_centre_height = c.number("min_centre_height", g.min_centre_height);
   if (!(g.min_centre_height >= 0 && g.min_centre_height < 1))
     throw Error(c.where("min_centre_height") + ": must be 0 (off) or a height in metres");
-  if (!(g.pregrasp > 0) || !(g.min_pregrasp > 0))
-    throw Error(c.where("pregrasp") + ": pre-grasp distances must be positive");
-  if (!(g.aim.opening_margin >= 0))
-    throw Error(c.where("opening_margin") + ": must not be negative");
   if (!(g.aim.low_pitch >= 0 && g.aim.low_pitch < 1.5))
     throw Error(c.where("low_pitch") + ": must be in [0, 1.5) rad (0 keeps the wrap level)");
   return g;
@@ -100,13 +94,13 @@ void readPlan(const Config& c, const std::string& path, const std::string& proje
     }
     if (e.arms.empty()) throw Error(c.where("arms") + ": needs at least one arm");
   }
-  e.trials = int(inRange(c, "trials", e.trials, 1, 100000, "trials per object and arm"));
-  if (c.has("trials") && c.number("trials") != e.trials)
-    throw Error(c.where("trials") + ": must be a whole number");
+  e.trials = wholeInRange(c, "trials", e.trials, 1, 100000, "trials per object and arm");
   e.seed = readSeed(c);
   if (c.has("model")) {
     const fs::path m = c.text("model");
     e.model = (m.is_absolute() ? m : fs::path(path).parent_path() / m).string();
+    if (!fs::exists(fs::path(e.model) / "card.json"))
+      throw Error(c.where("model") + ": no model folder at " + e.model + " (no card.json there)");
   }
 }
 
@@ -122,11 +116,10 @@ double readPlacement(const Config& c, RobotTrialScenario& base) {
   const double toward_arm = placement.number("toward_arm", 0.0);
   if (!(std::abs(toward_arm) <= 0.4))
     throw Error(placement.where("toward_arm") + ": must be within 0.4 m (the table's half width)");
-  base.position_noise = placement.number("noise", base.position_noise);
-  if (base.position_noise < 0) throw Error(placement.where("noise") + ": must not be negative");
+  base.position_noise = inRange(placement, "noise", base.position_noise, 0, 0.1, "m");
   if (placement.has("yaw") && placement.text("yaw") != "random") {
     base.random_yaw = false;
-    base.object_yaw = placement.number("yaw");
+    base.object_yaw = inRange(placement, "yaw", 0, -10, 10, "rad (or random)");
   }
   return toward_arm;
 }
@@ -140,7 +133,7 @@ void readGrasps(const Config& c, RobotTrialScenario& base) {
     const ApproachAxis along = parseApproachAxis(approach, "along");
     for (auto& [arm, g] : base.grasp) g.aim.approach = along;
   }
-  base.approach_speed = approach.number("speed", base.approach_speed);
+  base.approach_speed = inRange(approach, "speed", base.approach_speed, 0.001, 1, "m/s");
   const Config grasp = c.section("grasp");
   grasp.allowOnly({"left", "right"});
   for (Effector arm : {Effector::kGripper, Effector::kHand})
@@ -166,14 +159,14 @@ void readMotionAndPlanning(const Config& c, RobotTrialScenario& base) {
   if (std::find(planners.begin(), planners.end(), base.planning.planner) == planners.end())
     throw Error(planning.where("planner") + ": unknown planner '" + base.planning.planner +
                 "' (rrtconnect, rrt, kpiece or prm)");
-  base.planning.time_limit = planning.number("time_limit", base.planning.time_limit);
-  base.planning.resolution = planning.number("resolution", base.planning.resolution);
+  base.planning.time_limit =
+      inRange(planning, "time_limit", base.planning.time_limit, 0.001, 600, "s a plan");
+  base.planning.resolution =
+      inRange(planning, "resolution", base.planning.resolution, 0.001, 0.5, "rad (or m) a check");
   base.planning.simplify = planning.flag("simplify", base.planning.simplify);
-  base.collision.margin = planning.number("margin", base.collision.margin);
+  base.collision.margin = inRange(planning, "margin", base.collision.margin, 0, 0.1, "m");
   base.other_arm = planning.flag("other_arm", base.other_arm);
   base.check_all = planning.flag("check_all", base.check_all);
-  if (!(base.planning.time_limit > 0) || !(base.planning.resolution > 0))
-    throw Error(c.where("planning") + ": time_limit and resolution must be positive");
 }
 
 // paper {trials, left, right}: the paper's successes per object.
@@ -195,12 +188,12 @@ std::optional<render::DepthNoise> readCamera(const Config& c) {
   camera.allowOnly({"noise", "baseline", "disparity_sigma", "disparity_step", "edge_jump",
                     "edge_width", "dropout"});
   render::DepthNoise n;
-  n.baseline = camera.number("baseline", n.baseline);
-  n.disparity_sigma = camera.number("disparity_sigma", n.disparity_sigma);
-  n.disparity_step = camera.number("disparity_step", n.disparity_step);
-  n.edge_jump = camera.number("edge_jump", n.edge_jump);
-  n.edge_width = camera.integer("edge_width", n.edge_width);
-  n.dropout = camera.number("dropout", n.dropout);
+  n.baseline = inRange(camera, "baseline", n.baseline, 0.01, 1, "m");
+  n.disparity_sigma = inRange(camera, "disparity_sigma", n.disparity_sigma, 0, 10, "px");
+  n.disparity_step = inRange(camera, "disparity_step", n.disparity_step, 0, 1, "px");
+  n.edge_jump = inRange(camera, "edge_jump", n.edge_jump, 0, 1, "m");
+  n.edge_width = wholeInRange(camera, "edge_width", n.edge_width, 0, 20, "px");
+  n.dropout = fraction(camera, "dropout", n.dropout);
   try {
     n.check();
   } catch (const Error& e) {
@@ -216,12 +209,10 @@ void readProposals(const Config& c, RobotExperiment& e) {
   section.allowOnly({"per_bin", "min_distance", "border"});
   grasp::PeakOptions& p = e.proposals;
   p.per_bin = section.integer("per_bin", p.per_bin);
-  p.distance = section.integer("min_distance", p.distance);
-  p.border = section.integer("border", p.border);
+  p.distance = wholeInRange(section, "min_distance", p.distance, 0, 1000, "px");
+  p.border = wholeInRange(section, "border", p.border, 0, 1000, "px");
   if (p.per_bin < 1 || p.per_bin > 50)
     throw Error(section.where("per_bin") + ": must be 1 to 50 grasps a bin");
-  if (p.distance < 0) throw Error(section.where("min_distance") + ": must be at least 0 pixels");
-  if (p.border < 0) throw Error(section.where("border") + ": must be at least 0 pixels");
 }
 
 // The experiment file's top-level keys.
@@ -268,7 +259,7 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   e.morphology = keys.morphology;
   base.effector_friction = keys.effector_friction;
   base.gripper_force = keys.gripper_force;
-  base.settle_time = c.number("settle_time", base.settle_time);
+  base.settle_time = inRange(c, "settle_time", base.settle_time, 0, 30, "s");
   base.camera_noise = readCamera(c);
   readGrasps(c, base);
   readMotionAndPlanning(c, base);

@@ -1,11 +1,17 @@
 #include "scenario/hold_file.h"
 
 #include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+#include <urdf_model/model.h>
 
 #include "core/error.h"
 #include "scenario/detail_fields.h"
 #include "scenario/readers.h"
+#include "scene/robot_model.h"
 #include "scene/robot_scene.h"
+#include "sim/urdf_loader.h"
 
 namespace orangesim::scenario {
 namespace {
@@ -28,13 +34,15 @@ std::string holdObjectUrdf(const Config& c, const std::string& project_root) {
 void readTable(const Config& c, trial::HoldScenario& s) {
   const Config table = c.section("table");
   table.allowOnly({"height", "center", "size", "friction"});
-  s.table_height = table.number("height", s.table_height);
+  s.table_height = inRange(table, "height", s.table_height, -1, 2, "m");
   if (table.has("center")) {
     const auto v = table.numbers("center", 2);
     s.table_center = {v[0], v[1]};
   }
   s.table_size = table.vector3("size", s.table_size);
-  s.table_friction = table.number("friction", s.table_friction);
+  if (!(s.table_size.minCoeff() >= 0.01 && s.table_size.maxCoeff() <= 10))
+    throw Error(table.where("size") + ": each side must lie in [0.01, 10] m");
+  s.table_friction = inRange(table, "friction", s.table_friction, 0, 10, "(friction coefficient)");
 }
 
 // contacts: {"effector/LINK" or "object/LINK": {lateral, rolling, spinning}}; a bare body name
@@ -49,9 +57,10 @@ void readContacts(const Config& c, trial::HoldScenario& s) {
     const Config entry = contacts.section(key);
     entry.allowOnly({"lateral", "rolling", "spinning"});
     sim::LinkContact lc;
-    lc.lateral = entry.number("lateral", -1);
-    lc.rolling = entry.number("rolling", -1);
-    lc.spinning = entry.number("spinning", -1);
+    // -1: the URDF's (or Bullet's) value; a value given must be a coefficient.
+    lc.lateral = entry.has("lateral") ? inRange(entry, "lateral", 0, 0, 10, "") : -1;
+    lc.rolling = entry.has("rolling") ? inRange(entry, "rolling", 0, 0, 1, "m") : -1;
+    lc.spinning = entry.has("spinning") ? inRange(entry, "spinning", 0, 0, 1, "m") : -1;
     std::string link = slash == std::string::npos ? "" : key.substr(slash + 1);
     s.contacts[body][link] = lc;
   }
@@ -83,6 +92,28 @@ void readMotion(const Config& c, trial::HoldScenario& s) {
   s.close_time = inRange(motion, "close_time", s.close_time, 0.01, 10, "s");
   s.lift = inRange(motion, "lift", s.lift, 0, 1.0, "m");
   s.lift_speed = inRange(motion, "lift_speed", s.lift_speed, 0.001, 1.0, "m/s");
+  checkPhaseTime(motion, "lift_speed", s.lift / s.lift_speed, "the lift (lift / lift_speed)");
+}
+
+// The joints a robot view sets, checked against the robot's URDF as the file is read: a name it
+// does not have, or a position outside the joint's limits, is the key's error.
+std::map<std::string, double> robotViewJoints(const Config& joints, const std::string& root) {
+  std::map<std::string, double> out;
+  if (joints.keys().empty()) return out;
+  const sim::UrdfFile robot = sim::loadUrdf(scene::RobotModel::urdfPath(root));
+  for (const std::string& name : joints.keys()) {
+    const double position = joints.number(name);
+    const urdf::JointConstSharedPtr j = robot.model->getJoint(name);
+    if (!j || j->type == urdf::Joint::FIXED)
+      throw Error(joints.where(name) + ": the robot (" + robot.path + ") has no moving joint '" +
+                  name + "'");
+    if (j->limits && j->type != urdf::Joint::CONTINUOUS &&
+        (position < j->limits->lower || position > j->limits->upper))
+      throw Error(fmt::format("{}: {} is outside the joint's limits [{:.4g}, {:.4g}]",
+                              joints.where(name), position, j->limits->lower, j->limits->upper));
+    out[name] = position;
+  }
+  return out;
 }
 
 }  // namespace
@@ -136,15 +167,16 @@ trial::RobotHoldScenario parseRobotHoldScenario(const Config& c, const std::stri
   trial::RobotHoldScenario s;
   s.name = scenarioName(c);
   s.object_id = objectId(c, project_root);
-  s.object_friction = c.number("object_friction", -1.0);
-  s.grasp_height = c.number("grasp_height", s.grasp_height);
+  if (c.has("object_friction"))
+    s.object_friction = inRange(c, "object_friction", 0, 0, 10, "(friction coefficient)");
+  s.grasp_height = inRange(c, "grasp_height", s.grasp_height, 0, 0.5, "m above the table top");
   s.table_height = robotTableHeight(c, s.table_height);
   const Config motion = c.section("motion");
   motion.allowOnly({"close_time", "lift", "lift_speed"});
-  s.close_time = motion.number("close_time", s.close_time);
-  s.lift = motion.number("lift", s.lift);
-  s.lift_speed = motion.number("lift_speed", s.lift_speed);
-  if (!(s.lift_speed > 0)) throw Error(motion.where("lift_speed") + ": must be positive");
+  s.close_time = inRange(motion, "close_time", s.close_time, 0.01, 10, "s");
+  s.lift = inRange(motion, "lift", s.lift, 0, 1.0, "m");
+  s.lift_speed = inRange(motion, "lift_speed", s.lift_speed, 0.001, 1.0, "m/s");
+  checkPhaseTime(motion, "lift_speed", s.lift / s.lift_speed, "the lift (lift / lift_speed)");
   s.physics = readPhysics(c.section("physics"));
   s.judge = readJudge(c.section("judge"));
   return s;
@@ -164,9 +196,9 @@ scene::RobotViewScenario parseRobotViewScenario(const Config& c, const std::stri
   }
   s.object_yaw = c.number("object_yaw", s.object_yaw);
   s.table_height = robotTableHeight(c, s.table_height);
-  const Config joints = c.section("joints");
-  for (const std::string& name : joints.keys()) s.joints[name] = joints.number(name);
-  s.settle_time = nonNegative(c, "settle_time", s.settle_time);
+  for (const auto& [name, position] : robotViewJoints(c.section("joints"), project_root))
+    s.joints[name] = position;
+  s.settle_time = inRange(c, "settle_time", s.settle_time, 0, 30, "s");
   return s;
 }
 

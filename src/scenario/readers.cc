@@ -9,6 +9,7 @@ namespace orangesim::scenario {
 using internal::fraction;
 using internal::inRange;
 using internal::nonNegative;
+using internal::wholeInRange;
 
 sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s,
                                const std::vector<std::string>& sections) {
@@ -37,33 +38,30 @@ sim::WorldSettings readPhysics(const Config& c, sim::WorldSettings s,
   keys.insert(keys.end(), sections.begin(), sections.end());
   c.allowOnly(keys);
   s.gravity = c.vector3("gravity", s.gravity);
-  s.time_step = c.number("time_step", s.time_step);
-  s.substeps = c.integer("substeps", s.substeps);
-  s.solver_iterations = c.integer("solver_iterations", s.solver_iterations);
-  s.solver_residual = nonNegative(c, "solver_residual", s.solver_residual);
-  s.contact_erp = c.number("contact_erp", s.contact_erp);
-  s.friction_erp = c.number("friction_erp", s.friction_erp);
-  s.global_cfm = c.number("global_cfm", s.global_cfm);
-  s.linear_slop = c.number("linear_slop", s.linear_slop);
-  s.warm_start = c.number("warm_start", s.warm_start);
+  s.time_step = inRange(c, "time_step", s.time_step, 1e-5, 0.1, "s");
+  s.substeps = wholeInRange(c, "substeps", s.substeps, 1, 100, "Bullet steps a time step");
+  s.solver_iterations =
+      wholeInRange(c, "solver_iterations", s.solver_iterations, 1, 1000, "iterations a step");
+  s.solver_residual = inRange(c, "solver_residual", s.solver_residual, 0, 1, "");
+  s.contact_erp = fraction(c, "contact_erp", s.contact_erp);
+  s.friction_erp = fraction(c, "friction_erp", s.friction_erp);
+  s.global_cfm = fraction(c, "global_cfm", s.global_cfm);
+  s.linear_slop = inRange(c, "linear_slop", s.linear_slop, 0, 0.01, "m");
+  s.warm_start = fraction(c, "warm_start", s.warm_start);
   s.articulated_warm_start = fraction(c, "articulated_warm_start", s.articulated_warm_start);
   s.friction_warm_start = fraction(c, "friction_warm_start", s.friction_warm_start);
   s.torsional_warm_start = fraction(c, "torsional_warm_start", s.torsional_warm_start);
   s.split_impulse = c.flag("split_impulse", s.split_impulse);
   s.friction_anchors = c.flag("friction_anchors", s.friction_anchors);
-  s.multipoint_iterations = c.integer("multipoint_iterations", s.multipoint_iterations);
-  s.collision_margin = c.number("collision_margin", s.collision_margin);
-  s.damping_rest_speed = nonNegative(c, "damping_rest_speed", s.damping_rest_speed);
+  s.multipoint_iterations =
+      wholeInRange(c, "multipoint_iterations", s.multipoint_iterations, 0, 20, "iterations");
+  s.collision_margin = inRange(c, "collision_margin", s.collision_margin, 0, 0.05, "m");
+  s.damping_rest_speed = inRange(c, "damping_rest_speed", s.damping_rest_speed, 0, 1, "m/s");
   s.response_reuse_tolerance =
-      nonNegative(c, "response_reuse_tolerance", s.response_reuse_tolerance);
-  s.max_linear_speed = c.number("max_linear_speed", s.max_linear_speed);
-  s.max_angular_speed = c.number("max_angular_speed", s.max_angular_speed);
-  s.max_penetration = c.number("max_penetration", s.max_penetration);
-  // Bounds that keep a trial's work finite: at most 100 substeps of at least 10 us, 1000
-  // iterations a step.
-  inRange(c, "time_step", s.time_step, 1e-5, 0.1, "s");
-  inRange(c, "substeps", s.substeps, 1, 100, "Bullet steps a time step");
-  inRange(c, "solver_iterations", s.solver_iterations, 1, 1000, "iterations a step");
+      inRange(c, "response_reuse_tolerance", s.response_reuse_tolerance, 0, 0.01, "rad or m");
+  s.max_linear_speed = inRange(c, "max_linear_speed", s.max_linear_speed, 0.01, 1000, "m/s");
+  s.max_angular_speed = inRange(c, "max_angular_speed", s.max_angular_speed, 0.01, 10000, "rad/s");
+  s.max_penetration = inRange(c, "max_penetration", s.max_penetration, 1e-4, 1, "m");
   return s;
 }
 
@@ -76,18 +74,16 @@ trial::DisturbanceSettings readDisturbance(const Config& c) {
                "pull_rate", "pull_max"});
   trial::DisturbanceSettings d;
   d.enabled = c.flag("enabled", !c.keys().empty());
-  d.shake_amplitude = c.number("shake_amplitude", d.shake_amplitude);
-  d.shake_angle = c.number("shake_angle", d.shake_angle);
-  d.shake_frequency = c.number("shake_frequency", d.shake_frequency);
-  d.shake_cycles = c.integer("shake_cycles", d.shake_cycles);
-  d.pull_rate = c.number("pull_rate", d.pull_rate);
-  d.pull_max = c.number("pull_max", d.pull_max);
-  if (!(d.shake_amplitude >= 0 && d.shake_angle >= 0))
-    throw Error(c.where("shake_amplitude") + ": shake sizes must not be negative");
-  if (!(d.shake_frequency > 0) || d.shake_cycles < 0)
-    throw Error(c.where("shake_frequency") + ": needs a positive frequency and cycles >= 0");
-  if (!(d.pull_rate > 0 && d.pull_max > 0))
-    throw Error(c.where("pull_rate") + ": pull_rate and pull_max must be positive");
+  d.shake_amplitude = inRange(c, "shake_amplitude", d.shake_amplitude, 0, 0.2, "m");
+  d.shake_angle = inRange(c, "shake_angle", d.shake_angle, 0, 1.5, "rad");
+  d.shake_frequency = inRange(c, "shake_frequency", d.shake_frequency, 0.1, 50, "Hz");
+  d.shake_cycles = wholeInRange(c, "shake_cycles", d.shake_cycles, 0, 50, "cycles an axis");
+  d.pull_rate = inRange(c, "pull_rate", d.pull_rate, 0.01, 1000, "N/s");
+  d.pull_max = inRange(c, "pull_max", d.pull_max, 0.01, 1000, "N");
+  internal::checkPhaseTime(c, "shake_cycles", 6 * d.shake_cycles / d.shake_frequency,
+                           "the shakes (6 axes of shake_cycles / shake_frequency)");
+  internal::checkPhaseTime(c, "pull_rate", d.pull_max / d.pull_rate,
+                           "the pull (pull_max / pull_rate)");
   return d;
 }
 
@@ -100,14 +96,12 @@ ObjectProperties readObjectProperties(const Config& c) {
   if (!(out.scale >= 0.2 && out.scale <= 5.0))
     throw Error(c.where("scale") + ": must lie in [0.2, 5]");
   sim::BodyProperties& p = out.body;
-  p.rolling_friction = c.number("rolling_friction", p.rolling_friction);
-  p.spinning_friction = c.number("spinning_friction", p.spinning_friction);
-  p.mass = c.number("mass", p.mass);
-  p.mass_scale = c.number("mass_scale", p.mass_scale);
-  for (const char* key : {"rolling_friction", "spinning_friction"})
-    if (c.has(key) && !(c.number(key) >= 0)) throw Error(c.where(key) + ": must not be negative");
-  for (const char* key : {"mass", "mass_scale"})
-    if (c.has(key) && !(c.number(key) > 0)) throw Error(c.where(key) + ": must be positive");
+  // Unset (-1): the URDF's values.
+  if (c.has("rolling_friction")) p.rolling_friction = inRange(c, "rolling_friction", 0, 0, 1, "m");
+  if (c.has("spinning_friction"))
+    p.spinning_friction = inRange(c, "spinning_friction", 0, 0, 1, "m");
+  p.mass = c.has("mass") ? inRange(c, "mass", 0, 0.001, 100, "kg") : p.mass;
+  p.mass_scale = c.has("mass_scale") ? inRange(c, "mass_scale", 0, 0.01, 100, "") : p.mass_scale;
   if (c.has("mass") && c.has("mass_scale"))
     throw Error(c.where("mass_scale") + ": give the mass or its scale, not both");
   return out;
@@ -119,12 +113,11 @@ ObjectAndEffector readObjectAndEffector(const Config& c) {
     r.object_friction = inRange(c, "object_friction", 0, 0, 10, "(friction coefficient)");
   r.object = readObjectProperties(c.section("object_properties"));
   r.morphology = readMorphology(c.section("morphology"));
-  r.effector_friction = c.number("effector_friction", -1.0);
-  r.gripper_force = c.number("gripper_force", -1.0);
-  if (c.has("gripper_force") && !(r.gripper_force > 0))
-    throw Error(c.where("gripper_force") + ": must be positive (N per finger)");
-  if (c.has("effector_friction") && !(r.effector_friction >= 0))
-    throw Error(c.where("effector_friction") + ": must not be negative");
+  // -1: the URDF's friction and the gripper's own force limit.
+  if (c.has("effector_friction"))
+    r.effector_friction = inRange(c, "effector_friction", 0, 0, 10, "(friction coefficient)");
+  if (c.has("gripper_force"))
+    r.gripper_force = inRange(c, "gripper_force", 0, 0.1, 1000, "N per finger");
   return r;
 }
 
@@ -163,11 +156,10 @@ scene::Morphology readMorphology(const Config& c) {
 trial::JudgeSettings readJudge(const Config& c) {
   c.allowOnly({"hold_time", "margin", "slip_tolerance", "contact_grace", "disturbance"});
   trial::JudgeSettings j;
-  j.hold_time = c.number("hold_time", j.hold_time);
-  j.margin = c.number("margin", j.margin);
-  j.slip_tolerance = c.number("slip_tolerance", j.slip_tolerance);
-  j.contact_grace = c.number("contact_grace", j.contact_grace);
-  if (!(j.hold_time > 0)) throw Error(c.where("hold_time") + ": must be positive");
+  j.hold_time = inRange(c, "hold_time", j.hold_time, 0.01, internal::kMaxPhaseTime, "s");
+  j.margin = inRange(c, "margin", j.margin, 0, 1, "m");
+  j.slip_tolerance = inRange(c, "slip_tolerance", j.slip_tolerance, 0, 1, "m");
+  j.contact_grace = inRange(c, "contact_grace", j.contact_grace, 0, internal::kMaxPhaseTime, "s");
   j.disturbance = readDisturbance(c.section("disturbance"));
   return j;
 }
@@ -191,17 +183,12 @@ Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& a, int primary, const Eigen
 sim::HandSettings readHand(const Config& c, sim::HandSettings h) {
   c.allowOnly({"max_tension", "tendon_speed", "tendon_stiffness", "spring", "pulley_radii",
                "pulley_scale"});
-  h.max_tension = c.number("max_tension", h.max_tension);
-  h.tendon_speed = c.number("tendon_speed", h.tendon_speed);
-  h.tendon_stiffness = c.number("tendon_stiffness", h.tendon_stiffness);
-  h.spring = c.number("spring", h.spring);
-  for (const char* key : {"max_tension", "tendon_speed", "tendon_stiffness"})
-    if (c.has(key) && !(c.number(key) > 0)) throw Error(c.where(key) + ": must be positive");
-  if (c.has("spring") && !(h.spring >= 0))
-    throw Error(c.where("spring") + ": must not be negative");
+  h.max_tension = inRange(c, "max_tension", h.max_tension, 0.1, 1000, "N a motor");
+  h.tendon_speed = inRange(c, "tendon_speed", h.tendon_speed, 0.001, 10, "m/s");
+  h.tendon_stiffness = inRange(c, "tendon_stiffness", h.tendon_stiffness, 1, 1e6, "N/m");
+  h.spring = inRange(c, "spring", h.spring, 0, 10, "N m/rad");
   if (c.has("pulley_radii")) h.pulley_radii = c.numbers("pulley_radii", 3);
-  const double scale = c.number("pulley_scale", 1.0);
-  if (!(scale > 0)) throw Error(c.where("pulley_scale") + ": must be positive");
+  const double scale = inRange(c, "pulley_scale", 1.0, 0.1, 10, "");
   for (double& r : h.pulley_radii) {
     if (!(r > 0 && r < 0.05))
       throw Error(c.where("pulley_radii") + ": each radius must lie in (0, 0.05) m");

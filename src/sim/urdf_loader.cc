@@ -115,6 +115,13 @@ UrdfFile parseUrdf(const std::string& xml, const std::string& origin) {
   UrdfFile out;
   out.path = origin;
   {
+    // Malformed XML first, with the line tinyxml2 stopped at (urdfdom's message has none).
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(xml.c_str()) != tinyxml2::XML_SUCCESS)
+      throw fileError(origin, doc.ErrorLineNum(),
+                      std::string("not valid XML (") + doc.ErrorName() + ")");
+  }
+  {
     static std::mutex mutex;  // console_bridge's handler is process-wide
     std::lock_guard<std::mutex> lock(mutex);
     CapturingHandler handler;

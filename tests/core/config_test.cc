@@ -51,6 +51,12 @@ TEST(Config, ErrorsNameFileLineAndKey) {
   EXPECT_THAT(errorOf([&] { Config::load("/nonexistent.yaml"); }), HasSubstr("cannot open"));
   EXPECT_THAT(errorOf([&] { Config::parse("x: .nan\n", "n.yaml").number("x"); }),
               HasSubstr("finite"));
+  // yaml-cpp would answer with the first of a repeated key's values: an error at the second,
+  // in a nested mapping too.
+  EXPECT_THAT(errorOf([&] { Config::parse("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
+              HasSubstr("d.yaml:3: key 'a' is there twice"));
+  EXPECT_THAT(errorOf([&] { Config::parse("s:\n  - {k: 1, k: 2}\n", "n.yaml"); }),
+              HasSubstr("n.yaml:2: key 'k' is there twice"));
 }
 
 TEST(ConfigOverride, SplitsAtTheFirstEqualsSign) {

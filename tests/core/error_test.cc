@@ -17,5 +17,13 @@ TEST(Error, FileErrorsNameFileAndLineAsCompilersDo) {
   }
 }
 
+// A caller that knows the file adds it, once: a message that names it already stays as it is.
+TEST(Error, AboutFileNamesThePathOnce) {
+  EXPECT_STREQ(aboutFile("d.tiff", Error("no pixel has a depth")).what(),
+               "d.tiff: no pixel has a depth");
+  EXPECT_STREQ(aboutFile("d.tiff", fileError("d.tiff", 0, "cannot read")).what(),
+               "d.tiff: cannot read");
+}
+
 }  // namespace
 }  // namespace orangesim

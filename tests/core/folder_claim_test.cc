@@ -15,8 +15,8 @@
 namespace orangesim {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
+using ::testing::HasSubstr;
 
 TEST(FolderClaim, TheFirstRunWritesItAndAnotherIsRefusedByKey) {
   testing::TempDir dir;
@@ -29,7 +29,9 @@ TEST(FolderClaim, TheFirstRunWritesItAndAnotherIsRefusedByKey) {
   EXPECT_NO_THROW(claimFolder(path, same, {"experiment", "seed"}, "run"));
   json other = mine;
   other["seed"] = 2;
-  EXPECT_THAT(testing::errorOf([&] { claimFolder(path, other, {"experiment", "seed"}, "run"); }),
+  EXPECT_THAT(testing::errorOf([&] {
+                claimFolder(path, other, {"experiment", "seed"}, "run");
+              }),
               HasSubstr(path + ": made by another run: seed is 1 there, 2 here"));
   std::ofstream(path) << "[1, 2";
   EXPECT_THAT(testing::errorOf([&] { claimFolder(path, mine, {"seed"}, "run"); }),

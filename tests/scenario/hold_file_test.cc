@@ -116,5 +116,29 @@ TEST(RobotHoldScenarioFile, ParsesTheShippedScenarioAndNamesBadKeys) {
       Error);
 }
 
+// A robot view's joints are the robot URDF's, within their limits: a mistake is the key's error
+// as the file is read, not a failure while the world is built.
+TEST(RobotViewScenarioFile, JointsAreCheckedAgainstTheRobotAsTheFileIsRead) {
+  const std::string path = kRoot + "/experiments/render/chips_can_view.yaml";
+  auto error = [&](const std::string& set) {
+    try {
+      parseRobotViewScenario(Config::load(path).withOverrides({parseOverride(set)}), kRoot);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error("joints.no_such_joint=1"),
+              ::testing::HasSubstr("'joints.no_such_joint': the robot (" + kRoot +
+                                   "/robots/tiago_dual/tiago_dual.urdf) has no moving joint"));
+  EXPECT_THAT(error("joints.torso_lift_joint=9"),
+              ::testing::HasSubstr("'joints.torso_lift_joint': 9 is outside the joint's limits"));
+  EXPECT_EQ(error("joints.torso_lift_joint=0.1"), "no error");
+  const scene::RobotViewScenario s = parseRobotViewScenario(
+      Config::load(path).withOverrides({parseOverride("joints.torso_lift_joint=0.1")}), kRoot);
+  EXPECT_EQ(s.joints.at("torso_lift_joint"), 0.1);
+  EXPECT_GT(s.joints.size(), 1u);  // the defaults of the other joints stay
+}
+
 }  // namespace
 }  // namespace orangesim::scenario

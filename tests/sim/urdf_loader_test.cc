@@ -67,7 +67,10 @@ TEST(UrdfLoader, JointWithMissingParentGivesUrdfdomsReason) {
 
 TEST(UrdfLoader, MalformedXmlAndMissingFile) {
   EXPECT_THAT(errorOf([&] { parseUrdf("<robot name='r'><link", "broken.urdf"); }),
-              HasSubstr("broken.urdf: not a valid URDF"));
+              HasSubstr("broken.urdf:1: not valid XML"));
+  // The line of the element left open.
+  EXPECT_THAT(errorOf([&] { parseUrdf("<robot name='r'>\n<link>\n</robot>", "b.urdf"); }),
+              HasSubstr("b.urdf:2: not valid XML (XML_ERROR_MISMATCHED_ELEMENT)"));
   EXPECT_THAT(errorOf([&] { loadUrdf("/nonexistent/robot.urdf"); }), HasSubstr("cannot open URDF"));
 }
 

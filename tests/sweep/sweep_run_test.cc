@@ -111,7 +111,7 @@ TEST(SweepRun, ResumesAfterAStopWithNothingLostOrTwice) {
   EXPECT_EQ(r.ran, 5);
   EXPECT_EQ(recordsOf(dir / "stopped"), recordsOf(dir / "whole"));
   // Another sweep in the same folder is refused.
-  EXPECT_THAT(errorOf([&] { runSweep(smallHoldSweep(dir, "judge.hold_time"), kRoot, o, {}); }),
+  EXPECT_THAT(errorOf([&] { runSweep(smallHoldSweep(dir, "effector_friction"), kRoot, o, {}); }),
               HasSubstr("sweep.json: made by another sweep: digest is"));
 }
 

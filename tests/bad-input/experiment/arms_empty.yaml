@@ -1,0 +1,3 @@
+# No arm: an empty table.
+objects: [016_pear]
+arms: []

@@ -1,0 +1,2 @@
+# An object with no URDF under objects/.
+objects: [999_nothing]

@@ -1,0 +1,2 @@
+# The same object twice.
+objects: [016_pear, 016_pear]

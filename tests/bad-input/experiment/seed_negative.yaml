@@ -1,0 +1,3 @@
+# A negative seed would wrap to 18446744073709551613.
+objects: [016_pear]
+seed: -3
