@@ -14,6 +14,22 @@ add_compile_options(-Wall -Wextra)
 
 option(ORANGESIM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(ORANGESIM_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${PROJECT_IS_TOP_LEVEL})
+# The checking build of scripts/sanitize.sh: AddressSanitizer and UndefinedBehaviorSanitizer on
+# everything built (the first UB report stops the program), and the libFuzzer targets of
+# tests/fuzz/ with everything instrumented for their coverage (clang only).
+option(ORANGESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ORANGESIM_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(ORANGESIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ORANGESIM_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ORANGESIM_BUILD_FUZZERS needs clang (libFuzzer): CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)

@@ -38,6 +38,8 @@ packages=(
   libdnnl-dev
   # tests and benchmarks (python3: the layout check and the golden records' script)
   libgtest-dev libgmock-dev libbenchmark-dev python3
+  # tests: the sanitizer build and the fuzz targets (scripts/sanitize.sh: clang, libFuzzer)
+  clang libclang-rt-14-dev
   # tests: the depth TIFFs open in the Python readers Jacquard users have (Debian's, no imagecodecs)
   python3-numpy python3-tifffile python3-imageio python3-pil python3-opencv
   # sweep report: the plots (scripts/plot_sweep.py)

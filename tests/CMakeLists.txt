@@ -118,6 +118,13 @@ orangesim_test(bad_input_test
   LIBS orangesim::core)
 add_dependencies(bad_input_test orangesim)
 
+# SIGKILLs at random moments of run and dataset generate, resumed to the uninterrupted result.
+orangesim_test(kill_test
+  SOURCES cli/kill_test.cc
+  LIBS orangesim::core nlohmann_json::nlohmann_json
+  LABEL slow)
+add_dependencies(kill_test orangesim)
+
 # The cluster path of sweeps and dataset generation on a real one-node Slurm cluster (about
 # 25 s; root).
 add_test(NAME Slurm.ShardedSweepsAndDatasetsEqualTheLocalRuns
@@ -157,4 +164,8 @@ if(ORANGESIM_BUILD_BENCHMARKS)
   target_link_libraries(render_benchmark PRIVATE orangesim::scene orangesim::render
                         benchmark::benchmark)
   target_compile_definitions(render_benchmark PRIVATE ORANGESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+if(ORANGESIM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -158,7 +158,8 @@ std::vector<cv::Point> findPeaks(const cv::Mat& image, int min_distance, double 
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& [value, p] : candidates) {
+  for (const auto& candidate : candidates) {
+    const cv::Point& p = candidate.second;  // a structured binding cannot be captured in C++17
     bool far = std::all_of(peaks.begin(), peaks.end(), [&](const cv::Point& q) {
       return std::max(std::abs(q.x - p.x), std::abs(q.y - p.y)) > min_distance;
     });

@@ -46,6 +46,11 @@ double fraction(const Config& c, const std::string& key, double fallback) {
   return v;
 }
 
+bool fileExists(const std::string& path) {
+  std::error_code ec;
+  return fs::exists(path, ec);
+}
+
 std::string scenarioName(const Config& c) {
   return c.text("name", fs::path(c.origin()).stem().string());
 }
@@ -59,7 +64,7 @@ double robotTableHeight(const Config& c, double fallback) {
 std::string objectId(const Config& c, const std::string& project_root) {
   const std::string id = c.text("object");
   const std::string urdf = scene::objectUrdfPath(project_root, id);
-  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
+  if (!fileExists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
   return id;
 }
 

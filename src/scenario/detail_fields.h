@@ -22,6 +22,9 @@ void checkPhaseTime(const Config& c, const std::string& key, double seconds,
 // A whole number within [lo, hi] (a count: steps, iterations, cycles, pixels).
 int wholeInRange(const Config& c, const std::string& key, int fallback, int lo, int hi,
                  const std::string& unit);
+// Whether `path` names a file, never throwing: a name the file system refuses (too long, say)
+// is no file either.
+bool fileExists(const std::string& path);
 // The scenario's `name`, by default its file name without the extension.
 std::string scenarioName(const Config& c);
 // The scenario's `table`, where only its height may be set (the robot's scenes).

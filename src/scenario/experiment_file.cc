@@ -76,7 +76,7 @@ void readPlan(const Config& c, const std::string& path, const std::string& proje
   e.objects = c.texts("objects");
   if (e.objects.empty()) throw Error(c.where("objects") + ": needs at least one object");
   for (const std::string& id : e.objects)
-    if (!fs::exists(scene::objectUrdfPath(project_root, id)))
+    if (!fileExists(scene::objectUrdfPath(project_root, id)))
       throw Error(c.where("objects") + ": no URDF at " + scene::objectUrdfPath(project_root, id));
   for (std::size_t i = 0; i < e.objects.size(); ++i)
     if (std::count(e.objects.begin(), e.objects.end(), e.objects[i]) > 1)
@@ -99,7 +99,7 @@ void readPlan(const Config& c, const std::string& path, const std::string& proje
   if (c.has("model")) {
     const fs::path m = c.text("model");
     e.model = (m.is_absolute() ? m : fs::path(path).parent_path() / m).string();
-    if (!fs::exists(fs::path(e.model) / "card.json"))
+    if (!fileExists((fs::path(e.model) / "card.json").string()))
       throw Error(c.where("model") + ": no model folder at " + e.model + " (no card.json there)");
   }
 }

@@ -27,7 +27,7 @@ std::string holdObjectUrdf(const Config& c, const std::string& project_root) {
   const std::string urdf = object.size() > 5 && object.substr(object.size() - 5) == ".urdf"
                                ? as_path.lexically_normal().string()
                                : scene::objectUrdfPath(project_root, object);
-  if (!fs::exists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
+  if (!fileExists(urdf)) throw Error(c.where("object") + ": no URDF at " + urdf);
   return urdf;
 }
 

@@ -60,10 +60,13 @@ void checkMeshes(const urdf::ModelInterface& model, const std::string& origin, U
       if (!g || g->type != urdf::Geometry::MESH) continue;
       const auto& mesh = static_cast<const urdf::Mesh&>(*g);
       const std::string resolved = resolveMeshPath(mesh.filename, dir.string());
-      if (!fs::is_regular_file(resolved)) {
+      // The error_code overload: a name the file system refuses (too long, say) is "not found"
+      // too, not an exception from std::filesystem (a fuzzer found that one).
+      std::error_code ec;
+      if (!fs::is_regular_file(resolved, ec)) {
         throw fileError(origin, 0,
                         "link '" + name + "': mesh '" + mesh.filename + "' not found (looked for " +
-                            resolved + ")");
+                            resolved + (ec ? ": " + ec.message() : std::string()) + ")");
       }
       out.mesh_paths[mesh.filename] = resolved;
     }

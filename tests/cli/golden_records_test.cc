@@ -18,12 +18,14 @@
 
 #include "orange/precision.h"
 #include "testutil/command.h"
+#include "testutil/records.h"
 #include "testutil/temp_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using orangesim::testing::withoutTiming;
 
 const std::string kRoot = ORANGESIM_SOURCE_DIR;
 
@@ -32,17 +34,6 @@ std::string runProgram(const std::string& args, int* status) {
   const orangesim::testing::CommandResult r = orangesim::testing::runCommand(cmd);
   *status = r.status;
   return r.out;
-}
-
-// Wall-clock fields differ run to run; everything else must not.
-json withoutTiming(json j) {
-  if (j.is_object()) {
-    for (const char* key : {"times_s", "plan_s", "wall_time_s"}) j.erase(key);
-    for (auto& [key, value] : j.items()) value = withoutTiming(value);
-  } else if (j.is_array()) {
-    for (auto& value : j) value = withoutTiming(value);
-  }
-  return j;
 }
 
 std::vector<json> jsonLines(std::istream& in) {
