@@ -29,7 +29,7 @@ orangesim_test(grasp_test
           grasp/jacquard_test.cc grasp/cornell_test.cc
           grasp/dataset_test.cc grasp/image_io_test.cc grasp/reconstruction_test.cc grasp/evaluation_test.cc
           grasp/split_test.cc grasp/synthetic_dataset_test.cc grasp/parse_number_test.cc
-          grasp/view_test.cc grasp/rasterize_test.cc grasp/pictures_test.cc
+          grasp/view_test.cc grasp/rasterize_test.cc grasp/pictures_test.cc grasp/numpy_order_test.cc
   LIBS orangesim::grasp)
 
 orangesim_test(sim_test

@@ -7,4 +7,4 @@ set -euo pipefail
 : "${ORANGESIM:?} ${OUT:?} ${SHARDS:?}"
 shards=()
 for k in $(seq 1 "$SHARDS"); do shards+=("$OUT/shard-$k-of-$SHARDS"); done
-exec "$ORANGESIM" dataset merge "${shards[@]}" --out "$OUT/merged"
+exec "$ORANGESIM" dataset merge "${shards[@]}" --out "$OUT/merged" --overwrite

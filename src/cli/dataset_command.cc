@@ -110,9 +110,7 @@ void addSynthCommand(CLI::App* dataset) {
   synth->add_flag("--stereo", args->options.stereo,
                   "also write _stereo_depth.tiff (depth + noise)");
   synth->add_flag("--no-progress", args->no_progress, "no progress bar");
-  synth->add_flag("--overwrite", args->overwrite,
-                  "replace what the --out folder holds (it is emptied first); without it a "
-                  "folder that holds anything is refused");
+  addOverwriteFlag(*synth, args->overwrite);
   synth->callback([args] { runSynth(*args); });
 }
 
@@ -269,7 +267,7 @@ void addGenerateCommand(CLI::App* dataset) {
 struct DrawArgs {
   std::string dataset, out;
   int first = 0, count = 8;
-  bool candidates = false;
+  bool candidates = false, overwrite = false;
 };
 
 // The colour (BGR) of a candidate's outcome in the candidates' pictures.
@@ -312,6 +310,7 @@ void drawCandidates(const std::string& candidates_jsonl, cv::Mat& picture) {
 // coloured by outcome, in a picture of their own.
 void runDraw(const DrawArgs& a) {
   const grasp::Dataset d = grasp::Dataset::open(a.dataset);
+  prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
   std::filesystem::create_directories(a.out);
   int drawn = 0, logs = 0;
   for (int i = a.first; i < std::min(int(d.size()), a.first + a.count); ++i, ++drawn) {
@@ -343,6 +342,7 @@ void addDrawCommand(CLI::App* dataset) {
       "draw", "Draw a dataset's annotated grasps over its depth images (PNG per image)");
   draw->add_option("--dataset", args->dataset, "dataset folder")->required();
   draw->add_option("--out", args->out, "folder for the pictures")->required();
+  addOverwriteFlag(*draw, args->overwrite);
   draw->add_option("--first", args->first, "the first image (in the dataset's order)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -367,7 +367,10 @@ void addMergeCommand(CLI::App* dataset) {
       ->required()
       ->check(CLI::ExistingDirectory);
   merge->add_option("--out", *out, "the merged set's folder")->required();
-  merge->callback([shards, out] {
+  auto overwrite = std::make_shared<bool>(false);
+  addOverwriteFlag(*merge, *overwrite);
+  merge->callback([shards, out, overwrite] {
+    prepareOutputFolder(*out, *overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
     const dataset::MergeSummary s = dataset::mergeDatasets(*shards, *out);
     log().info("dataset merge: {} images of {} objects ({} files) from {} shards into {}", s.images,
                s.objects, s.files, shards->size(), *out);

@@ -26,6 +26,7 @@ struct MapsArgs {
   bool compat_zero_angle = false;
   bool compat_blur_raw_angle = false;
   bool compat_exclude_border = false;
+  bool compat_peak_ties = false;
   int pictures = 3;
   grasp::ReconstructionOptions options;
   MetricFlags metric;
@@ -41,6 +42,7 @@ void runMaps(MapsArgs& a) {
   o.ggcnn.width_scale = o.maps.width_scale;
   o.ggcnn.compat_blur_raw_angle = a.compat_blur_raw_angle;
   o.ggcnn.compat_exclude_border = a.compat_exclude_border;
+  o.ggcnn.compat_numpy_peak_ties = a.compat_peak_ties;
   o.match = a.metric.matchOptions();
   o.rule = a.metric.hitRule();
   o.progress = !a.no_progress;
@@ -105,9 +107,7 @@ void addMapsCommand(CLI::App& app) {
   sub->add_option("--limit", args->options.limit, "only the first N images (0: all)");
   sub->add_option("--out", args->out,
                   "write reconstruction.md, reconstruction.csv and pictures/ here");
-  sub->add_flag("--overwrite", args->overwrite,
-                "replace what the --out folder holds (it is emptied first); without it a folder "
-                "that holds anything is refused");
+  addOverwriteFlag(*sub, args->overwrite);
   sub->add_option("--pictures", args->pictures, "map pictures for the first N images (with --out)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -118,6 +118,9 @@ void addMapsCommand(CLI::App& app) {
                 "GG-CNN code quirk: blur the raw angle map, not cos and sin");
   sub->add_flag("--compat-exclude-border", args->compat_exclude_border,
                 "GG-CNN code quirk: no peaks within 20 px of the border");
+  sub->add_flag("--compat-peak-ties", args->compat_peak_ties,
+                "GG-CNN code quirk: among equal maxima take the one numpy's argsort puts first "
+                "(skimage's peak_local_max), not the first in row order");
   args->metric.add(*sub);
   sub->callback([args] { runMaps(*args); });
 }

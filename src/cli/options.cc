@@ -55,7 +55,8 @@ void DatasetFlags::useDepth(grasp::Dataset& d, grasp::DepthSource model_depth) c
 void MetricFlags::add(CLI::App& sub) {
   sub.add_option("--iou-method", iou_method,
                  "IoU of rotated rectangles: exact (polygon clipping) or "
-                 "raster (pixel counting, as the reference code)")
+                 "raster (pixel counting, as the reference code; in the map's pixels for maps "
+                 "and a model's eval)")
       ->check(CLI::IsMember({"exact", "raster"}))
       ->capture_default_str();
   sub.add_option("--hit", hit,
@@ -64,7 +65,8 @@ void MetricFlags::add(CLI::App& sub) {
       ->check(CLI::IsMember({"strict", "inclusive", "orange-floor"}))
       ->capture_default_str();
   sub.add_flag("--compat-truncate-corners", compat_truncate_corners,
-               "score against corners truncated to integers (GG-CNN's code)");
+               "score against ground-truth corners truncated to integers, and draw GG-CNN maps "
+               "around integer centres (GG-CNN's code)");
 }
 
 grasp::MatchOptions MetricFlags::matchOptions() const {
@@ -102,6 +104,13 @@ grasp::HitRule MetricFlags::hitRule() const {
   if (hit == "inclusive") return grasp::HitRule::kInclusive;
   if (hit == "orange-floor") return grasp::HitRule::kOrangeFloor;
   return grasp::HitRule::kStrict;
+}
+
+void addOverwriteFlag(CLI::App& sub, bool& overwrite, const std::string& what) {
+  sub.add_flag("--overwrite", overwrite,
+               "replace what the " + what +
+                   " holds (it is emptied first); without it a folder that holds anything is "
+                   "refused");
 }
 
 }  // namespace orangesim::cli

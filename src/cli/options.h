@@ -22,6 +22,10 @@ std::string defaultProjectRoot();
 // throws Error naming the way out when neither exists.
 std::string modelFolderOrDefault(const std::string& given);
 
+// --overwrite for a command whose --out folder is refused when it holds anything (see
+// prepareOutputFolder); the flag tells it to empty the folder first.
+void addOverwriteFlag(CLI::App& sub, bool& overwrite, const std::string& what = "--out folder");
+
 // --dataset (required, an existing folder) and --format (auto-detected by default).
 struct DatasetFlags {
   std::string folder;

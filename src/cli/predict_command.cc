@@ -13,6 +13,7 @@
 
 #include "cli/options.h"
 #include "core/error.h"
+#include "core/output_folder.h"
 #include "core/units.h"
 #include "grasp/image_io.h"
 #include "grasp/pictures.h"
@@ -27,6 +28,7 @@ struct PredictArgs {
   double fx = 0;
   int threads = 0;
   std::string precision = "fp32";
+  bool overwrite = false;
   DecodeFlags decode;
 };
 
@@ -57,6 +59,9 @@ void writeMapsPicture(const std::filesystem::path& out, const cv::Mat& depth,
 }
 
 void runPredict(const PredictArgs& a) {
+  // Before any work: a used folder is refused (or emptied), so no earlier maps.png stays beside
+  // a new grasps.png.
+  prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
   const cv::Mat depth = grasp::readDepth(a.depth);
   const std::string model_folder = modelFolderOrDefault(a.model);
   orange::Model model = orange::Model::load(model_folder);
@@ -120,6 +125,7 @@ void addPredictCommand(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   sub->add_option("--out", args->out, "folder for grasps.png, maps.png and grasps.json")
       ->required();
+  addOverwriteFlag(*sub, args->overwrite);
   sub->add_option("--crop", args->crop,
                   "centred square crop in pixels before resizing (0: the whole shorter side; "
                   "default: the model's own, from its card)");

@@ -44,9 +44,7 @@ void addRenderCommand(CLI::App& app) {
                   "(Jacquard's stereo image), seeded with this number")
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--segment-links", args->links, "one segmentation id per link, not per body");
-  sub->add_flag("--overwrite", args->overwrite,
-                "replace what the --out folder holds (it is emptied first); without it a folder "
-                "that holds anything is refused");
+  addOverwriteFlag(*sub, args->overwrite);
   sub->add_option("--root", args->root, "project folder holding robots/ and objects/")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();

@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/error.h"
+#include "core/output_folder.h"
 #include "core/units.h"
 #include "dataset/sgt.h"
 #include "grasp/evaluation.h"
@@ -23,7 +24,7 @@ struct SgtArgs {
   DatasetFlags dataset;
   std::string model, predictions, split = "test", precision = "fp32", out;
   std::string root = defaultProjectRoot();
-  bool oracle = false, no_progress = false, first_placeable = false;
+  bool oracle = false, no_progress = false, first_placeable = false, overwrite = false;
   int proposals = 1;
   int images = 500, threads = 0, jaw = 2;
   double jitter = 0, turn_deg = 0;
@@ -57,6 +58,9 @@ std::unique_ptr<trial::GraspProposer> proposerOf(const SgtArgs& a, grasp::Datase
 }
 
 void runSgtCommand(const SgtArgs& a) {
+  // Before any image is executed: sgt.jsonl of another run is not overwritten unless told.
+  if (!a.out.empty())
+    prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
   // The perfect depth for the oracle and prediction files, the model's own for a model.
   grasp::Dataset dataset = a.dataset.open();
   grasp::SplitOptions split;
@@ -114,6 +118,7 @@ void addSgtCommand(CLI::App& app) {
       ->check(CLI::IsMember({"fp32", "bf16"}))
       ->capture_default_str();
   sub->add_option("--out", args->out, "also write sgt.jsonl (one line per image) and sgt.md here");
+  addOverwriteFlag(*sub, args->overwrite);
   sub->add_option("--root", args->root, "project folder holding robots/");
   sub->add_option("--jitter", args->jitter,
                   "m each grasp is moved across the image (at its depth, a random direction) "

@@ -17,18 +17,22 @@ Config::Config(YAML::Node node, std::string origin, std::string prefix)
 namespace {
 
 // yaml-cpp keeps a mapping's repeated key and answers lookups with its first value; a file
-// that says `object_friction` twice means one of them, so it is an error at the second.
-void refuseRepeatedKeys(const YAML::Node& node, const std::string& origin) {
+// that says `object_friction` twice means one of them, so it is an error at the second. A key
+// that is a list or a mapping (`{[0.7, 0]: 1}`, a stray comma in a flow mapping) names nothing.
+void checkKeys(const YAML::Node& node, const std::string& origin) {
   if (node.IsSequence()) {
-    for (const YAML::Node& item : node) refuseRepeatedKeys(item, origin);
+    for (const YAML::Node& item : node) checkKeys(item, origin);
   } else if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& pair : node) {
-      const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "";
-      if (pair.first.IsScalar() && !seen.insert(key).second)
+      if (!pair.first.IsScalar())
+        throw fileError(origin, pair.first.Mark().line + 1,
+                        "a key must be a name, not a list or a mapping");
+      const std::string key = pair.first.Scalar();
+      if (!seen.insert(key).second)
         throw fileError(origin, pair.first.Mark().line + 1,
                         "key '" + key + "' is there twice in one mapping");
-      refuseRepeatedKeys(pair.second, origin);
+      checkKeys(pair.second, origin);
     }
   }
 }
@@ -43,7 +47,7 @@ Config Config::parse(const std::string& text, const std::string& origin) {
     throw fileError(origin, e.mark.line + 1, "not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw fileError(origin, 1, "expected a mapping of keys to values at the top");
-  refuseRepeatedKeys(root, origin);
+  checkKeys(root, origin);
   Config c(root, origin, "");
   c.source_ = std::make_shared<const std::string>(text);
   return c;
@@ -112,6 +116,7 @@ Config Config::withOverrides(const std::vector<ConfigOverride>& overrides) const
       throw Error("--set " + o.key + "=" + o.value + ": the value is not valid YAML (" + e.msg +
                   ")");
     }
+    checkKeys(value, "--set " + o.key);
     setAt(out.node_, splitKey(o.key), 0, value, o.key);
   }
   out.overrides_ = std::move(all);

@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "grasp/numpy_order.h"
+
 namespace orangesim::grasp {
 namespace {
 
@@ -131,13 +133,57 @@ cv::Mat gaussianBlur(const cv::Mat& image, double sigma) {
   return out;
 }
 
+namespace {
+
+// One pass of scipy.ndimage.correlate1d for a symmetric kernel (mode 'nearest'): out[i] =
+// in[i] w0 + sum over j = r..1 of (in[i - j] + in[i + j]) w_j, in double, stored as float.
+void correlateLine(const std::vector<double>& line, int radius, const std::vector<double>& w,
+                   float* out, std::ptrdiff_t stride) {
+  const int n = int(line.size()) - 2 * radius;
+  for (int i = 0; i < n; ++i) {
+    const double* centre = line.data() + radius + i;
+    double sum = centre[0] * w[std::size_t(radius)];
+    for (int j = radius; j >= 1; --j) sum += (centre[-j] + centre[j]) * w[std::size_t(radius - j)];
+    out[std::ptrdiff_t(i) * stride] = float(sum);
+  }
+}
+
+}  // namespace
+
+cv::Mat gaussianBlurAsScipy(const cv::Mat& image, double sigma) {
+  CV_Assert(image.type() == CV_32F);
+  if (sigma <= 0) return image.clone();
+  const int radius = kernelRadius(sigma);
+  // scipy's _gaussian_kernel1d: exp(-x^2 / (2 sigma^2)) for x = -r..r, over its sum.
+  std::vector<double> w(std::size_t(2 * radius + 1));
+  double total = 0;
+  for (int x = -radius; x <= radius; ++x)
+    total += w[std::size_t(x + radius)] = std::exp(-0.5 / (sigma * sigma) * x * x);
+  for (double& v : w) v /= total;
+  cv::Mat down(image.size(), CV_32F), out(image.size(), CV_32F);
+  auto line = [&](const cv::Mat& from, bool column, int index) {
+    const int n = column ? from.rows : from.cols;
+    std::vector<double> l(std::size_t(n + 2 * radius));
+    for (int k = -radius; k < n + radius; ++k) {
+      const int at = std::clamp(k, 0, n - 1);
+      l[std::size_t(k + radius)] = column ? from.at<float>(at, index) : from.at<float>(index, at);
+    }
+    return l;
+  };
+  for (int c = 0; c < image.cols; ++c)
+    correlateLine(line(image, true, c), radius, w, down.ptr<float>(0) + c, down.cols);
+  for (int r = 0; r < image.rows; ++r)
+    correlateLine(line(down, false, r), radius, w, out.ptr<float>(r), 1);
+  return out;
+}
+
 std::vector<cv::Point> findPeaks(const cv::Mat& image, int min_distance, double threshold,
-                                 int count, int border) {
+                                 int count, int border, PeakTies ties) {
   std::vector<cv::Point> peaks;
   if (count <= 0 || image.empty()) return peaks;
   const cv::Rect inner(border, border, image.cols - 2 * border, image.rows - 2 * border);
   if (inner.width <= 0 || inner.height <= 0) return peaks;
-  if (count == 1) {
+  if (count == 1 && ties == PeakTies::kRowOrder) {
     // The global maximum is always a local maximum: the peak search reduces to an argmax.
     double best;
     cv::Point at;
@@ -156,8 +202,18 @@ std::vector<cv::Point> findPeaks(const cv::Mat& image, int min_distance, double 
       if (v > threshold && v >= dilated.at<float>(r, c)) candidates.push_back({v, {c, r}});
     }
   }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  if (ties == PeakTies::kNumpyArgsort) {
+    // peak_local_max: np.argsort(-values) over the candidates in row order.
+    std::vector<float> negated(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i) negated[i] = -candidates[i].first;
+    std::vector<std::pair<float, cv::Point>> sorted;
+    sorted.reserve(candidates.size());
+    for (std::size_t i : numpyArgsort(negated)) sorted.push_back(candidates[i]);
+    candidates = std::move(sorted);
+  } else {
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+  }
   for (const auto& candidate : candidates) {
     const cv::Point& p = candidate.second;  // a structured binding cannot be captured in C++17
     bool far = std::all_of(peaks.begin(), peaks.end(), [&](const cv::Point& q) {
@@ -170,9 +226,13 @@ std::vector<cv::Point> findPeaks(const cv::Mat& image, int min_distance, double 
 }
 
 std::optional<DecodedGrasp> decodeGgcnn(const GgcnnMaps& maps, const GgcnnDecodeOptions& o) {
-  const cv::Mat quality = gaussianBlur(maps.quality, o.quality_sigma);
+  const cv::Mat quality = o.compat_numpy_peak_ties
+                              ? gaussianBlurAsScipy(maps.quality, o.quality_sigma)
+                              : gaussianBlur(maps.quality, o.quality_sigma);
   const int border = o.compat_exclude_border ? o.min_distance : 0;
-  const auto peaks = findPeaks(quality, o.min_distance, o.threshold, 1, border);
+  const auto peaks =
+      findPeaks(quality, o.min_distance, o.threshold, 1, border,
+                o.compat_numpy_peak_ties ? PeakTies::kNumpyArgsort : PeakTies::kRowOrder);
   if (peaks.empty()) return std::nullopt;
   const int r = peaks[0].y, c = peaks[0].x;
   DecodedGrasp d;

@@ -69,16 +69,23 @@ struct GgcnnDecodeOptions {
   // +-90 degrees), and ignore peaks within min_distance of the border.
   bool compat_blur_raw_angle = false;
   bool compat_exclude_border = false;
+  // And among equal maxima (the blurred quality's plateaus) take the one skimage's
+  // peak_local_max puts first: np.argsort's tie order, not the first in row order.
+  bool compat_numpy_peak_ties = false;
 };
 
 // The GG-CNN post-processing: filtered quality, its highest peak above the threshold, angle and
 // width filtered at that pixel. Empty when no pixel passes the threshold.
 std::optional<DecodedGrasp> decodeGgcnn(const GgcnnMaps& maps, const GgcnnDecodeOptions& options);
 
+// How findPeaks orders peaks of equal value: row by row, or as numpy's argsort leaves them
+// (GG-CNN's peak_local_max; grasp/numpy_order.h).
+enum class PeakTies { kRowOrder, kNumpyArgsort };
+
 // Up to `count` local maxima of `image` above `threshold`, highest first, at least
 // `min_distance` apart (Chebyshev); `border` pixels at each edge are skipped.
 std::vector<cv::Point> findPeaks(const cv::Mat& image, int min_distance, double threshold,
-                                 int count, int border = 0);
+                                 int count, int border = 0, PeakTies ties = PeakTies::kRowOrder);
 
 // The value at (row, col) of `image` blurred by a Gaussian of `sigma` (radius 4 sigma, edges
 // replicated) — the same number a full blur would put there, for one pixel's cost.
@@ -86,5 +93,13 @@ double gaussianAt(const cv::Mat& image, int row, int col, double sigma);
 
 // The full blur with the same kernel and edge rule as gaussianAt.
 cv::Mat gaussianBlur(const cv::Mat& image, double sigma);
+
+// The blur as GG-CNN's post-processing computes it (skimage.filters.gaussian on a float32 map:
+// scipy's correlate1d down the columns, then along the rows, each in double with the kernel
+// folded about its centre, the result rounded to float32 between the passes, edges repeated).
+// Slower than gaussianBlur, and equal to the reference to the bit, which makes a plateau of the
+// quality map exactly flat as it is there (OpenCV's vectorised sums differ in the last bits
+// from column to column).
+cv::Mat gaussianBlurAsScipy(const cv::Mat& image, double sigma);
 
 }  // namespace orangesim::grasp

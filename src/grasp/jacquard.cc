@@ -16,8 +16,12 @@ GraspRect fromJacquard(double x, double y, double theta_deg, double opening, dou
 }
 
 std::string toJacquardLine(const GraspRect& g) {
-  return fmt::format("{:.10g};{:.10g};{:.10g};{:.10g};{:.10g}", g.center.col, g.center.row,
-                     -g.angle * 180.0 / kPi, g.opening, g.jaw);
+  // An angle that is zero but for rounding (-1.27e-14 from a sum of steps) is written as 0,
+  // positive: the reference code's "angle of exactly 0 is empty" reads it as what it means.
+  double degrees = -g.angle * 180.0 / kPi;
+  if (std::abs(degrees) < 1e-9) degrees = 0.0;
+  return fmt::format("{:.10g};{:.10g};{:.10g};{:.10g};{:.10g}", g.center.col, g.center.row, degrees,
+                     g.opening, g.jaw);
 }
 
 GraspRect parseJacquardLine(const std::string& line, const std::string& path, int line_number) {

@@ -187,28 +187,37 @@ void MapBuilder::buildGgcnn(const std::vector<GraspRect>& rects, GgcnnMaps& maps
   ensure(maps.cos2, size, 1.0f);
   ensure(maps.sin2, size, 0.0f);
   ensure(maps.width, size, 0.0f);
-  TouchedBox touched;
 
   for (GraspRect g : rects) {
-    if (options_.compat_truncate_corners) g = withTruncatedCorners(g);
-    const float angle = static_cast<float>(wrapAngle(g.angle));
+    if (options_.compat_truncate_corners) {
+      // GG-CNN's GraspRectangle.center is the corners' mean cast to int: its boxes are drawn
+      // around that.
+      g = withTruncatedCorners(g);
+      g.center = {std::trunc(g.center.row), std::trunc(g.center.col)};
+    }
+    // A later box overwrites, so each pixel's cos and sin are its last box's, taken in double
+    // from the double angle (as GG-CNN's numpy does: at +-90 degrees a float angle would give
+    // sin(2a) the other sign, and the angle decoded from it the other end of the range).
+    const double angle = wrapAngle(g.angle);
+    const float cos2 = static_cast<float>(std::cos(2.0 * angle));
+    const float sin2 = static_cast<float>(std::sin(2.0 * angle));
     const float width =
         static_cast<float>(std::clamp(g.opening, 0.0, options_.width_scale) / options_.width_scale);
     int row0, row1, col0, col1;
     shrunkenBox(g, row0, row1, col0, col1);
     for (const Span& s : spans_) {
-      touched.add(s);
       float* q = maps.quality.ptr<float>(s.row);
-      float* a = maps.cos2.ptr<float>(s.row);  // angles until anglesToCosSin
+      float* c2 = maps.cos2.ptr<float>(s.row);
+      float* s2 = maps.sin2.ptr<float>(s.row);
       float* w = maps.width.ptr<float>(s.row);
       for (int c = s.col_first; c <= s.col_last; ++c) {
         q[c] = 1.0f;
-        a[c] = angle;
+        c2[c] = cos2;
+        s2[c] = sin2;
         w[c] = width;
       }
     }
   }
-  anglesToCosSin(maps.quality, touched, maps.cos2, maps.sin2);
 }
 
 }  // namespace orangesim::grasp

@@ -27,7 +27,9 @@ struct MapOptions {
   double shrink = 1.0 / 3.0;   // fraction of the opening drawn (the "shrunken box")
   // Reference-code quirks, off by default (docs/ARCHITECTURE.md says why):
   bool compat_zero_angle_is_empty = false;  // ORANGE: a stored angle of exactly 0 is overwritten
-  bool compat_truncate_corners = false;     // GG-CNN: corners truncated to integers first
+  // GG-CNN: corners truncated to integers first, and its own maps drawn around the centre cast
+  // to int
+  bool compat_truncate_corners = false;
 };
 
 // Bin b = floor(N * (angle + pi/2) / pi) of a wrapped angle, clamped to [0, N-1]. Each bin is

@@ -69,9 +69,13 @@ double iouExact(const GraspRect& a, const GraspRect& b) {
 }
 
 double iouRaster(const GraspRect& a, const GraspRect& b) {
+  return iouRaster(a.corners(), b.corners());
+}
+
+double iouRaster(const Corners& a, const Corners& b) {
   std::vector<Span> sa, sb;
-  rasterizeConvex(a.corners(), sa);
-  rasterizeConvex(b.corners(), sb);
+  rasterizeConvex(a, sa);
+  rasterizeConvex(b, sb);
   const int kNoLimit = 1 << 30;
   clipSpans(sa, kNoLimit, kNoLimit);
   clipSpans(sb, kNoLimit, kNoLimit);
@@ -98,15 +102,26 @@ Match bestMatch(const GraspRect& prediction, const std::vector<GraspRect>& truth
   Match m;
   m.angle_diff = truth.empty() ? 0.0 : kPi;
   double closest_angle = kPi;
-  const GraspRect pred =
-      options.compat_truncate_corners ? withTruncatedCorners(prediction) : prediction;
+  // GG-CNN truncates the corners of the ground truth it loads (GraspRectangle.rotate/zoom cast
+  // to int), never those of a prediction.
+  const GraspRect& pred = prediction;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const GraspRect gt =
         options.compat_truncate_corners ? withTruncatedCorners(truth[i]) : truth[i];
     const double diff = angleDifference(pred.angle, gt.angle);
     closest_angle = std::min(closest_angle, diff);
     if (diff > options.max_angle) continue;
-    const double iou = options.iou == IouMethod::kExact ? iouExact(pred, gt) : iouRaster(pred, gt);
+    double iou;
+    if (options.iou == IouMethod::kExact) {
+      iou = iouExact(pred, gt);
+    } else if (options.compat_truncate_corners) {
+      // GG-CNN rasterises the truncated corners themselves (a quadrilateral, not gt's rectangle).
+      Corners corners = truth[i].corners();
+      for (ImagePoint& p : corners) p = {std::trunc(p.row), std::trunc(p.col)};
+      iou = iouRaster(pred.corners(), corners);
+    } else {
+      iou = iouRaster(pred, gt);
+    }
     if (m.index < 0 || iou > m.best_iou) {
       m.best_iou = iou;
       m.angle_diff = diff;

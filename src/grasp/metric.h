@@ -16,6 +16,9 @@ double iouExact(const GraspRect& a, const GraspRect& b);
 // The reference code's IoU: counts integer pixels inside each rectangle (as the map builders
 // draw them); pixels at negative coordinates are dropped, nothing is clipped at the far edges.
 double iouRaster(const GraspRect& a, const GraspRect& b);
+// The same for two convex quadrilaterals as given (GG-CNN's truncated ground truth is one: its
+// integer corners are no longer a rectangle's).
+double iouRaster(const Corners& a, const Corners& b);
 
 enum class IouMethod { kExact, kRaster };
 
@@ -29,7 +32,9 @@ enum class HitRule {
 struct MatchOptions {
   double max_angle = kPi / 6;  // radians: ground truths further apart in angle never match
   IouMethod iou = IouMethod::kExact;
-  bool compat_truncate_corners = false;  // GG-CNN: score against integer-truncated corners
+  // GG-CNN: score against the ground truth's corners truncated to integers (the prediction's
+  // are left as they are, as in GG-CNN's code).
+  bool compat_truncate_corners = false;
 };
 
 // The best ground-truth match of a prediction. `index` is -1 when no ground truth is within

@@ -69,15 +69,20 @@ ImageScores reconstructImage(const std::vector<GraspRect>& rects, cv::Size image
   map_rects.reserve(rects.size());
   for (const auto& g : rects) map_rects.push_back(view.toMap(g));
 
+  // The exact IoU does not depend on the scale; the reference code counts pixels at the map's,
+  // so the raster IoU is taken there (decoded grasps as they are, the truth in map pixels).
+  const bool in_map = o.match.iou == IouMethod::kRaster;
+  auto score = [&](const GraspRect& decoded) {
+    return in_map ? bestMatch(decoded, map_rects, o.match).best_iou
+                  : bestMatch(view.toImage(decoded), rects, o.match).best_iou;
+  };
   ImageScores s;
   builder.buildOrange(map_rects, orange);
   const OrangeDecoding d = decodeOrange(orange, o.maps.width_scale);
-  s.orange_iou = bestMatch(view.toImage(d.best.rect), rects, o.match).best_iou;
+  s.orange_iou = score(d.best.rect);
 
   builder.buildGgcnn(map_rects, ggcnn);
-  if (const auto g = decodeGgcnn(ggcnn, o.ggcnn)) {
-    s.ggcnn_iou = bestMatch(view.toImage(g->rect), rects, o.match).best_iou;
-  }
+  if (const auto g = decodeGgcnn(ggcnn, o.ggcnn)) s.ggcnn_iou = score(g->rect);
   return s;
 }
 

@@ -10,6 +10,21 @@
 
 namespace orangesim::orange {
 
+namespace {
+
+// The best match of a prediction's grasp; the raster IoU counts pixels in the network's map, as
+// the reference code does (the exact IoU does not depend on the scale).
+grasp::Match scoreInView(const Prediction& p, const std::vector<grasp::GraspRect>& truth,
+                         const grasp::MatchOptions& match) {
+  if (match.iou != grasp::IouMethod::kRaster) return grasp::bestMatch(p.best->rect, truth, match);
+  std::vector<grasp::GraspRect> in_map;
+  in_map.reserve(truth.size());
+  for (const grasp::GraspRect& g : truth) in_map.push_back(p.view.toMap(g));
+  return grasp::bestMatch(p.view.toMap(p.best->rect), in_map, match);
+}
+
+}  // namespace
+
 ModelEvaluation evaluateModel(const Model& model, const grasp::Dataset& dataset,
                               const std::vector<int>& indices, const EvaluateOptions& o) {
   const auto start = std::chrono::steady_clock::now();
@@ -32,7 +47,7 @@ ModelEvaluation evaluateModel(const Model& model, const grasp::Dataset& dataset,
     if (p.best) {
       r.best = p.best->rect;
       r.score = p.best->score;
-      r.match = grasp::bestMatch(p.best->rect, truth, o.match);
+      r.match = scoreInView(p, truth, o.match);
     }
     // An image without annotations cannot be scored (a simulated view where no grasp held).
     if (truth.empty()) {

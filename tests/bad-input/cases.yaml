@@ -122,4 +122,14 @@
 
 # Output folders that cannot be made.
 - args: predict --depth {in}/jacquard/good/obj/0_obj_perfect_depth.tiff --out {in}/README.md/sub
-  says: ["README.md/sub: Not a directory"]
+  says: ["README.md/sub: cannot create the folder: Not a directory"]
+
+# Output folders that hold something already: refused before any work unless --overwrite.
+- args: predict --depth {in}/jacquard/good/obj/0_obj_perfect_depth.tiff --out {in}/depth
+  says: ["bad-input/depth: holds", "pass --overwrite"]
+- args: maps --dataset {in}/jacquard/good --out {in}/depth --no-progress
+  says: ["bad-input/depth: holds", "pass --overwrite"]
+- args: dataset draw --dataset {in}/jacquard/good --out {in}/depth
+  says: ["bad-input/depth: holds", "pass --overwrite"]
+- args: sgt --dataset {in}/jacquard/good --oracle --split all --no-progress --out {in}/depth
+  says: ["bad-input/depth: holds", "pass --overwrite"]

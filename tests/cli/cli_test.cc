@@ -69,6 +69,26 @@ TEST(Cli, NoSubcommandIsAnError) {
   EXPECT_EQ(lines(r.out), 1) << r.out;
 }
 
+// With every flag that claims the reference code's behaviour, `maps` gives the figures the
+// unmodified reference code gives on the same set (../shared/peer-check/run_peer.py on
+// `dataset synth --images 200 --seed 7 --size 1024`, S 320, N 3, 2026-12-22: ORANGE
+// 100 / 100 / 100, GG-CNN 96 / 90 / 1; docs/RESULTS.md, "Interop with the reference code").
+TEST(Cli, CompatFlagsGiveTheReferenceCodesFigures) {
+  TempDir dir;
+  const std::string data = dir / "data";
+  ASSERT_EQ(run("dataset synth --out " + data + " --images 200 --seed 7 --size 1024 --no-progress")
+                .status,
+            0);
+  const CommandResult r = run("maps --dataset " + data + " --size 320 --bins 3 --no-progress " +
+                              "--compat-zero-angle-empty --compat-blur-raw-angle " +
+                              "--compat-exclude-border --compat-truncate-corners " +
+                              "--compat-peak-ties --iou-method raster --out " + (dir / "maps"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string csv = readFile(dir / "maps/reconstruction.csv");
+  EXPECT_THAT(csv, HasSubstr("ggcnn,0.9600,0.9000,0.0100")) << csv;
+  EXPECT_THAT(csv, HasSubstr("orange,1.0000,1.0000,1.0000")) << csv;
+}
+
 TEST(Cli, SynthMapsAndEvalEndToEnd) {
   TempDir dir;
   const std::string data = dir / "data";
@@ -345,12 +365,16 @@ TEST(Cli, DrawPicturesTheCandidatesOfTheirLog) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("(1 with their candidates)"));
   EXPECT_TRUE(std::filesystem::exists(pictures + "/0_00000_box_candidates.png"));
-  std::ofstream(log, std::ios::app) << "{\"angle_rad\": 0.1}\n";
+  // A used folder is refused, and --overwrite draws into it afresh.
   r = run("dataset draw --candidates --dataset " + data + " --out " + pictures);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.out, HasSubstr("pass --overwrite"));
+  std::ofstream(log, std::ios::app) << "{\"angle_rad\": 0.1}\n";
+  r = run("dataset draw --candidates --dataset " + data + " --out " + pictures + " --overwrite");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_THAT(r.out, HasSubstr("0_00000_box_candidates.jsonl:"));
   std::filesystem::remove(log);
-  r = run("dataset draw --candidates --dataset " + data + " --out " + pictures);
+  r = run("dataset draw --candidates --dataset " + data + " --out " + pictures + " --overwrite");
   EXPECT_NE(r.status, 0);
   EXPECT_THAT(r.out, HasSubstr("--log-candidates"));
 }

@@ -1,6 +1,7 @@
 // SIGKILL at random moments: `run` and `dataset generate` are killed again and again while they
 // work, resumed each time, and must end with exactly what one uninterrupted run writes, nothing
-// lost and nothing twice. 12 kills of each (24 in all), at times drawn from a fixed seed.
+// lost and nothing twice: 14 kills of the run and 12 of the set, at times drawn from a fixed
+// seed.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -55,17 +56,25 @@ bool runAndKill(const std::string& args, const std::string& log, std::chrono::mi
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-// Kills `args` at `kills` random moments, each a fraction in [lo, hi] of `whole` (how long the
-// uninterrupted run took here, so that the kills land while it works on a faster or slower
-// machine alike), then lets it finish; returns how many kills landed.
-int killedAndResumed(const std::string& args, const std::string& log, int kills,
-                     std::chrono::milliseconds whole, double lo, double hi, std::uint32_t seed) {
+// Kills at moments drawn as fractions of `whole` (how long the uninterrupted run took here, so
+// that they land while it works on a faster or slower machine alike): `count` kills in [lo, hi]
+// for each window, in turn, each resuming what the last left; then lets it finish. Returns how
+// many kills landed (a run that ended first was not killed).
+struct KillWindow {
+  int count;
+  double lo, hi;
+};
+int killedAndResumed(const std::string& args, const std::string& log,
+                     std::chrono::milliseconds whole, const std::vector<KillWindow>& windows,
+                     std::uint32_t seed) {
   std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> moment(int(lo * double(whole.count())),
-                                            int(hi * double(whole.count())));
   int landed = 0;
-  for (int k = 0; k < kills; ++k)
-    if (!runAndKill(args, log, std::chrono::milliseconds(moment(rng)))) ++landed;
+  for (const KillWindow& w : windows) {
+    std::uniform_int_distribution<int> moment(int(w.lo * double(whole.count())),
+                                              int(w.hi * double(whole.count())));
+    for (int k = 0; k < w.count; ++k)
+      if (!runAndKill(args, log, std::chrono::milliseconds(moment(rng)))) ++landed;
+  }
   EXPECT_TRUE(runAndKill(args, log, std::chrono::minutes(10))) << readFile(log);
   return landed;
 }
@@ -98,9 +107,11 @@ TEST(Kill, ARunKilledAtRandomMomentsEndsAsAnUninterruptedOne) {
       "run " + kRoot + "/experiments/ci/one_object.yaml --trials 3 --jobs 2 --no-images --out ";
   const auto whole_time = timedRun(args + (dir / "whole"));
   // A killed trial starts again from nothing, so any moment before the end is a kill.
-  const int landed = killedAndResumed(args + (dir / "killed") + " --resume", dir / "log", 12,
-                                      whole_time, 0.05, 0.8, 22);
-  EXPECT_GE(landed, 10) << "most kills must land while it works";
+  // Ten kills before the first trials can end (a killed trial starts again from nothing), then
+  // four later ones, which may let trials finish and be resumed from.
+  const int landed = killedAndResumed(args + (dir / "killed") + " --resume", dir / "log",
+                                      whole_time, {{10, 0.03, 0.4}, {4, 0.5, 0.9}}, 22);
+  EXPECT_GE(landed, 10) << "the kills must land while it works";
   std::size_t whole_lines = 0, killed_lines = 0;
   const auto whole = trialRecords(dir / "whole/trials.jsonl", &whole_lines);
   const auto killed = trialRecords(dir / "killed/trials.jsonl", &killed_lines);
@@ -124,9 +135,9 @@ TEST(Kill, ADatasetGenerationKilledAtRandomMomentsEndsByteIdentical) {
       "--centers 3 --angles 2 --jaws 2 --seed 5 --jobs 2 --no-progress --out ";
   const auto whole_time = timedRun(args + (dir / "whole"));
   // The images done are kept, so the kills together take less than the whole run's time.
-  const int landed = killedAndResumed(args + (dir / "killed") + " --resume", dir / "log", 12,
-                                      whole_time, 0.01, 0.1, 7);
-  EXPECT_GE(landed, 10) << "most kills must land while it works";
+  const int landed = killedAndResumed(args + (dir / "killed") + " --resume", dir / "log",
+                                      whole_time, {{12, 0.01, 0.08}}, 7);
+  EXPECT_GE(landed, 10) << "the kills must land while it works";
   auto whole = filesOf(dir / "whole"), killed = filesOf(dir / "killed");
   // The log has a line an image, in the order the images finished: compare it as a set.
   auto lines = [](const std::string& text) {

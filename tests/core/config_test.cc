@@ -57,6 +57,9 @@ TEST(Config, ErrorsNameFileLineAndKey) {
               HasSubstr("d.yaml:3: key 'a' is there twice"));
   EXPECT_THAT(errorOf([&] { Config::parse("s:\n  - {k: 1, k: 2}\n", "n.yaml"); }),
               HasSubstr("n.yaml:2: key 'k' is there twice"));
+  // A key that is a list (a stray comma in a flow mapping: the fuzzer's find) names nothing.
+  EXPECT_THAT(errorOf([&] { Config::parse("p: {position:, [0.7, 0]}\n", "k.yaml"); }),
+              HasSubstr("k.yaml:1: a key must be a name"));
 }
 
 TEST(ConfigOverride, SplitsAtTheFirstEqualsSign) {

@@ -151,6 +151,30 @@ TEST(FindPeaks, RespectsThresholdDistanceAndBorder) {
   EXPECT_TRUE(findPeaks(img, 20, 2.0, 1, 0).empty());
 }
 
+// GG-CNN's reference pipeline, to the bit: overlapping boxes of quality blurred as skimage does
+// (values recorded with skimage 0.19 / scipy on Debian 12), and the maximum peak_local_max
+// returns among the 8 equal ones, (row 62, col 52), where row order gives (61, 49).
+TEST(FindPeaks, NumpyTiesPickThePixelGgcnnsCodePicks) {
+  cv::Mat image = cv::Mat::zeros(96, 96, CV_32F);
+  for (const cv::Rect& box :
+       {cv::Rect(41, 53, 20, 18), cv::Rect(45, 56, 20, 12), cv::Rect(52, 48, 13, 19),
+        cv::Rect(34, 25, 27, 14), cv::Rect(40, 56, 29, 8)})
+    image(box) = 1.0f;
+  const cv::Mat q = gaussianBlurAsScipy(image, 2.0);
+  EXPECT_EQ(q.at<float>(53, 41), 0.3778586983680725f);
+  EXPECT_EQ(q.at<float>(25, 34), 0.35968488454818726f);
+  EXPECT_EQ(q.at<float>(40, 50), 0.2242419272661209f);
+  double top;
+  cv::minMaxLoc(q, nullptr, &top);
+  EXPECT_EQ(cv::countNonZero(q == float(top)), 8);  // exactly equal, as in the reference
+  const auto numpy = findPeaks(q, 20, 0.2, 1, 20, PeakTies::kNumpyArgsort);
+  ASSERT_EQ(numpy.size(), 1u);
+  EXPECT_EQ(numpy[0], cv::Point(52, 62));  // (x = col, y = row)
+  const auto rows = findPeaks(q, 20, 0.2, 1, 20);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0], cv::Point(49, 61));
+}
+
 TEST(DecodeGgcnn, RecoversAnIsolatedGrasp) {
   MapBuilder builder(smallMaps());
   GgcnnMaps m;

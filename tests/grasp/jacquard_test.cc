@@ -38,6 +38,17 @@ TEST(JacquardFile, WrittenReadBackAndScored) {
   }
 }
 
+// A zero angle with rounding noise (a sum of angle steps) is written as 0, not -7.3e-13 or -0.
+TEST(JacquardFile, AnAngleZeroButForRoundingIsWrittenAsZero) {
+  GraspRect g{{20, 30}, -1.27e-14, 12, 4};
+  EXPECT_EQ(toJacquardLine(g), "30;20;0;12;4");
+  g.angle = 0.0;
+  g.angle = -g.angle;  // negative zero
+  EXPECT_EQ(toJacquardLine(g), "30;20;0;12;4");
+  g.angle = 1e-6;
+  EXPECT_NE(toJacquardLine(g), "30;20;0;12;4");
+}
+
 TEST(JacquardFile, BadLinesNameFileAndLine) {
   TempDir dir;
   const std::string path = dir / "bad_grasps.txt";

@@ -151,6 +151,21 @@ TEST(GgcnnMaps, LaterRectanglesOverwriteEarlierOnes) {
   EXPECT_NEAR(m.width.at<float>(32, 32), 30.0 / 150.0, 1e-6);
 }
 
+// GG-CNN's compat: its boxes are drawn around the corners' mean cast to int, so a box centred
+// at column 32.9 covers what one at 32 does.
+TEST(GgcnnMaps, TruncatedCornersDrawAroundTheIntegerCentre) {
+  MapOptions o = smallMaps();
+  o.compat_truncate_corners = true;
+  MapBuilder builder(o);
+  GgcnnMaps off, on;
+  builder.buildGgcnn({GraspRect{{32.9, 32.9}, 0.0, 30, 20}}, off);
+  builder.buildGgcnn({GraspRect{{32.0, 32.0}, 0.0, 30, 20}}, on);
+  EXPECT_EQ(cv::countNonZero(off.quality != on.quality), 0);
+  MapBuilder plain(smallMaps());
+  plain.buildGgcnn({GraspRect{{32.9, 32.9}, 0.0, 30, 20}}, off);
+  EXPECT_GT(cv::countNonZero(off.quality != on.quality), 0);
+}
+
 TEST(Maps, RectanglesOffTheMapAreClipped) {
   MapBuilder builder(smallMaps());
   OrangeMaps m;

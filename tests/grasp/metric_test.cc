@@ -62,6 +62,18 @@ TEST(BestMatch, AngleLimitAndAnyGroundTruth) {
   EXPECT_DOUBLE_EQ(bestMatch(pred, {truth[0]}).best_iou, 0.0);
 }
 
+// GG-CNN truncates the corners of the truth it loads, never a prediction's: with the compat
+// flag, a prediction equal to a fractional truth scores against the truncated one.
+TEST(BestMatch, CompatTruncatesTheTruthOnly) {
+  const GraspRect truth{{20.7, 30.7}, 0.0, 20.6, 10.6};
+  MatchOptions o;
+  o.compat_truncate_corners = true;
+  const double iou = bestMatch(truth, {truth}, o).best_iou;
+  EXPECT_LT(iou, 1.0);
+  EXPECT_NEAR(iou, iouExact(truth, withTruncatedCorners(truth)), 1e-12);
+  EXPECT_NEAR(bestMatch(truth, {truth}).best_iou, 1.0, 1e-12);
+}
+
 TEST(HitRule, StrictInclusiveAndFloor) {
   EXPECT_FALSE(isHit(0.25, 0.25, HitRule::kStrict));
   EXPECT_TRUE(isHit(0.25, 0.25, HitRule::kInclusive));
