@@ -89,7 +89,7 @@ orangesim_test(dataset_test
 
 orangesim_test(scenario_test
   SOURCES scenario/hold_file_test.cc scenario/experiment_file_test.cc scenario/readers_test.cc
-          scenario/records_test.cc scenario/settings_doc_test.cc
+          scenario/records_test.cc scenario/settings_doc_test.cc scenario/expectations_test.cc
   LIBS orangesim::scenario)
 
 orangesim_test(proposers_test

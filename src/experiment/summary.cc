@@ -5,14 +5,13 @@
 
 #include <fmt/format.h>
 
+#include "trial/robot_trial.h"
+
 namespace orangesim::experiment {
 
 using scene::Effector;
 
 namespace {
-
-const char* const kReasons[] = {"held",        "no_feasible_grasp", "plan_failed", "missed",
-                                "knocked_off", "slipped",           "dropped",     "sim_error"};
 
 struct Tally {
   int trials = 0, successes = 0;
@@ -86,7 +85,7 @@ std::string outcomeTable(const scenario::RobotExperiment& e, const Tallies& t) {
   md += "\n| --- |";
   for (std::size_t i = 0; i < e.arms.size(); ++i) md += " --- |";
   md += "\n";
-  for (const char* reason : kReasons) {
+  for (const char* reason : trial::kTrialOutcomes) {
     md += fmt::format("| {} |", reason);
     for (Effector arm : e.arms) {
       int n = 0;
@@ -147,7 +146,7 @@ std::string summaryMarkdown(const scenario::RobotExperiment& e, const RobotRunSu
 std::string summaryCsv(const scenario::RobotExperiment& e, const RobotRunSummary& s) {
   const auto t = tally(s);
   std::string csv = "object,arm,effector,trials,successes,paper_successes,paper_trials";
-  for (const char* reason : kReasons) csv += std::string(",") + reason;
+  for (const char* reason : trial::kTrialOutcomes) csv += std::string(",") + reason;
   csv += "\n";
   for (Effector arm : e.arms)
     for (std::size_t i = 0; i < e.objects.size(); ++i) {
@@ -158,7 +157,7 @@ std::string summaryCsv(const scenario::RobotExperiment& e, const RobotRunSummary
                          scene::toString(arm), k.trials, k.successes,
                          paper ? std::to_string(e.paper.at(arm)[i]) : "",
                          paper ? std::to_string(e.paper_trials) : "");
-      for (const char* reason : kReasons)
+      for (const char* reason : trial::kTrialOutcomes)
         csv += fmt::format(",{}", k.reasons.count(reason) ? k.reasons.at(reason) : 0);
       csv += "\n";
     }

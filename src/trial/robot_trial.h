@@ -34,6 +34,11 @@
 
 namespace orangesim::trial {
 
+// Every outcome a robot trial's record can name, in the order the summaries list them.
+inline constexpr const char* kTrialOutcomes[] = {"held",    "no_feasible_grasp", "plan_failed",
+                                                 "missed",  "knocked_off",       "slipped",
+                                                 "dropped", "sim_error"};
+
 struct RobotTrialScenario {
   std::string name = "robot_trial";
   std::string object_id = "001_chips_can";          // a folder of objects/
@@ -112,8 +117,8 @@ struct RobotTrialRecord {
   int executed_bin = -1;
   int executed_candidate = -1;  // its index in `candidates`; -1 when none was executed
   bool success = false;
-  // "held", "no_feasible_grasp", "plan_failed", "missed", "knocked_off" (pushed off the table
-  // before the lift), "slipped", "dropped", "sim_error"
+  // One of kTrialOutcomes: "held", "no_feasible_grasp", "plan_failed", "missed", "knocked_off"
+  // (pushed off the table before the lift), "slipped", "dropped", "sim_error"
   std::string reason, detail;
   HoldRecord hold;  // the judge's record when the hold was judged
   // Wall time per phase (s) and in all; simulated time (s).
