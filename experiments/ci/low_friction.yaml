@@ -7,3 +7,5 @@ trials: 1
 seed: 2
 placement: {position: [0.75, 0.0], noise: 0.03, yaw: random}
 object_friction: 0.01
+# What CI checks of it (orangesim exits 1 otherwise):
+expect: {never: [held, sim_error]}

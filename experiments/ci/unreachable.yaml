@@ -6,3 +6,5 @@ arms: [left, right]
 trials: 1
 seed: 1
 placement: {position: [1.3, 0.0], noise: 0.01, yaw: random}
+# What CI checks of it (orangesim exits 1 otherwise):
+expect: {always: [no_feasible_grasp]}

@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "orangesim: error: " << e.what() << " (see orangesim --help)\n";
     return 2;
+  } catch (const orangesim::ExpectationFailed& e) {
+    std::cerr << "orangesim: expectations not met: " << e.what() << "\n";
+    return 1;
   } catch (const orangesim::Error& e) {
     // Bad input, or a refusal (a folder of another run): the same exit code as a bad flag.
     std::cerr << "orangesim: error: " << e.what() << "\n";

@@ -4,13 +4,16 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/jsonl.h"
 #include "core/log.h"
 #include "experiment/robot_experiment.h"
 #include "experiment/summary.h"
@@ -45,11 +48,22 @@ void runRunCommand(const RunArgs& a) {
   log().info("run {}: model {}", e.name, model);
   const experiment::RobotRunSummary s = experiment::runRobotExperiment(
       e, a.root, o, [&] { return proposers::loadPerBinProposer(model, e.proposals); });
-  const std::string md = experiment::summaryMarkdown(e, s);
+  std::string md = experiment::summaryMarkdown(e, s);
+  std::optional<scenario::Verdict> verdict;
+  if (!e.expect.empty()) {
+    // Judged on every trial in the folder (a resumed run's too), against this run's wall time.
+    verdict = scenario::judgeExpectations(e.expect, readJsonLines(o.out + "/trials.jsonl"),
+                                          s.wall_seconds);
+    md += scenario::verdictMarkdown(*verdict);
+  }
   writeFileAtomically(o.out + "/summary.md", md);
   writeFileAtomically(o.out + "/summary.csv", experiment::summaryCsv(e, s));
   std::cout << md;
   log().info("run {}: wrote {}/summary.md and summary.csv", e.name, o.out);
+  if (verdict && !verdict->ok())
+    throw ExpectationFailed(fmt::format("{}: {} of {} ({})", a.experiment, verdict->failed.size(),
+                                        verdict->failed.size() + verdict->passed.size(),
+                                        fmt::join(verdict->failed, "; ")));
 }
 
 }  // namespace

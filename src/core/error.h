@@ -14,6 +14,13 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
+// The work was done, but what the scenario expects of it did not happen (a CI check failed):
+// commands exit 1 with it, not 2.
+class ExpectationFailed : public std::runtime_error {
+ public:
+  explicit ExpectationFailed(const std::string& message) : std::runtime_error(message) {}
+};
+
 // "FILE:LINE: MESSAGE" (line 0 leaves the line out), the form compilers use, so editors jump there.
 Error fileError(const std::string& path, int line, const std::string& message);
 

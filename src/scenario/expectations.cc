@@ -152,4 +152,12 @@ Verdict judgeExpectations(const Expectations& e, const std::vector<json>& record
   return v;
 }
 
+std::string verdictMarkdown(const Verdict& v) {
+  std::string md = fmt::format("\n## Expectations: {} ({} met, {} not)\n\n",
+                               v.ok() ? "PASS" : "FAIL", v.passed.size(), v.failed.size());
+  for (const std::string& f : v.failed) md += "- FAIL " + f + "\n";
+  for (const std::string& p : v.passed) md += "- pass " + p + "\n";
+  return md;
+}
+
 }  // namespace orangesim::scenario

@@ -49,6 +49,9 @@ struct Verdict {
   bool ok() const { return failed.empty(); }
 };
 
+// "## Expectations" and a line a rule, PASS or FAIL, for summary.md and the console.
+std::string verdictMarkdown(const Verdict& v);
+
 // Judges `records` (a run's trials.jsonl, or hold records) and the run's wall time.
 Verdict judgeExpectations(const Expectations& e, const std::vector<nlohmann::json>& records,
                           double wall_time_s);

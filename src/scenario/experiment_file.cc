@@ -239,7 +239,8 @@ const std::vector<std::string> kExperimentKeys = {"name",
                                                   "paper",
                                                   "effector_friction",
                                                   "gripper_force",
-                                                  "morphology"};
+                                                  "morphology",
+                                                  "expect"};
 
 }  // namespace
 
@@ -265,6 +266,7 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   readMotionAndPlanning(c, base);
   base.hand = readHand(c.section("hand"), base.hand);
   base.judge = readJudge(c.section("judge"));
+  e.expect = readExpectations(c.section("expect"));
   for (Effector arm : {Effector::kGripper, Effector::kHand}) {
     RobotTrialScenario s = base;
     s.name = e.name;

@@ -10,6 +10,7 @@
 
 #include "core/config.h"
 #include "grasp/decode.h"
+#include "scenario/expectations.h"
 #include "scene/effector.h"
 #include "scene/morphology.h"
 #include "trial/robot_trial.h"
@@ -34,6 +35,8 @@ struct RobotExperiment {
   int paper_trials = 0;
   // The effectors' morphology: the robot's URDF changed at run time (trial::robotVariant).
   scene::Morphology morphology;
+  // What the trials must show (`expect:`; empty when the file has none).
+  Expectations expect;
 };
 
 // name, objects (ids under objects/), arms (left/gripper, right/hand), trials, seed, model (a

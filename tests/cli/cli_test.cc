@@ -89,6 +89,25 @@ TEST(Cli, CompatFlagsGiveTheReferenceCodesFigures) {
   EXPECT_THAT(csv, HasSubstr("orange,1.0000,1.0000,1.0000")) << csv;
 }
 
+// A scenario's expect: block is judged after the run: met, exit 0 and "PASS" in summary.md; an
+// impossible one (a held trial where no arm can reach), exit 1 naming the expectation.
+TEST(Cli, RunJudgesTheScenariosExpectations) {
+  TempDir dir;
+  const std::string run_unreachable =
+      "run " + std::string(ORANGESIM_SOURCE_DIR) + "/experiments/ci/unreachable.yaml --no-images";
+  CommandResult r = run(run_unreachable + " --out " + (dir / "met"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_THAT(readFile(dir / "met/summary.md"), HasSubstr("## Expectations: PASS (1 met, 0 not)"));
+  r = run(run_unreachable + " --out " + (dir / "unmet") + " --set 'expect.held=[{min: 1}]'");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("expectations not met"));
+  EXPECT_THAT(r.out, HasSubstr("held >= 1 (all arms): 0 of 2"));
+  EXPECT_THAT(readFile(dir / "unmet/summary.md"), HasSubstr("- FAIL held >= 1 (all arms): 0 of 2"));
+  r = run(run_unreachable + " --out " + (dir / "bad") + " --set 'expect.never=[sim_eror]'");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("'sim_eror' is not a trial outcome"));
+}
+
 TEST(Cli, SynthMapsAndEvalEndToEnd) {
   TempDir dir;
   const std::string data = dir / "data";
