@@ -14,7 +14,6 @@
 #include "cli/options.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "core/output_folder.h"
 #include "dataset/dataset_generation.h"
 #include "dataset/dataset_merge.h"
 #include "grasp/dataset.h"
@@ -33,7 +32,7 @@ struct SynthArgs {
 };
 
 void runSynth(const SynthArgs& a) {
-  prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
+  prepareOut(a.out, a.overwrite);
   const auto s = grasp::writeSyntheticDataset(a.out, a.options, !a.no_progress);
   std::cout << fmt::format("wrote {} images, {} grasp lines ({:.1f} per image) to {} in {:.1f} s\n",
                            s.images, s.grasps, double(s.grasps) / s.images, a.out, s.seconds);
@@ -310,7 +309,7 @@ void drawCandidates(const std::string& candidates_jsonl, cv::Mat& picture) {
 // coloured by outcome, in a picture of their own.
 void runDraw(const DrawArgs& a) {
   const grasp::Dataset d = grasp::Dataset::open(a.dataset);
-  prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
+  prepareOut(a.out, a.overwrite);
   std::filesystem::create_directories(a.out);
   int drawn = 0, logs = 0;
   for (int i = a.first; i < std::min(int(d.size()), a.first + a.count); ++i, ++drawn) {
@@ -370,7 +369,7 @@ void addMergeCommand(CLI::App* dataset) {
   auto overwrite = std::make_shared<bool>(false);
   addOverwriteFlag(*merge, *overwrite);
   merge->callback([shards, out, overwrite] {
-    prepareOutputFolder(*out, *overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
+    prepareOut(*out, *overwrite);
     const dataset::MergeSummary s = dataset::mergeDatasets(*shards, *out);
     log().info("dataset merge: {} images of {} objects ({} files) from {} shards into {}", s.images,
                s.objects, s.files, shards->size(), *out);

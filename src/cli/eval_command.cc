@@ -11,7 +11,6 @@
 #include "cli/options.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "core/output_folder.h"
 #include "core/table.h"
 #include "grasp/evaluation.h"
 #include "grasp/jacquard.h"
@@ -71,9 +70,7 @@ void runModelEval(const EvalArgs& a) {
   options.precision = orange::parsePrecision(a.precision);
   options.progress = !a.no_progress;
   // Where the predictions go is checked before any image is scored.
-  if (!a.write_predictions.empty())
-    prepareOutputFolder(a.write_predictions,
-                        a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
+  if (!a.write_predictions.empty()) prepareOut(a.write_predictions, a.overwrite);
   const orange::ModelEvaluation e = orange::evaluateModel(model, dataset, indices, options);
   if (e.accuracy.images == 0)
     throw Error(fmt::format("{}: no annotated image in the {} split to score ({} without grasps)",

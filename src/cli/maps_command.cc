@@ -9,7 +9,6 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/error.h"
-#include "core/output_folder.h"
 #include "core/table.h"
 #include "grasp/reconstruction.h"
 
@@ -48,7 +47,7 @@ void runMaps(MapsArgs& a) {
   o.progress = !a.no_progress;
   if (!a.out.empty()) {
     // Before any work: a used folder is refused (or emptied); the writers below make it.
-    prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
+    prepareOut(a.out, a.overwrite);
     o.pictures = a.pictures;
     o.picture_dir = (std::filesystem::path(a.out) / "pictures").string();
   }

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/output_folder.h"
 
 namespace orangesim::cli {
 
@@ -111,6 +112,10 @@ void addOverwriteFlag(CLI::App& sub, bool& overwrite, const std::string& what) {
                "replace what the " + what +
                    " holds (it is emptied first); without it a folder that holds anything is "
                    "refused");
+}
+
+void prepareOut(const std::string& dir, bool overwrite) {
+  prepareOutputFolder(dir, overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
 }
 
 }  // namespace orangesim::cli

@@ -25,6 +25,8 @@ std::string modelFolderOrDefault(const std::string& given);
 // --overwrite for a command whose --out folder is refused when it holds anything (see
 // prepareOutputFolder); the flag tells it to empty the folder first.
 void addOverwriteFlag(CLI::App& sub, bool& overwrite, const std::string& what = "--out folder");
+// prepareOutputFolder for such a command: emptied with --overwrite, refused when used without.
+void prepareOut(const std::string& dir, bool overwrite);
 
 // --dataset (required, an existing folder) and --format (auto-detected by default).
 struct DatasetFlags {

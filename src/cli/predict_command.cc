@@ -13,7 +13,6 @@
 
 #include "cli/options.h"
 #include "core/error.h"
-#include "core/output_folder.h"
 #include "core/units.h"
 #include "grasp/image_io.h"
 #include "grasp/pictures.h"
@@ -61,7 +60,7 @@ void writeMapsPicture(const std::filesystem::path& out, const cv::Mat& depth,
 void runPredict(const PredictArgs& a) {
   // Before any work: a used folder is refused (or emptied), so no earlier maps.png stays beside
   // a new grasps.png.
-  prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
+  prepareOut(a.out, a.overwrite);
   const cv::Mat depth = grasp::readDepth(a.depth);
   const std::string model_folder = modelFolderOrDefault(a.model);
   orange::Model model = orange::Model::load(model_folder);

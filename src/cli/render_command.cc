@@ -8,7 +8,6 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/log.h"
-#include "core/output_folder.h"
 #include "experiment/render_scene.h"
 
 namespace orangesim::cli {
@@ -50,8 +49,7 @@ void addRenderCommand(CLI::App& app) {
       ->capture_default_str();
   sub->callback([args] {
     // Before the scene is built: a used folder is refused (or emptied) up front.
-    prepareOutputFolder(args->out,
-                        args->overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
+    prepareOut(args->out, args->overwrite);
     const experiment::SceneView view = experiment::renderScenario(
         args->scenario, args->root, experiment::parseCameraChoice(args->camera),
         args->noise_seed >= 0 ? std::optional<std::uint64_t>(std::uint64_t(args->noise_seed))

@@ -8,7 +8,6 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "core/error.h"
-#include "core/output_folder.h"
 #include "core/units.h"
 #include "dataset/sgt.h"
 #include "grasp/evaluation.h"
@@ -59,8 +58,7 @@ std::unique_ptr<trial::GraspProposer> proposerOf(const SgtArgs& a, grasp::Datase
 
 void runSgtCommand(const SgtArgs& a) {
   // Before any image is executed: sgt.jsonl of another run is not overwritten unless told.
-  if (!a.out.empty())
-    prepareOutputFolder(a.out, a.overwrite ? ExistingOutput::kOverwrite : ExistingOutput::kRefuse);
+  if (!a.out.empty()) prepareOut(a.out, a.overwrite);
   // The perfect depth for the oracle and prediction files, the model's own for a model.
   grasp::Dataset dataset = a.dataset.open();
   grasp::SplitOptions split;

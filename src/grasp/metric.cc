@@ -103,25 +103,18 @@ Match bestMatch(const GraspRect& prediction, const std::vector<GraspRect>& truth
   m.angle_diff = truth.empty() ? 0.0 : kPi;
   double closest_angle = kPi;
   // GG-CNN truncates the corners of the ground truth it loads (GraspRectangle.rotate/zoom cast
-  // to int), never those of a prediction.
-  const GraspRect& pred = prediction;
+  // to int), never those of a prediction, and rasterises those corners themselves (a
+  // quadrilateral, not the rectangle through them).
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    const GraspRect gt =
-        options.compat_truncate_corners ? withTruncatedCorners(truth[i]) : truth[i];
-    const double diff = angleDifference(pred.angle, gt.angle);
+    const bool truncate = options.compat_truncate_corners;
+    const Corners truncated = truncate ? truncatedCorners(truth[i]) : Corners{};
+    const GraspRect gt = truncate ? GraspRect::fromCorners(truncated) : truth[i];
+    const double diff = angleDifference(prediction.angle, gt.angle);
     closest_angle = std::min(closest_angle, diff);
     if (diff > options.max_angle) continue;
-    double iou;
-    if (options.iou == IouMethod::kExact) {
-      iou = iouExact(pred, gt);
-    } else if (options.compat_truncate_corners) {
-      // GG-CNN rasterises the truncated corners themselves (a quadrilateral, not gt's rectangle).
-      Corners corners = truth[i].corners();
-      for (ImagePoint& p : corners) p = {std::trunc(p.row), std::trunc(p.col)};
-      iou = iouRaster(pred.corners(), corners);
-    } else {
-      iou = iouRaster(pred, gt);
-    }
+    const double iou = options.iou == IouMethod::kExact
+                           ? iouExact(prediction, gt)
+                           : iouRaster(prediction.corners(), truncate ? truncated : gt.corners());
     if (m.index < 0 || iou > m.best_iou) {
       m.best_iou = iou;
       m.angle_diff = diff;

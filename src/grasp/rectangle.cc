@@ -51,10 +51,14 @@ std::string graspRectProblem(const GraspRect& g) {
   return "";
 }
 
-GraspRect withTruncatedCorners(const GraspRect& g) {
+Corners truncatedCorners(const GraspRect& g) {
   Corners c = g.corners();
   for (auto& p : c) p = {std::trunc(p.row), std::trunc(p.col)};
-  return GraspRect::fromCorners(c);
+  return c;
+}
+
+GraspRect withTruncatedCorners(const GraspRect& g) {
+  return GraspRect::fromCorners(truncatedCorners(g));
 }
 
 }  // namespace orangesim::grasp

@@ -44,7 +44,9 @@ struct GraspRect {
 // line or a point). The Jacquard and Cornell readers share it, so both formats refuse the same.
 std::string graspRectProblem(const GraspRect& g);
 
-// The rectangle through its corners truncated to integers, as GG-CNN's code stores them.
+// The rectangle's corners truncated to integers, as GG-CNN's code stores them (no longer a
+// rectangle's in general), and the rectangle through them.
+Corners truncatedCorners(const GraspRect& g);
 GraspRect withTruncatedCorners(const GraspRect& g);
 
 }  // namespace orangesim::grasp

@@ -254,12 +254,8 @@ RobotExperiment loadRobotExperiment(const std::string& path, const std::string& 
   const double toward_arm = readPlacement(c, base);
   base.table_height = robotTableHeight(c, base.table_height);
   const ObjectAndEffector keys = readObjectAndEffector(c);
-  base.object_friction = keys.object_friction;
-  base.object_properties = keys.object.body;
-  base.object_scale = keys.object.scale;
+  applyObjectAndEffector(keys, base);
   e.morphology = keys.morphology;
-  base.effector_friction = keys.effector_friction;
-  base.gripper_force = keys.gripper_force;
   base.settle_time = inRange(c, "settle_time", base.settle_time, 0, 30, "s");
   base.camera_noise = readCamera(c);
   readGrasps(c, base);

@@ -136,12 +136,8 @@ trial::HoldScenario parseHoldScenario(const Config& c, const std::string& projec
   s.object_pose.translate(Eigen::Vector3d(xy[0], xy[1], s.table_height + 0.001));
   s.object_pose.rotate(Eigen::AngleAxisd(c.number("object_yaw", 0.0), Eigen::Vector3d::UnitZ()));
   const ObjectAndEffector keys = readObjectAndEffector(c);
-  s.object_friction = keys.object_friction;
-  s.object_properties = keys.object.body;
-  s.object_scale = keys.object.scale;
+  applyObjectAndEffector(keys, s);
   s.morphology = keys.morphology;
-  s.effector_friction = keys.effector_friction;
-  s.gripper_force = keys.gripper_force;
   readContacts(c, s);
   s.grasp = readGrasp(c, s.effector);
   readMotion(c, s);

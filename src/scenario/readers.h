@@ -46,6 +46,17 @@ struct ObjectAndEffector {
 };
 ObjectAndEffector readObjectAndEffector(const Config& c);
 
+// Copies them into a scenario (a hold scenario or a robot trial's), which has the same fields;
+// the morphology stays with the caller (the robot experiment keeps one for both arms).
+template <typename Scenario>
+void applyObjectAndEffector(const ObjectAndEffector& keys, Scenario& s) {
+  s.object_friction = keys.object_friction;
+  s.object_properties = keys.object.body;
+  s.object_scale = keys.object.scale;
+  s.effector_friction = keys.effector_friction;
+  s.gripper_force = keys.gripper_force;
+}
+
 // morphology: {gripper: {pad_width, pad_length, stroke (m)}, hand: {phalanx_scale (one number
 // for every finger, or {thumb, index, middle, ring, little}), fingers (2-5), palm_width (m)}}:
 // the effectors' URDFs changed at run time (scene/morphology.h).
